@@ -1,0 +1,511 @@
+"""The typed module functions: validate, then call one compiled gufunc each.
+
+Conventions shared by every function here:
+
+* A quaternion is the last axis, of length 4, of an array, scalar first:
+  ``(w, x, y, z) = w + xi + yj + zk``, with Hamilton's rules
+  ``i² = j² = k² = ijk = -1``, ``ij = k``, ``jk = i``, ``ki = j``.
+* Vectors are the last axis of length 3; matrices are ``(..., 3, 3)`` or
+  ``(..., 4, 4)`` and act on column vectors, ``v' = M v``.
+* Rotations are active and right-handed: a positive angle about ẑ turns x̂ into ŷ.
+* Angles are in radians unless ``degrees=True``.
+* Leading axes broadcast as in NumPy. float32 input computes and returns float32;
+  float64, integers and bools compute in float64.
+* Degenerate input (the zero quaternion where a rotation is needed, a zero axis
+  with a non-zero angle) gives NaN and a ``RuntimeWarning`` that ``np.errstate``
+  controls, as NumPy's own ``0/0`` does. Bad arguments raise ``ValueError`` or
+  ``TypeError`` naming the argument before any computation.
+* Dask arrays go through lazily (chunked along the leading axes).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _gufuncs
+from ._validation import (
+    MATRIX3,
+    MATRIX4,
+    QUATERNION,
+    SCALAR,
+    VECTOR,
+    FloatArray,
+    apply,
+    as_array,
+    prepare,
+)
+
+__all__ = [
+    "conj",
+    "from_axis_angle",
+    "from_matrix",
+    "from_xyzw",
+    "inv",
+    "mul",
+    "norm",
+    "normalize",
+    "rodrigues",
+    "rotate",
+    "to_axis_angle",
+    "to_homogeneous",
+    "to_matrix",
+    "to_xyzw",
+]
+
+# The translation of to_homogeneous(q) without one; read-only, broadcast (stride 0).
+_NO_TRANSLATION = {
+    np.dtype(dtype): np.zeros(3, dtype=dtype) for dtype in (np.float32, np.float64)
+}
+for _zeros in _NO_TRANSLATION.values():
+    _zeros.flags.writeable = False
+
+
+def _radians(angle: Any, dtype: np.dtype[Any]) -> Any:
+    return np.deg2rad(angle).astype(dtype, copy=False)
+
+
+# ---------------------------------------------------------------- algebra
+
+
+def mul(p: ArrayLike, q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Hamilton product ``p q``.
+
+    ``p q = [s₁s₂ − u₁·u₂] + [s₁u₂ + s₂u₁ + u₁×u₂]`` for ``p = (s₁, u₁)`` and
+    ``q = (s₂, u₂)``. Not commutative: ``i j = k`` but ``j i = −k``. As rotations,
+    ``p q`` applies ``q`` first, then ``p``.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4)
+        Quaternions ``(w, x, y, z)``; leading axes broadcast.
+    out : ndarray, shape (..., 4), optional
+        Where to write the result.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> mul([0, 1, 0, 0], [0, 0, 1, 0])  # i j = k
+    array([0., 0., 0., 1.])
+    """
+    ops = prepare(("p", p, QUATERNION), ("q", q, QUATERNION))
+    result: FloatArray = apply(_gufuncs.mul, ops, out, QUATERNION)
+    return result
+
+
+def conj(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Conjugate ``q̄ = (s, −u)``; the inverse rotation for a unit quaternion.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    out : ndarray, shape (..., 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> conj([1, 2, 3, 4])
+    array([ 1., -2., -3., -4.])
+    """
+    ops = prepare(("q", q, QUATERNION))
+    result: FloatArray = apply(_gufuncs.conj, ops, out, QUATERNION)
+    return result
+
+
+def norm(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Euclidean norm ``‖q‖ = √(q q̄) = √(w² + x² + y² + z²)``.
+
+    This is the length, not its square (which some libraries call "norm").
+    Components near the overflow or underflow limit (1e±300 in float64) are
+    rescaled by a power of two before squaring, so the result is exact to
+    rounding for every finite ``q``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    out : ndarray, shape (...), optional
+
+    Returns
+    -------
+    ndarray, shape (...)
+        A NumPy scalar for a single quaternion.
+
+    Examples
+    --------
+    >>> float(norm([1, 2, 2, 4]))
+    5.0
+    """
+    ops = prepare(("q", q, QUATERNION))
+    result: FloatArray = apply(_gufuncs.norm, ops, out, SCALAR)
+    return result
+
+
+def normalize(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """The versor ``q / ‖q‖``.
+
+    The zero quaternion has no direction: NaN, with an "invalid value"
+    ``RuntimeWarning``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    out : ndarray, shape (..., 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> normalize([0, 3, 0, 4])
+    array([0. , 0.6, 0. , 0.8])
+    """
+    ops = prepare(("q", q, QUATERNION))
+    result: FloatArray = apply(_gufuncs.normalize, ops, out, QUATERNION)
+    return result
+
+
+def inv(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Inverse ``q⁻¹ = q̄ / ‖q‖²``, so that ``q q⁻¹ = q⁻¹ q = 1``.
+
+    For a unit quaternion this is the conjugate. The zero quaternion has no
+    inverse: NaN, with an "invalid value" ``RuntimeWarning``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    out : ndarray, shape (..., 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> inv([0, 2, 0, 0])
+    array([ 0. , -0.5, -0. , -0. ])
+    """
+    ops = prepare(("q", q, QUATERNION))
+    result: FloatArray = apply(_gufuncs.inv, ops, out, QUATERNION)
+    return result
+
+
+# ---------------------------------------------------------------- rotation
+
+
+def rotate(q: ArrayLike, v: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Rotate vectors: ``v' = q v q⁻¹``, with ``v`` as the pure quaternion (0, v).
+
+    Valid for any non-zero ``q``, unit or not: the result is the rotation by
+    ``q / ‖q‖`` and equals ``to_matrix(q) @ v``. Evaluated as
+    ``v + (2/‖q‖²)(w t + u × t)`` with ``t = u × v``, which is the sandwich
+    product expanded (15 multiplications instead of two Hamilton products).
+    Batches broadcast: one quaternion and N vectors, or N of each, element-wise.
+    The zero quaternion gives NaN with a ``RuntimeWarning``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    v : array_like, shape (..., 3)
+    out : ndarray, shape (..., 3), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> q = from_axis_angle([0, 0, 1], np.pi / 2)  # 90° about z
+    >>> np.allclose(rotate(q, [1, 0, 0]), [0, 1, 0])
+    True
+    """
+    ops = prepare(("q", q, QUATERNION), ("v", v, VECTOR))
+    result: FloatArray = apply(_gufuncs.rotate, ops, out, VECTOR)
+    return result
+
+
+def rodrigues(
+    v: ArrayLike,
+    axis: ArrayLike,
+    angle: ArrayLike,
+    *,
+    degrees: bool = False,
+    out: FloatArray | None = None,
+) -> FloatArray:
+    """Rotate ``v`` about ``axis`` by ``angle`` with Rodrigues' vector formula.
+
+    ``v' = cos θ v + (1 − cos θ)(v·û)û + sin θ (û × v)`` with ``û = axis/‖axis‖``,
+    computed from the vectors directly, without a quaternion (``1 − cos θ`` is
+    evaluated as ``2 sin²(θ/2)``, which keeps its digits for small angles).
+    It agrees with ``rotate(from_axis_angle(axis, angle), v)``. A zero axis with
+    a zero angle leaves ``v`` unchanged; with a non-zero angle it gives NaN and
+    a ``RuntimeWarning``.
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+    axis : array_like, shape (..., 3)
+        Need not be unit length.
+    angle : array_like, shape (...)
+        Right-handed about ``axis``; radians unless ``degrees=True``.
+    degrees : bool, optional
+    out : ndarray, shape (..., 3), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> np.allclose(rodrigues([1, 0, 0], [0, 0, 1], 90, degrees=True), [0, 1, 0])
+    True
+    """
+    ops = prepare(("v", v, VECTOR), ("axis", axis, VECTOR), ("angle", angle, SCALAR))
+    if degrees:
+        ops.arrays[2] = _radians(ops.arrays[2], ops.dtype)
+    result: FloatArray = apply(_gufuncs.rodrigues, ops, out, VECTOR)
+    return result
+
+
+# ---------------------------------------------------------------- conversions
+
+
+def from_axis_angle(
+    axis: ArrayLike,
+    angle: ArrayLike,
+    *,
+    degrees: bool = False,
+    out: FloatArray | None = None,
+) -> FloatArray:
+    """The unit quaternion ``(cos θ/2, sin θ/2 û)`` of a rotation by θ about ``axis``.
+
+    The axis is normalized for you (without overflow for huge components). A zero
+    axis gives the identity for a zero angle and NaN, with a ``RuntimeWarning``,
+    for any other angle.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+    angle : array_like, shape (...)
+        Right-handed about ``axis``; radians unless ``degrees=True``.
+    degrees : bool, optional
+    out : ndarray, shape (..., 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from_axis_angle([0, 0, 2], 180, degrees=True).round(12)
+    array([0., 0., 0., 1.])
+    """
+    ops = prepare(("axis", axis, VECTOR), ("angle", angle, SCALAR))
+    if degrees:
+        ops.arrays[1] = _radians(ops.arrays[1], ops.dtype)
+    result: FloatArray = apply(_gufuncs.from_axis_angle, ops, out, QUATERNION)
+    return result
+
+
+def to_axis_angle(q: ArrayLike, *, degrees: bool = False) -> tuple[FloatArray, FloatArray]:
+    """The axis and angle of the rotation ``q / ‖q‖``, with the angle in [0, π].
+
+    ``q`` and ``−q`` are the same rotation; the sign of ``w`` is folded into the
+    axis so the angle never exceeds π. The angle is ``2 atan2(‖u‖, |w|)``, accurate
+    near 0 and π where ``2 acos(w)`` is not. The identity has no axis: it returns
+    the axis (1, 0, 0) and angle 0. The zero quaternion is not a rotation: NaN,
+    with a ``RuntimeWarning``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    degrees : bool, optional
+        Return the angle in degrees.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit vectors.
+    angle : ndarray, shape (...)
+
+    Examples
+    --------
+    >>> axis, angle = to_axis_angle([0, 0, 0, -1], degrees=True)
+    >>> axis, float(angle)
+    (array([-0., -0.,  1.]), 180.0)
+    """
+    ops = prepare(("q", q, QUATERNION))
+    axis, angle = apply(_gufuncs.to_axis_angle, ops)
+    if degrees:
+        angle = np.rad2deg(angle)
+    return axis, angle
+
+
+def to_matrix(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """The 3x3 rotation matrix of ``q / ‖q‖``, so that ``to_matrix(q) @ v == rotate(q, v)``.
+
+    For a unit quaternion ``(q0, q1, q2, q3)``::
+
+        [q0²+q1²−q2²−q3²   2(q1q2 − q0q3)    2(q1q3 + q0q2) ]
+        [2(q1q2 + q0q3)    q0²−q1²+q2²−q3²   2(q2q3 − q0q1) ]
+        [2(q1q3 − q0q2)    2(q2q3 + q0q1)    q0²−q1²−q2²+q3²]
+
+    A non-unit ``q`` is divided by ``‖q‖²`` inside the formula, so the matrix is
+    orthonormal for any non-zero ``q``. Rotating many vectors by one quaternion
+    is cheapest through this matrix.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    out : ndarray, shape (..., 3, 3), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Examples
+    --------
+    >>> to_matrix([0, 0, 0, 1])  # 180° about z
+    array([[-1.,  0.,  0.],
+           [ 0., -1.,  0.],
+           [ 0.,  0.,  1.]])
+    """
+    ops = prepare(("q", q, QUATERNION))
+    result: FloatArray = apply(_gufuncs.to_matrix, ops, out, MATRIX3)
+    return result
+
+
+def to_homogeneous(
+    q: ArrayLike,
+    translation: ArrayLike | None = None,
+    *,
+    out: FloatArray | None = None,
+) -> FloatArray:
+    """The 4x4 homogeneous transform ``H = [R t; 0 0 0 1]``, acting as ``H @ [v, 1]``.
+
+    ``R = to_matrix(q)`` is the rotation of ``q / ‖q‖`` and ``t`` the translation
+    column (zero by default), so ``H @ [v, 1] = [R v + t, 1]``: rotate, then
+    translate.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    translation : array_like, shape (..., 3), optional
+        Broadcasts against the batch of ``q``.
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+
+    Examples
+    --------
+    >>> h = to_homogeneous(from_axis_angle([0, 0, 1], np.pi / 2), [1, 2, 3])
+    >>> np.allclose(h @ [1, 0, 0, 1], [1, 3, 3, 1])
+    True
+    """
+    if translation is None:
+        ops = prepare(("q", q, QUATERNION))
+        ops.arrays.append(_NO_TRANSLATION[ops.dtype])
+    else:
+        ops = prepare(("q", q, QUATERNION), ("translation", translation, VECTOR))
+    result: FloatArray = apply(_gufuncs.to_homogeneous, ops, out, MATRIX4)
+    return result
+
+
+def from_matrix(m: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """The unit quaternion, with ``w ≥ 0``, of a rotation matrix.
+
+    ``m`` is ``(..., 3, 3)``, or ``(..., 4, 4)`` of which the upper-left 3x3
+    rotation block is used (the rest is ignored). The method is Shepperd's (1978)
+    as written by Markley (2008): of the four ways to read q off the matrix, the
+    one with the largest divisor is taken, which is accurate for every angle,
+    including π where the plain trace formula divides by zero.
+
+    Input that is not a rotation is not checked (values are never inspected):
+    for a nearly orthogonal matrix the result is close to its nearest rotation;
+    for anything else (a reflection, a scaled or singular matrix) it is a unit
+    quaternion without a meaning. Orthonormalize such input first.
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 3, 3) or (..., 4, 4)
+    out : ndarray, shape (..., 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from_matrix(np.diag([-1, -1, 1]))  # 180° about z
+    array([0., 0., 0., 1.])
+    """
+    array = as_array("m", m)
+    trailing = tuple(array.shape[-2:])
+    if trailing == MATRIX4:
+        array = array[..., :3, :3]  # a view: no copy
+    elif trailing != MATRIX3:
+        raise ValueError(
+            f"m must have shape (..., 3, 3) or (..., 4, 4); got shape {tuple(array.shape)}"
+        )
+    ops = prepare(("m", array, MATRIX3))
+    result: FloatArray = apply(_gufuncs.from_matrix, ops, out, QUATERNION)
+    return result
+
+
+def from_xyzw(a: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Scalar-last ``(x, y, z, w)`` to quaternio's scalar-first ``(w, x, y, z)``.
+
+    For quaternions from SciPy's ``Rotation.as_quat()``, ROS, Unity, three.js and
+    Eigen's ``coeffs()``, which all store the scalar last.
+
+    Parameters
+    ----------
+    a : array_like, shape (..., 4)
+    out : ndarray, shape (..., 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from_xyzw([1, 2, 3, 4])
+    array([4., 1., 2., 3.])
+    """
+    ops = prepare(("a", a, QUATERNION))
+    result: FloatArray = apply(_gufuncs.from_xyzw, ops, out, QUATERNION)
+    return result
+
+
+def to_xyzw(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Scalar-first ``(w, x, y, z)`` to scalar-last ``(x, y, z, w)``.
+
+    The inverse of :func:`from_xyzw`, e.g. for ``scipy.spatial.transform.Rotation.from_quat``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    out : ndarray, shape (..., 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> to_xyzw([4, 1, 2, 3])
+    array([1., 2., 3., 4.])
+    """
+    ops = prepare(("q", q, QUATERNION))
+    result: FloatArray = apply(_gufuncs.to_xyzw, ops, out, QUATERNION)
+    return result

@@ -1,0 +1,405 @@
+"""``Quaternion``: an immutable object over an array of quaternions.
+
+It holds one float array of shape ``(..., 4)`` (a single quaternion has shape
+``(4,)``) and writes the algebra as the lecture does: ``p * q``, ``q.conj()``,
+``q.rotate(v)``. It adds no mathematics of its own: products, inverses, norms
+and conversions call the module functions in ``quaternio``; sums and real
+scalings are NumPy's element-wise arithmetic on the four components.
+"""
+
+from __future__ import annotations
+
+import numbers
+from collections.abc import Iterator
+from typing import Any, SupportsIndex, overload
+
+import numpy as np
+from numpy.typing import ArrayLike, DTypeLike
+
+from . import _functions as f
+from ._notation import format_quaternion, parse_quaternion
+from ._validation import QUATERNION, FloatArray, as_array, check_core, computation_dtype
+
+_BATCH_ITEMS_SHOWN = 3  # a batch repr shows this many quaternions at each end
+_BATCH_DIGITS = 6  # and rounds them, as NumPy's array repr does
+
+
+def _is_real(value: object) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, np.timedelta64)
+
+
+def _float_dtype(dtype: DTypeLike | None, default: np.dtype[Any]) -> np.dtype[Any]:
+    if dtype is None:
+        return default
+    chosen = np.dtype(dtype)
+    if chosen not in (np.dtype(np.float32), np.dtype(np.float64)):
+        raise TypeError(f"dtype must be float32 or float64; got {chosen}")
+    return chosen
+
+
+def _frozen(array: FloatArray) -> FloatArray:
+    array.flags.writeable = False
+    return array
+
+
+def _scalar_or_array(array: FloatArray) -> float | FloatArray:
+    return float(array) if array.ndim == 0 else _frozen(array)
+
+
+class Quaternion:
+    """One quaternion ``w + xi + yj + zk``, or a batch of them, immutable.
+
+    Conventions are those of the module functions: scalar first ``(w, x, y, z)``,
+    Hamilton's rules (``i * j == k``), active right-handed rotations, radians.
+
+    Construct from four components (scalars or broadcastable arrays), from one
+    array of shape ``(..., 4)``, from text in the notation ``repr`` prints, from a
+    real number, or from another ``Quaternion``:
+
+    >>> Quaternion(1, 2, -3, 0.5)
+    Quaternion(1 + 2i - 3j + 0.5k)
+    >>> Quaternion("1 + 2i - 3j + 0.5k") == Quaternion([1, 2, -3, 0.5])
+    True
+
+    ``dtype`` (float32 or float64) overrides the dtype taken from the input, which
+    follows the module functions: float32 stays float32, everything else is float64.
+    Products with ``*`` and ``/`` (``p / q`` is ``p * q⁻¹``), sums, differences and
+    negation work between quaternions and with real scalars; ``abs(q)`` is the
+    norm; ``==`` is exact and element-wise.
+    """
+
+    __slots__ = ("_q",)
+    __array_ufunc__ = None  # NumPy operators defer to ours instead of unpacking us
+    __hash__ = None  # type: ignore[assignment]  # compares element-wise, like arrays
+    _q: FloatArray
+
+    @overload
+    def __init__(self, value: Quaternion | ArrayLike | str, /, *, dtype: DTypeLike = None) -> None: ...
+    @overload
+    def __init__(
+        self, w: ArrayLike, x: ArrayLike, y: ArrayLike, z: ArrayLike, /, *, dtype: DTypeLike = None
+    ) -> None: ...
+    def __init__(self, *components: Any, dtype: DTypeLike = None) -> None:
+        if len(components) == 4:
+            arrays = [as_array(name, c) for name, c in zip("wxyz", components, strict=True)]
+            try:
+                arrays = np.broadcast_arrays(*arrays)
+            except ValueError:
+                shapes = ", ".join(str(np.shape(a)) for a in arrays)
+                raise ValueError(f"w, x, y and z do not broadcast together: shapes {shapes}") from None
+            chosen = _float_dtype(dtype, computation_dtype(components, arrays))
+            self._q = _frozen(np.stack(arrays, axis=-1).astype(chosen))
+            return
+        if len(components) != 1:
+            raise TypeError(
+                "Quaternion() takes one value or the four components w, x, y, z; "
+                f"got {len(components)} arguments"
+            )
+        (value,) = components
+        if isinstance(value, Quaternion):
+            source: Any = value._q
+        elif isinstance(value, str):
+            source = np.array(parse_quaternion(value))
+        elif _is_real(value):
+            source = np.array([value, 0, 0, 0], dtype=computation_dtype([value], [np.asarray(value)]))
+        else:
+            source = as_array("value", value)
+            check_core("value", source, QUATERNION)
+        chosen = _float_dtype(dtype, computation_dtype([source], [source]))
+        self._q = _frozen(np.array(source, dtype=chosen))
+
+    @classmethod
+    def _wrap(cls, array: FloatArray) -> Quaternion:
+        """A Quaternion over a fresh result array, without copying it."""
+        q = object.__new__(cls)
+        q._q = _frozen(array)
+        return q
+
+    # ---------------------------------------------------------------- constructors
+
+    @classmethod
+    def identity(cls, shape: SupportsIndex | tuple[SupportsIndex, ...] = ()) -> Quaternion:
+        """The identity rotation ``1 + 0i + 0j + 0k``, or a batch of them of ``shape``.
+
+        >>> Quaternion.identity()
+        Quaternion(1 + 0i + 0j + 0k)
+        """
+        batch = (shape,) if isinstance(shape, SupportsIndex) else tuple(shape)
+        array = np.zeros((*batch, 4))
+        array[..., 0] = 1.0
+        return cls._wrap(array)
+
+    @classmethod
+    def from_axis_angle(cls, axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False) -> Quaternion:
+        """The rotation by ``angle`` about ``axis``; see :func:`quaternio.from_axis_angle`.
+
+        >>> Quaternion.from_axis_angle([0, 0, 1], 180, degrees=True).isclose(Quaternion(0, 0, 0, 1))
+        True
+        """
+        return cls._wrap(f.from_axis_angle(axis, angle, degrees=degrees))
+
+    @classmethod
+    def from_matrix(cls, m: ArrayLike) -> Quaternion:
+        """The unit quaternion of a rotation matrix; see :func:`quaternio.from_matrix`.
+
+        >>> Quaternion.from_matrix(np.eye(3))
+        Quaternion(1 + 0i + 0j + 0k)
+        """
+        return cls._wrap(f.from_matrix(m))
+
+    # ---------------------------------------------------------------- views
+
+    @property
+    def array(self) -> FloatArray:
+        """The read-only float array of shape ``(..., 4)``, scalar first."""
+        return self._q
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """The batch shape: ``()`` for a single quaternion."""
+        return self._q.shape[:-1]
+
+    @property
+    def w(self) -> float | FloatArray:
+        """The scalar part; a float for a single quaternion."""
+        return _scalar_or_array(self._q[..., 0])
+
+    @property
+    def x(self) -> float | FloatArray:
+        """The i component."""
+        return _scalar_or_array(self._q[..., 1])
+
+    @property
+    def y(self) -> float | FloatArray:
+        """The j component."""
+        return _scalar_or_array(self._q[..., 2])
+
+    @property
+    def z(self) -> float | FloatArray:
+        """The k component."""
+        return _scalar_or_array(self._q[..., 3])
+
+    @property
+    def scalar(self) -> float | FloatArray:
+        """The scalar (real) part ``s`` of ``(s, u)``; the same as ``w``."""
+        return self.w
+
+    @property
+    def vector(self) -> FloatArray:
+        """The vector (imaginary) part ``u`` of ``(s, u)``, shape ``(..., 3)``."""
+        return self._q[..., 1:]
+
+    def __array__(self, dtype: DTypeLike = None, copy: bool | None = None) -> FloatArray:
+        if dtype is None or np.dtype(dtype) == self._q.dtype:
+            return self._q.copy() if copy else self._q
+        if copy is False:
+            raise ValueError(f"cannot give a {np.dtype(dtype)} view of a {self._q.dtype} Quaternion")
+        result: FloatArray = self._q.astype(dtype)
+        return result
+
+    def __len__(self) -> int:
+        if not self.shape:
+            raise TypeError("len() of a single quaternion")
+        return self.shape[0]
+
+    def __getitem__(self, key: Any) -> Quaternion:
+        """Index the batch axes; the component axis is never indexed."""
+        if not self.shape:
+            raise TypeError("a single quaternion cannot be indexed; use .w, .x, .y, .z or .array")
+        key = key if isinstance(key, tuple) else (key,)
+        consumed = sum(_indexed_axes(k) for k in key)
+        if consumed > len(self.shape):
+            raise IndexError(
+                f"too many indices for a quaternion batch of shape {self.shape}: "
+                f"{consumed} axes indexed"
+            )
+        full = key + ((slice(None),) if any(k is Ellipsis for k in key) else (Ellipsis,))
+        return Quaternion._wrap(self._q[full].copy())
+
+    def __iter__(self) -> Iterator[Quaternion]:
+        for index in range(len(self)):
+            yield self[index]
+
+    # ---------------------------------------------------------------- text
+
+    def __str__(self) -> str:
+        if not self.shape:
+            return format_quaternion(self._q)
+        return repr(self)
+
+    def __repr__(self) -> str:
+        suffix = "" if self._q.dtype == np.float64 else f", dtype={self._q.dtype}"
+        if not self.shape:
+            return f"Quaternion({format_quaternion(self._q)}{suffix})"
+        flat = self._q.reshape(-1, 4)
+        if len(flat) > 2 * _BATCH_ITEMS_SHOWN:
+            shown = [*flat[:_BATCH_ITEMS_SHOWN], None, *flat[-_BATCH_ITEMS_SHOWN:]]
+        else:
+            shown = list(flat)
+        items = ["..." if q is None else format_quaternion(q, _BATCH_DIGITS) for q in shown]
+        return f"Quaternion(shape={self.shape}, [{', '.join(items)}]{suffix})"
+
+    # ---------------------------------------------------------------- algebra
+
+    def _other(self, other: object) -> FloatArray | None:
+        """The array of a Quaternion operand, or None for what is not one."""
+        return other._q if isinstance(other, Quaternion) else None
+
+    def _real_part_added(self, value: object) -> Quaternion:
+        result = self._q.copy()
+        result[..., 0] += value
+        return Quaternion._wrap(result)
+
+    def __add__(self, other: object) -> Quaternion:
+        array = self._other(other)
+        if array is not None:
+            return Quaternion._wrap(_broadcast_op(np.add, self._q, array))
+        if _is_real(other):
+            return self._real_part_added(other)
+        return NotImplemented
+
+    def __radd__(self, other: object) -> Quaternion:
+        return self.__add__(other)
+
+    def __sub__(self, other: object) -> Quaternion:
+        array = self._other(other)
+        if array is not None:
+            return Quaternion._wrap(_broadcast_op(np.subtract, self._q, array))
+        if _is_real(other):
+            return self._real_part_added(-other)  # type: ignore[operator]
+        return NotImplemented
+
+    def __rsub__(self, other: object) -> Quaternion:
+        if _is_real(other):
+            return (-self)._real_part_added(other)
+        return NotImplemented
+
+    def __neg__(self) -> Quaternion:
+        return Quaternion._wrap(-self._q)
+
+    def __pos__(self) -> Quaternion:
+        return self
+
+    def __mul__(self, other: object) -> Quaternion:
+        array = self._other(other)
+        if array is not None:
+            return Quaternion._wrap(f.mul(self._q, array))
+        if _is_real(other):
+            return Quaternion._wrap(self._q * other)
+        return NotImplemented
+
+    def __rmul__(self, other: object) -> Quaternion:
+        if _is_real(other):  # a real scalar commutes with every quaternion
+            return Quaternion._wrap(self._q * other)
+        return NotImplemented
+
+    def __truediv__(self, other: object) -> Quaternion:
+        array = self._other(other)
+        if array is not None:
+            return Quaternion._wrap(f.mul(self._q, f.inv(array)))
+        if _is_real(other):
+            return Quaternion._wrap(self._q / other)
+        return NotImplemented
+
+    def __rtruediv__(self, other: object) -> Quaternion:
+        if _is_real(other):
+            return Quaternion._wrap(f.inv(self._q) * other)
+        return NotImplemented
+
+    def __abs__(self) -> float | FloatArray:
+        return self.norm()
+
+    def __eq__(self, other: object) -> Any:
+        array = self._other(other)
+        if array is None:
+            if not _is_real(other):
+                return NotImplemented
+            array = np.array([other, 0, 0, 0], dtype=self._q.dtype)
+        equal = np.all(_broadcast_op(np.equal, self._q, array), axis=-1)
+        return bool(equal) if equal.ndim == 0 else equal
+
+    def __ne__(self, other: object) -> Any:
+        equal = self.__eq__(other)
+        if equal is NotImplemented:
+            return NotImplemented
+        return not equal if isinstance(equal, bool) else ~equal
+
+    def conj(self) -> Quaternion:
+        """The conjugate ``(s, −u)``; see :func:`quaternio.conj`."""
+        return Quaternion._wrap(f.conj(self._q))
+
+    def inverse(self) -> Quaternion:
+        """``q⁻¹ = q̄ / ‖q‖²``; see :func:`quaternio.inv`."""
+        return Quaternion._wrap(f.inv(self._q))
+
+    def norm(self) -> float | FloatArray:
+        """``‖q‖``, a float for a single quaternion; see :func:`quaternio.norm`."""
+        return _scalar_or_array(np.asarray(f.norm(self._q)))
+
+    def normalized(self) -> Quaternion:
+        """The versor ``q / ‖q‖``; see :func:`quaternio.normalize`."""
+        return Quaternion._wrap(f.normalize(self._q))
+
+    def isclose(
+        self,
+        other: Quaternion | ArrayLike,
+        rtol: float = 1e-05,
+        atol: float = 1e-08,
+        *,
+        rotation: bool = False,
+    ) -> Any:
+        """Component-wise closeness as ``numpy.isclose``, for all four components.
+
+        With ``rotation=True``, ``q`` and ``−q`` count as the same (they are the
+        same rotation). A bool for single quaternions, a bool array for batches.
+
+        >>> q = Quaternion.from_axis_angle([1, 0, 0], 0.5)
+        >>> q.isclose(-q), q.isclose(-q, rotation=True)
+        (False, True)
+        """
+        array = Quaternion(other)._q if not isinstance(other, Quaternion) else other._q
+        close = np.isclose(self._q, array, rtol=rtol, atol=atol).all(axis=-1)
+        if rotation:
+            close |= np.isclose(self._q, -array, rtol=rtol, atol=atol).all(axis=-1)
+        return bool(close) if close.ndim == 0 else close
+
+    # ---------------------------------------------------------------- rotation
+
+    def rotate(self, v: ArrayLike) -> FloatArray:
+        """``q v q⁻¹`` for vectors ``v`` of shape ``(..., 3)``; see :func:`quaternio.rotate`."""
+        return f.rotate(self._q, v)
+
+    def to_matrix(self) -> FloatArray:
+        """The 3x3 rotation matrix; see :func:`quaternio.to_matrix`."""
+        return f.to_matrix(self._q)
+
+    def to_homogeneous(self, translation: ArrayLike | None = None) -> FloatArray:
+        """The 4x4 homogeneous transform; see :func:`quaternio.to_homogeneous`."""
+        return f.to_homogeneous(self._q, translation)
+
+    def to_axis_angle(self, degrees: bool = False) -> tuple[FloatArray, FloatArray]:
+        """``(axis, angle)`` with the angle in [0, π]; see :func:`quaternio.to_axis_angle`."""
+        return f.to_axis_angle(self._q, degrees=degrees)
+
+
+def _indexed_axes(key: object) -> int:
+    """How many array axes one entry of an index tuple consumes."""
+    if key is None or key is Ellipsis:
+        return 0
+    if isinstance(key, np.ndarray) and key.dtype == np.bool_:
+        return key.ndim
+    return 1
+
+
+def _broadcast_op(op: np.ufunc, a: FloatArray, b: FloatArray) -> Any:
+    try:
+        return op(a, b)
+    except ValueError:
+        raise ValueError(
+            f"quaternion batches of shapes {a.shape[:-1]} and {b.shape[:-1]} do not broadcast"
+        ) from None
+
+
+i = Quaternion(0.0, 1.0, 0.0, 0.0)
+j = Quaternion(0.0, 0.0, 1.0, 0.0)
+k = Quaternion(0.0, 0.0, 0.0, 1.0)

@@ -1,0 +1,33 @@
+py.install_sources(
+  '__init__.py',
+  '_functions.py',
+  '_notation.py',
+  '_quaternion.py',
+  '_validation.py',
+  '_gufuncs.pyi',
+  'py.typed',
+  subdir: 'quaternio',
+)
+
+configure_file(
+  input: '_version.py.in',
+  output: '_version.py',
+  configuration: {'VERSION': meson.project_version()},
+  install_dir: py.get_install_dir() / 'quaternio',
+)
+
+cpp = meson.get_compiler('cpp')
+# errno is never read, and without it sqrt is one instruction the vectorizer can use.
+core_args = cpp.get_supported_arguments('-fno-math-errno')
+
+py.extension_module(
+  '_gufuncs',
+  '_core/module.cpp',
+  '_core/algebra.cpp',
+  '_core/rotation.cpp',
+  '_core/conversions.cpp',
+  cpp_args: core_args,
+  dependencies: numpy_dep,
+  install: true,
+  subdir: 'quaternio',
+)
