@@ -56,9 +56,7 @@ __all__ = [
 ]
 
 # The translation of to_homogeneous(q) without one; read-only, broadcast (stride 0).
-_NO_TRANSLATION = {
-    np.dtype(dtype): np.zeros(3, dtype=dtype) for dtype in (np.float32, np.float64)
-}
+_NO_TRANSLATION = {np.dtype(dtype): np.zeros(3, dtype=dtype) for dtype in (np.float32, np.float64)}
 for _zeros in _NO_TRANSLATION.values():
     _zeros.flags.writeable = False
 
@@ -338,9 +336,9 @@ def to_axis_angle(q: ArrayLike, *, degrees: bool = False) -> tuple[FloatArray, F
 
     Examples
     --------
-    >>> axis, angle = to_axis_angle([0, 0, 0, -1], degrees=True)
+    >>> axis, angle = to_axis_angle([0, 0, 0, 1], degrees=True)
     >>> axis, float(angle)
-    (array([-0., -0.,  1.]), 180.0)
+    (array([0., 0., 1.]), 180.0)
     """
     ops = prepare(("q", q, QUATERNION))
     axis, angle = apply(_gufuncs.to_axis_angle, ops)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numbers
 from collections.abc import Iterator
-from typing import Any, SupportsIndex, overload
+from typing import Any, SupportsIndex, TypeGuard, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike
@@ -24,7 +24,8 @@ _BATCH_ITEMS_SHOWN = 3  # a batch repr shows this many quaternions at each end
 _BATCH_DIGITS = 6  # and rounds them, as NumPy's array repr does
 
 
-def _is_real(value: object) -> bool:
+def _is_real(value: object) -> TypeGuard[float]:
+    """A real scalar (int, float, NumPy integer or floating, ...), which acts as w + 0i + 0j + 0k."""
     return isinstance(value, numbers.Real) and not isinstance(value, np.timedelta64)
 
 
@@ -74,19 +75,30 @@ class Quaternion:
     _q: FloatArray
 
     @overload
-    def __init__(self, value: Quaternion | ArrayLike | str, /, *, dtype: DTypeLike = None) -> None: ...
+    def __init__(
+        self, value: Quaternion | ArrayLike | str, /, *, dtype: DTypeLike | None = None
+    ) -> None: ...
     @overload
     def __init__(
-        self, w: ArrayLike, x: ArrayLike, y: ArrayLike, z: ArrayLike, /, *, dtype: DTypeLike = None
+        self,
+        w: ArrayLike,
+        x: ArrayLike,
+        y: ArrayLike,
+        z: ArrayLike,
+        /,
+        *,
+        dtype: DTypeLike | None = None,
     ) -> None: ...
-    def __init__(self, *components: Any, dtype: DTypeLike = None) -> None:
+    def __init__(self, *components: Any, dtype: DTypeLike | None = None) -> None:
         if len(components) == 4:
-            arrays = [as_array(name, c) for name, c in zip("wxyz", components, strict=True)]
+            given = [as_array(name, c) for name, c in zip("wxyz", components, strict=True)]
             try:
-                arrays = np.broadcast_arrays(*arrays)
+                arrays = np.broadcast_arrays(*given)
             except ValueError:
-                shapes = ", ".join(str(np.shape(a)) for a in arrays)
-                raise ValueError(f"w, x, y and z do not broadcast together: shapes {shapes}") from None
+                shapes = ", ".join(str(np.shape(a)) for a in given)
+                raise ValueError(
+                    f"w, x, y and z do not broadcast together: shapes {shapes}"
+                ) from None
             chosen = _float_dtype(dtype, computation_dtype(components, arrays))
             self._q = _frozen(np.stack(arrays, axis=-1).astype(chosen))
             return
@@ -101,7 +113,9 @@ class Quaternion:
         elif isinstance(value, str):
             source = np.array(parse_quaternion(value))
         elif _is_real(value):
-            source = np.array([value, 0, 0, 0], dtype=computation_dtype([value], [np.asarray(value)]))
+            source = np.array(
+                [value, 0, 0, 0], dtype=computation_dtype([value], [np.asarray(value)])
+            )
         else:
             source = as_array("value", value)
             check_core("value", source, QUATERNION)
@@ -130,7 +144,9 @@ class Quaternion:
         return cls._wrap(array)
 
     @classmethod
-    def from_axis_angle(cls, axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False) -> Quaternion:
+    def from_axis_angle(
+        cls, axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False
+    ) -> Quaternion:
         """The rotation by ``angle`` about ``axis``; see :func:`quaternio.from_axis_angle`.
 
         >>> Quaternion.from_axis_angle([0, 0, 1], 180, degrees=True).isclose(Quaternion(0, 0, 0, 1))
@@ -189,11 +205,13 @@ class Quaternion:
         """The vector (imaginary) part ``u`` of ``(s, u)``, shape ``(..., 3)``."""
         return self._q[..., 1:]
 
-    def __array__(self, dtype: DTypeLike = None, copy: bool | None = None) -> FloatArray:
+    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> FloatArray:
         if dtype is None or np.dtype(dtype) == self._q.dtype:
             return self._q.copy() if copy else self._q
         if copy is False:
-            raise ValueError(f"cannot give a {np.dtype(dtype)} view of a {self._q.dtype} Quaternion")
+            raise ValueError(
+                f"cannot give a {np.dtype(dtype)} view of a {self._q.dtype} Quaternion"
+            )
         result: FloatArray = self._q.astype(dtype)
         return result
 
@@ -266,7 +284,7 @@ class Quaternion:
         if array is not None:
             return Quaternion._wrap(_broadcast_op(np.subtract, self._q, array))
         if _is_real(other):
-            return self._real_part_added(-other)  # type: ignore[operator]
+            return self._real_part_added(-other)
         return NotImplemented
 
     def __rsub__(self, other: object) -> Quaternion:

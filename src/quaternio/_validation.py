@@ -163,7 +163,7 @@ def _apply_lazy(ufunc: np.ufunc, prepared: Prepared) -> Any:
 
     signature, sizes = _lazy_signature(ufunc.signature)
     dtypes: Any = (prepared.dtype,) * ufunc.nout if ufunc.nout > 1 else prepared.dtype
-    return da.apply_gufunc(
+    return da.apply_gufunc(  # type: ignore[no-untyped-call]
         ufunc,
         signature,
         *prepared.arrays,
@@ -189,4 +189,3 @@ def apply(
         return ufunc(*prepared.arrays, dtype=prepared.dtype)
     shape = None if prepared.batch is None else prepared.batch + out_core
     return ufunc(*prepared.arrays, out=check_out(out, shape), dtype=prepared.dtype)
-

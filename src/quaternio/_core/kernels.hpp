@@ -120,13 +120,16 @@ template <class T> inline T length(const Vec3<T>& v)
 }
 
 // The unit axis of an axis-angle pair. A zero axis is accepted only with a zero
-// angle, where every axis describes the same (identity) rotation; with a non-zero
-// angle the rotation is undefined and 0/0 makes it NaN with the invalid flag.
+// angle, where every axis describes the same (identity) rotation. A zero axis
+// with a non-zero angle, or an infinite one, has no direction: NaN with the
+// invalid flag. A NaN axis gives NaN quietly, as NaN arithmetic does.
 template <class T> inline Vec3<T> unit_axis(const Vec3<T>& axis, T angle)
 {
     const T n = length(axis);
+    if (std::isfinite(n) && n != T(0)) return {axis.x / n, axis.y / n, axis.z / n};
     if (n == T(0) && angle == T(0)) return {T(0), T(0), T(0)};
-    return {axis.x / n, axis.y / n, axis.z / n};
+    const T nan = std::isnan(n) ? n : undefined<T>();
+    return {nan, nan, nan};
 }
 
 // ---------------------------------------------------------------- algebra
@@ -204,13 +207,13 @@ template <class T> inline void rodrigues(const Vec3<T>& v, const Vec3<T>& axis, 
 
 // ---------------------------------------------------------------- conversions
 
-// q = (cos(a/2), sin(a/2) u) with u = axis / ||axis||.
+// q = (cos(a/2), sin(a/2) u) with u = axis / ||axis||; all NaN when u is.
 template <class T> inline void from_axis_angle(const Vec3<T>& axis, const T& angle, Quat<T>& r)
 {
     const Vec3<T> u = unit_axis(axis, angle);
     const T half = angle / T(2);
     const T s = std::sin(half);
-    r = {std::cos(half), u.x * s, u.y * s, u.z * s};
+    r = {std::isnan(u.x) ? u.x : std::cos(half), u.x * s, u.y * s, u.z * s};
 }
 
 // The inverse of from_axis_angle with the angle in [0, pi]: q and -q are the same

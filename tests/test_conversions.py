@@ -1,0 +1,212 @@
+"""Axis-angle, matrices and scalar-last storage: round trips, formulas and hard angles."""
+
+from __future__ import annotations
+
+import mpmath
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose, assert_array_equal
+from reference import homogeneous, same_rotation_distance, versor
+from strategies import angles, nonzero_quaternions, random_axes, random_unit_quaternions, unit_axes
+
+import quaternio as qn
+
+EPS = np.finfo(np.float64).eps
+
+
+# ---------------------------------------------------------------- axis-angle
+
+
+@given(unit_axes, angles)
+def test_from_axis_angle_matches_the_half_angle_formula(axis, angle):
+    assert_allclose(qn.from_axis_angle(axis, angle), versor(axis, angle), rtol=0, atol=4 * EPS)
+
+
+def test_from_axis_angle_normalizes_the_axis():
+    assert_allclose(qn.from_axis_angle([0, 0, 5], np.pi), [0, 0, 0, 1], atol=1e-16)
+    huge = qn.from_axis_angle([1e300, 1e300, 0], np.pi)
+    assert_allclose(huge, [0, np.sqrt(0.5), np.sqrt(0.5), 0], atol=1e-16)
+    tiny = qn.from_axis_angle([1e-300, 0, 0], np.pi)
+    assert_allclose(tiny, [0, 1, 0, 0], atol=1e-16)
+
+
+def test_from_axis_angle_zero_axis():
+    with np.errstate(all="raise"):
+        assert_array_equal(qn.from_axis_angle([0, 0, 0], 0.0), [1, 0, 0, 0])
+    with pytest.warns(RuntimeWarning, match="invalid value"):
+        assert np.isnan(qn.from_axis_angle([0, 0, 0], 0.1)).all()
+    with np.errstate(invalid="raise"), pytest.raises(FloatingPointError):
+        qn.from_axis_angle([0, 0, 0], 0.1)
+
+
+@pytest.mark.parametrize("bad", [[np.inf, 0, 0], [np.nan, 0, 0]])
+def test_from_axis_angle_non_finite_axis_is_nan(bad):
+    with np.errstate(invalid="ignore"):
+        assert np.isnan(qn.from_axis_angle(bad, 0.5)).all()
+
+
+def test_from_axis_angle_non_finite_angle_is_nan():
+    with np.errstate(invalid="ignore"):
+        assert np.isnan(qn.from_axis_angle([0, 0, 1], np.inf)).all()
+    assert np.isnan(qn.from_axis_angle([0, 0, 1], np.nan)).all()
+
+
+@given(unit_axes, st.floats(0, np.pi))
+def test_to_axis_angle_inverts_from_axis_angle(axis, angle):
+    got_axis, got_angle = qn.to_axis_angle(qn.from_axis_angle(axis, angle))
+    assert 0 <= got_angle <= np.pi
+    assert got_angle == pytest.approx(angle, abs=8 * EPS)
+    if angle > 1e-6:
+        u = axis / np.linalg.norm(axis)
+        assert_allclose(got_axis, u, atol=16 * EPS / np.sin(angle / 2))
+
+
+def test_to_axis_angle_folds_the_sign_into_the_axis():
+    # -q is the same rotation: 3π/2 about z is π/2 about -z
+    q = qn.from_axis_angle([0, 0, 1], 1.5 * np.pi)
+    axis, angle = qn.to_axis_angle(q)
+    assert angle == pytest.approx(np.pi / 2, abs=4 * EPS)
+    assert_allclose(axis, [0, 0, -1], atol=4 * EPS)
+    assert_allclose(qn.to_axis_angle(-q)[0], axis, atol=4 * EPS)
+
+
+def test_to_axis_angle_of_the_identity_is_documented():
+    with np.errstate(all="raise"):
+        axis, angle = qn.to_axis_angle([1, 0, 0, 0])
+        assert_array_equal(axis, [1, 0, 0])
+        assert angle == 0
+        axis, angle = qn.to_axis_angle([-3, 0, 0, 0])
+        assert_array_equal(axis, [1, 0, 0])
+        assert angle == 0
+
+
+def test_to_axis_angle_of_zero_is_nan():
+    with pytest.warns(RuntimeWarning, match="invalid value"):
+        axis, angle = qn.to_axis_angle([0, 0, 0, 0])
+    assert np.isnan(axis).all()
+    assert np.isnan(angle)
+
+
+def test_to_axis_angle_in_degrees():
+    _, angle = qn.to_axis_angle(qn.from_axis_angle([1, 1, 0], 135, degrees=True), degrees=True)
+    assert angle == pytest.approx(135, abs=1e-12)
+
+
+@pytest.mark.parametrize("angle", [1e-12, 1e-9, 1e-7, np.pi - 1e-7, np.pi - 1e-9, np.pi])
+def test_to_axis_angle_is_accurate_near_zero_and_pi(angle):
+    # The exact angle of the float quaternion, from mpmath at 50 digits.
+    q = qn.from_axis_angle([1, -2, 0.5], angle)
+    with mpmath.workdps(50):
+        w, x, y, z = (mpmath.mpf(float(c)) for c in q)
+        exact = 2 * mpmath.atan2(mpmath.sqrt(x * x + y * y + z * z), abs(w))
+    _, got = qn.to_axis_angle(q)
+    assert float(got) == pytest.approx(float(exact), rel=4 * EPS)
+
+
+def test_to_axis_angle_accepts_non_unit_quaternions(rng):
+    q = random_unit_quaternions(rng, 200)
+    axis1, angle1 = qn.to_axis_angle(q)
+    axis2, angle2 = qn.to_axis_angle(q * rng.uniform(1e-3, 1e3, size=(200, 1)))
+    assert_allclose(angle2, angle1, atol=1e-14)
+    assert_allclose(axis2, axis1, atol=1e-12)
+
+
+# ---------------------------------------------------------------- matrices
+
+
+@given(nonzero_quaternions())
+def test_to_matrix_is_the_lectures_matrix(q):
+    assert_allclose(qn.to_matrix(q), homogeneous(q)[:3, :3], rtol=0, atol=8 * EPS)
+
+
+@given(nonzero_quaternions())
+def test_to_matrix_is_orthonormal_with_determinant_one(q):
+    m = qn.to_matrix(q)
+    assert_allclose(m @ m.T, np.eye(3), atol=16 * EPS)
+    assert np.linalg.det(m) == pytest.approx(1, abs=16 * EPS)
+
+
+@given(nonzero_quaternions(), nonzero_quaternions())
+def test_matrix_of_product_is_product_of_matrices(p, q):
+    assert_allclose(qn.to_matrix(qn.mul(p, q)), qn.to_matrix(p) @ qn.to_matrix(q), atol=32 * EPS)
+
+
+def test_to_homogeneous_layout(rng):
+    q = random_unit_quaternions(rng, 10)
+    t = rng.normal(size=(10, 3))
+    h = qn.to_homogeneous(q, t)
+    assert h.shape == (10, 4, 4)
+    assert_array_equal(h[:, :3, :3], qn.to_matrix(q))
+    assert_array_equal(h[:, :3, 3], t)
+    assert_array_equal(h[:, 3], np.broadcast_to([0, 0, 0, 1], (10, 4)))
+    assert_allclose(qn.to_homogeneous(q), homogeneous(q), atol=8 * EPS)
+
+
+def test_to_homogeneous_rotates_then_translates(rng):
+    q = random_unit_quaternions(rng, 50)
+    t = rng.normal(size=(50, 3))
+    v = rng.normal(size=(50, 3))
+    h = qn.to_homogeneous(q, t)
+    moved = np.einsum("nij,nj->ni", h, np.concatenate([v, np.ones((50, 1))], axis=1))
+    assert_allclose(moved[:, :3], qn.rotate(q, v) + t, atol=1e-14)
+    assert_array_equal(moved[:, 3], 1)
+
+
+def test_to_homogeneous_broadcasts_one_translation():
+    h = qn.to_homogeneous(np.tile([1.0, 0, 0, 0], (3, 1)), [1, 2, 3])
+    assert_array_equal(h[:, :3, 3], [[1, 2, 3]] * 3)
+
+
+@given(nonzero_quaternions())
+def test_from_matrix_inverts_to_matrix(q):
+    u = q / np.linalg.norm(q)
+    got = qn.from_matrix(qn.to_matrix(q))
+    assert got[0] >= 0
+    assert same_rotation_distance(got, u) <= 16 * EPS
+
+
+@pytest.mark.parametrize(
+    "angle",
+    [0.0, 1e-12, 1e-7, 1e-3, 0.5, np.pi / 2, np.pi - 1e-3, np.pi - 1e-7, np.pi - 1e-12, np.pi],
+)
+def test_from_matrix_is_accurate_at_every_angle(rng, angle):
+    axis = random_axes(rng, 2000)
+    q = qn.from_axis_angle(axis, angle)
+    got = qn.from_matrix(qn.to_matrix(q))
+    assert (got[:, 0] >= 0).all()
+    assert same_rotation_distance(got, q).max() <= 8 * EPS
+
+
+def test_from_matrix_reads_the_rotation_block_of_a_homogeneous_matrix(rng):
+    q = random_unit_quaternions(rng, 20)
+    h = qn.to_homogeneous(q, rng.normal(size=(20, 3)))
+    assert_array_equal(qn.from_matrix(h), qn.from_matrix(qn.to_matrix(q)))
+
+
+def test_from_matrix_of_nearly_orthogonal_input_is_close(rng):
+    q = random_unit_quaternions(rng, 200)
+    noisy = qn.to_matrix(q) + rng.normal(scale=1e-8, size=(200, 3, 3))
+    got = qn.from_matrix(noisy)
+    assert_allclose(np.linalg.norm(got, axis=-1), 1, atol=4 * EPS)
+    assert same_rotation_distance(got, q).max() < 1e-7
+
+
+def test_from_matrix_nan_propagates_quietly():
+    with np.errstate(all="raise"):
+        assert np.isnan(qn.from_matrix(np.full((3, 3), np.nan))).all()
+
+
+# ---------------------------------------------------------------- scalar-last storage
+
+
+def test_xyzw_reorder():
+    assert_array_equal(qn.from_xyzw([1, 2, 3, 4]), [4, 1, 2, 3])
+    assert_array_equal(qn.to_xyzw([4, 1, 2, 3]), [1, 2, 3, 4])
+
+
+def test_xyzw_round_trip(rng):
+    a = rng.normal(size=(6, 5, 4))
+    assert_array_equal(qn.to_xyzw(qn.from_xyzw(a)), a)
+    assert_array_equal(qn.from_xyzw(a), a[..., [3, 0, 1, 2]])

@@ -1,0 +1,31 @@
+"""The examples in the docstrings run and print what they say."""
+
+from __future__ import annotations
+
+import doctest
+import types
+
+import numpy as np
+import pytest
+
+import quaternio
+from quaternio import _functions, _quaternion
+
+
+@pytest.mark.parametrize("module", [quaternio, _functions, _quaternion], ids=lambda m: m.__name__)
+def test_docstring_examples(module: types.ModuleType) -> None:
+    result = doctest.testmod(
+        module, extraglobs={"np": np}, optionflags=doctest.NORMALIZE_WHITESPACE
+    )
+    assert result.attempted > 0
+    assert result.failed == 0
+
+
+def test_every_public_function_has_an_example() -> None:
+    missing = [
+        name
+        for name in quaternio.__all__
+        if callable(getattr(quaternio, name))
+        and ">>>" not in (getattr(quaternio, name).__doc__ or "")
+    ]
+    assert missing == []

@@ -1,0 +1,161 @@
+"""rotate and rodrigues: the lecture's worked example and the three equal ways to rotate."""
+
+from __future__ import annotations
+
+import mpmath
+import numpy as np
+import pytest
+from hypothesis import given
+from numpy.testing import assert_allclose, assert_array_equal
+from reference import homogeneous, rodrigues, sandwich, versor
+from strategies import angles, nonzero_quaternions, random_axes, unit_axes, vectors
+
+import quaternio as qn
+
+X, Y, Z = np.eye(3)
+
+
+# ---------------------------------------------------------------- the worked example
+
+
+def test_worked_example_by_rodrigues():
+    # x' = 0 x + (1 - 0)(x . z) z + 1 (z cross x) = y
+    assert_allclose(qn.rodrigues(X, Z, np.pi / 2), Y, atol=1e-15)
+
+
+def test_worked_example_by_quaternion_sandwich():
+    q = qn.from_axis_angle(Z, np.pi / 2)
+    assert_allclose(q, [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)], atol=1e-16)
+    assert_allclose(qn.rotate(q, X), Y, atol=1e-15)
+
+
+def test_worked_example_by_homogeneous_transform():
+    h = qn.to_homogeneous(qn.from_axis_angle(Z, np.pi / 2))
+    assert_allclose(h @ [1, 0, 0, 1], [0, 1, 0, 1], atol=1e-15)
+
+
+def test_worked_example_in_degrees():
+    assert_allclose(qn.rodrigues(X, Z, 90, degrees=True), Y, atol=1e-15)
+    assert_allclose(qn.rotate(qn.from_axis_angle(Z, 90, degrees=True), X), Y, atol=1e-15)
+
+
+# ---------------------------------------------------------------- three methods agree
+
+
+@pytest.mark.parametrize(("dtype", "tol"), [(np.float64, 1e-14), (np.float32, 2e-6)])
+def test_three_methods_agree_on_random_rotations(rng, dtype, tol):
+    n = 5000
+    axis = (rng.normal(size=(n, 3)) * rng.uniform(0.1, 10, size=(n, 1))).astype(dtype)
+    angle = rng.uniform(-2 * np.pi, 2 * np.pi, size=n).astype(dtype)
+    v = rng.normal(size=(n, 3)).astype(dtype)
+    by_rodrigues = qn.rodrigues(v, axis, angle)
+    q = qn.from_axis_angle(axis, angle)
+    by_sandwich = qn.rotate(q, v)
+    by_matrix = (qn.to_homogeneous(q) @ np.concatenate([v, np.ones((n, 1), dtype)], -1)[..., None])[
+        ..., :3, 0
+    ]
+    for result in (by_rodrigues, by_sandwich, by_matrix):
+        assert result.dtype == dtype
+    size = np.linalg.norm(v.astype(np.float64), axis=-1, keepdims=True)
+    assert_allclose(by_sandwich, by_rodrigues, rtol=0, atol=tol * size.max())
+    assert_allclose(np.abs(by_matrix - by_rodrigues) / size, 0, atol=tol)
+    assert_allclose(np.abs(by_sandwich - by_rodrigues) / size, 0, atol=tol)
+    # and all three against the lecture's formulas in float64
+    exact = rodrigues(v, axis, angle)
+    assert_allclose(np.abs(by_rodrigues - exact) / size, 0, atol=tol)
+    assert_allclose(np.abs(by_sandwich - sandwich(versor(axis, angle), v)) / size, 0, atol=tol)
+
+
+@given(nonzero_quaternions(), vectors)
+def test_rotate_is_the_sandwich_product_for_any_nonzero_q(q, v):
+    scale = max(float(np.linalg.norm(v)), 1.0)
+    assert_allclose(qn.rotate(q, v), sandwich(q, v), rtol=0, atol=64 * np.finfo(float).eps * scale)
+
+
+@given(nonzero_quaternions(), vectors)
+def test_rotate_equals_the_matrix(q, v):
+    scale = max(float(np.linalg.norm(v)), 1.0)
+    assert_allclose(
+        qn.rotate(q, v), qn.to_matrix(q) @ v, rtol=0, atol=16 * np.finfo(float).eps * scale
+    )
+    assert_allclose(
+        homogeneous(q)[:3, :3] @ v, qn.to_matrix(q) @ v, atol=16 * np.finfo(float).eps * scale
+    )
+
+
+@given(unit_axes, angles, vectors)
+def test_rodrigues_equals_rotation_by_the_versor(axis, angle, v):
+    scale = max(float(np.linalg.norm(v)), 1.0)
+    expected = qn.rotate(qn.from_axis_angle(axis, angle), v)
+    assert_allclose(
+        qn.rodrigues(v, axis, angle), expected, rtol=0, atol=32 * np.finfo(float).eps * scale
+    )
+
+
+def test_rotation_preserves_length_and_the_axis(rng):
+    axis = random_axes(rng, 1000)
+    angle = rng.uniform(-np.pi, np.pi, 1000)
+    v = rng.normal(size=(1000, 3))
+    q = qn.from_axis_angle(axis, angle)
+    assert_allclose(
+        np.linalg.norm(qn.rotate(q, v), axis=-1), np.linalg.norm(v, axis=-1), rtol=1e-14
+    )
+    assert_allclose(qn.rotate(q, axis), axis, atol=1e-15)
+    assert_allclose(qn.rodrigues(axis, axis, angle), axis, atol=1e-15)
+
+
+def test_composition_applies_the_right_factor_first(rng):
+    p, q = qn.normalize(rng.normal(size=(2, 50, 4)))
+    v = rng.normal(size=(50, 3))
+    assert_allclose(qn.rotate(qn.mul(p, q), v), qn.rotate(p, qn.rotate(q, v)), atol=1e-14)
+
+
+def test_one_quaternion_rotates_many_vectors(rng):
+    q = qn.from_axis_angle([1, 2, 3], 0.7)
+    v = rng.normal(size=(7, 5, 3))
+    assert_allclose(qn.rotate(q, v), v @ qn.to_matrix(q).T, atol=1e-14)
+
+
+# ---------------------------------------------------------------- rodrigues edge cases
+
+
+def test_rodrigues_keeps_accuracy_for_tiny_angles():
+    # For v = x̂ about û = (x̂ + ẑ)/√2 the z component of v' is (1 − cos θ)/2 exactly:
+    # about 2.5e-19 for θ = 1e-9, which 1 − cos θ in floating point rounds to 0.
+    theta = 1e-9
+    with mpmath.workdps(50):
+        exact = float((1 - mpmath.cos(mpmath.mpf(theta))) / 2)
+    assert qn.rodrigues(X, [1, 0, 1], theta)[2] == pytest.approx(exact, rel=1e-14)
+
+
+def test_rodrigues_with_zero_axis_and_zero_angle_is_identity():
+    with np.errstate(all="raise"):
+        assert_array_equal(qn.rodrigues([1, 2, 3], [0, 0, 0], 0.0), [1, 2, 3])
+
+
+def test_rodrigues_with_zero_axis_and_nonzero_angle_is_nan():
+    with pytest.warns(RuntimeWarning, match="invalid value"):
+        assert np.isnan(qn.rodrigues([1, 2, 3], [0, 0, 0], 0.5)).all()
+
+
+def test_rotate_by_zero_quaternion_is_nan_and_follows_errstate():
+    with pytest.warns(RuntimeWarning):
+        assert np.isnan(qn.rotate([0, 0, 0, 0], [1, 2, 3])).all()
+    with np.errstate(all="raise"), pytest.raises(FloatingPointError):
+        qn.rotate([0, 0, 0, 0], [1, 2, 3])
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-200, 1e200, 1e300])
+def test_rotate_by_extreme_quaternions(scale):
+    q = qn.from_axis_angle(Z, np.pi / 2) * scale
+    with np.errstate(over="raise", invalid="raise", divide="raise"):
+        assert_allclose(qn.rotate(q, X), Y, atol=1e-15)
+        assert_allclose(qn.to_matrix(q) @ X, Y, atol=1e-15)
+
+
+def test_valid_input_raises_no_floating_point_flag(rng):
+    q = rng.normal(size=(1000, 4))
+    v = rng.normal(size=(1000, 3))
+    with np.errstate(all="raise"):
+        qn.rotate(q, v)
+        qn.rodrigues(v, v[::-1], rng.normal(size=1000))
