@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import doctest
+import re
 import types
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -29,3 +31,11 @@ def test_every_public_function_has_an_example() -> None:
         and ">>>" not in (getattr(quaternio, name).__doc__ or "")
     ]
     assert missing == []
+
+
+def test_readme_tour_runs() -> None:
+    readme = (Path(__file__).resolve().parent.parent / "README.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```python\n(.*?)```", readme, flags=re.DOTALL)
+    assert blocks
+    for block in blocks:
+        exec(compile(block, "README.md", "exec"), {})
