@@ -12,7 +12,7 @@ settings.register_profile(
     "default", deadline=None, suppress_health_check=[HealthCheck.too_slow], print_blob=True
 )
 # CI runs more examples; QUATERNIO_HYPOTHESIS_PROFILE=ci selects it.
-settings.register_profile("ci", parent=settings.get_profile("default"), max_examples=300)
+settings.register_profile("ci", parent=settings.get_profile("default"), max_examples=1000)
 settings.load_profile(os.environ.get("QUATERNIO_HYPOTHESIS_PROFILE", "default"))
 
 
