@@ -19,8 +19,9 @@ BASIS = np.eye(4)
 
 
 def close(a, b, scale, ulps=16):
-    """a == b to a few ULPs of the size of the terms involved."""
-    assert_allclose(a, b, rtol=0, atol=ulps * EPS * scale)
+    """a == b to a few ULPs of the size of the terms involved (and of the subnormals)."""
+    floor = 4 * np.finfo(np.float64).smallest_subnormal
+    assert_allclose(a, b, rtol=0, atol=max(ulps * EPS * scale, floor))
 
 
 def size(q):

@@ -47,6 +47,29 @@ def test_from_axis_angle_non_finite_axis_is_nan(bad):
         assert np.isnan(qn.from_axis_angle(bad, 0.5)).all()
 
 
+def test_from_axis_angle_nan_is_quiet():
+    with np.errstate(all="raise"):
+        assert np.isnan(qn.from_axis_angle([1e300, np.nan, 0], 0.5)).all()
+        assert np.isnan(qn.from_axis_angle([0, 0, 0], np.nan)).all()
+        assert np.isnan(qn.rodrigues([1, 2, 3], [0, 0, 0], np.nan)).all()
+
+
+def test_from_axis_angle_axis_longer_than_the_float_range():
+    with np.errstate(all="raise"):
+        q = qn.from_axis_angle([1.7e308] * 3, 1.0)
+    expected = versor([1, 1, 1], 1.0)
+    assert_allclose(q, expected, rtol=0, atol=4 * EPS)
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.int8, np.int16, np.float16, np.bool_])
+def test_degrees_convert_at_the_computation_precision(dtype):
+    angle = np.array(90 if dtype is not np.bool_ else True, dtype=dtype)
+    radians = np.deg2rad(angle.astype(np.float64))
+    got = qn.from_axis_angle([0.0, 0.0, 1.0], angle, degrees=True)
+    assert got.dtype == np.float64
+    assert_allclose(got, versor([0, 0, 1], radians), rtol=0, atol=EPS)
+
+
 def test_from_axis_angle_non_finite_angle_is_nan():
     with np.errstate(invalid="ignore"):
         assert np.isnan(qn.from_axis_angle([0, 0, 1], np.inf)).all()
@@ -87,6 +110,40 @@ def test_to_axis_angle_of_zero_is_nan():
         axis, angle = qn.to_axis_angle([0, 0, 0, 0])
     assert np.isnan(axis).all()
     assert np.isnan(angle)
+
+
+@pytest.mark.parametrize(
+    "q", [[np.nan, 1, 0, 0], [1, np.nan, 0, 0], [1e300, 1e300, np.nan, 0], [np.nan, np.inf, 0, 0]]
+)
+def test_to_axis_angle_nan_is_all_nan_and_quiet(q):
+    with np.errstate(all="raise"):
+        axis, angle = qn.to_axis_angle(q)
+    assert np.isnan(axis).all()
+    assert np.isnan(angle)
+
+
+@pytest.mark.parametrize("q", [[0, np.inf, 0, 0], [np.inf, 0, 0, 0], [-np.inf, 1, 2, 3]])
+def test_to_axis_angle_of_infinite_components_is_nan_with_a_warning(q):
+    with pytest.warns(RuntimeWarning, match="invalid value"):
+        axis, angle = qn.to_axis_angle(q)
+    assert np.isnan(axis).all()
+    assert np.isnan(angle)
+
+
+@pytest.mark.parametrize(
+    ("q", "axis", "angle"),
+    [
+        ([1, 1e-200, 0, 0], [1, 0, 0], 2e-200),  # the vector part is rescaled on its own
+        ([1e-300, 0, 1e-300, 0], [0, 1, 0], np.pi / 2),
+        ([1, 1.7e308, 1.7e308, 1.7e308], np.full(3, np.sqrt(1 / 3)), np.pi),  # |u| > DBL_MAX
+        ([-1e300, 0, 0, 1e300], [0, 0, -1], np.pi / 2),
+    ],
+)
+def test_to_axis_angle_at_extreme_magnitudes(q, axis, angle):
+    with np.errstate(over="raise", invalid="raise", divide="raise"):
+        got_axis, got_angle = qn.to_axis_angle(q)
+    assert_allclose(got_axis, axis, rtol=0, atol=4 * EPS)
+    assert float(got_angle) == pytest.approx(angle, rel=4 * EPS)
 
 
 def test_to_axis_angle_in_degrees():

@@ -153,6 +153,24 @@ def test_rotate_by_extreme_quaternions(scale):
         assert_allclose(qn.to_matrix(q) @ X, Y, atol=1e-15)
 
 
+@pytest.mark.parametrize(
+    ("q_scale", "v_scale"), [(1e150, 1e10), (1e-150, 1e-30), (1e100, 1e200), (1e-100, 1e-200)]
+)
+def test_rotate_intermediates_never_overflow(q_scale, v_scale):
+    # A non-unit q is normalized before the product, so |q|² |v| never appears.
+    q = qn.from_axis_angle(X, np.pi / 2) * q_scale
+    with np.errstate(over="raise", invalid="raise", divide="raise"):
+        assert_allclose(qn.rotate(q, Y * v_scale), Z * v_scale, rtol=0, atol=1e-15 * v_scale)
+
+
+@pytest.mark.parametrize(("q_scale", "v_scale"), [(1e15, 1e10), (1e-14, 1e-16)])
+def test_rotate_intermediates_never_overflow_in_float32(q_scale, v_scale):
+    q = (qn.from_axis_angle(X, np.pi / 2) * q_scale).astype(np.float32)
+    v = (Y * v_scale).astype(np.float32)
+    with np.errstate(over="raise", invalid="raise", divide="raise"):
+        assert_allclose(qn.rotate(q, v), Z * v_scale, rtol=0, atol=1e-6 * v_scale)
+
+
 def test_valid_input_raises_no_floating_point_flag(rng):
     q = rng.normal(size=(1000, 4))
     v = rng.normal(size=(1000, 3))

@@ -62,7 +62,8 @@ for _zeros in _NO_TRANSLATION.values():
 
 
 def _radians(angle: Any, dtype: np.dtype[Any]) -> Any:
-    return np.deg2rad(angle).astype(dtype, copy=False)
+    # Cast first: deg2rad of an int8 or float16 angle would round in float16.
+    return np.deg2rad(angle.astype(dtype, copy=False))
 
 
 # ---------------------------------------------------------------- algebra

@@ -87,18 +87,27 @@ template <class T> inline bool squares_safely(T m)
     return std::isgreaterequal(m, low) && std::isless(m, high);
 }
 
-// q * 2^-e, with e the exponent of q's largest component when that is outside the
-// safe range above, else q itself and e = 0. Multiplying by a power of two is
-// exact, so no rounding is added; the common path costs a max and a compare.
-// Zero, infinite and NaN quaternions come back unchanged with e = 0, so that the
-// IEEE arithmetic after them produces the NaN and the flags NumPy reports.
+// v * 2^-e (v a Quat or Vec3), with e the exponent of v's largest component when
+// that is outside the safe range above, else v itself and e = 0. Multiplying by
+// a power of two is exact, so no rounding is added; the common path costs a max
+// and a compare. Zero, infinite and NaN values come back unchanged with e = 0, so
+// that the IEEE arithmetic after them produces the NaN and the flags NumPy reports.
+template <class T> inline bool needs_rescaling(T m, int& e)
+{
+    e = 0;
+    if (squares_safely(m) || m == T(0) || !std::isfinite(m)) return false;
+    e = std::ilogb(m);
+    return true;
+}
 template <class T> inline Quat<T> rescaled(const Quat<T>& q, int& e)
 {
-    const T m = max_abs(q);
-    e = 0;
-    if (squares_safely(m) || m == T(0) || !std::isfinite(m)) return q;
-    e = std::ilogb(m);
+    if (!needs_rescaling(max_abs(q), e)) return q;
     return {std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e)};
+}
+template <class T> inline Vec3<T> rescaled(const Vec3<T>& v, int& e)
+{
+    if (!needs_rescaling(max_abs(v), e)) return v;
+    return {std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)};
 }
 
 // ||q||^2 of q or of a power-of-two rescaled copy, which then replaces q. Every
@@ -111,24 +120,25 @@ template <class T> inline T direction_norm2(Quat<T>& q)
     return sum_of_squares(q);
 }
 
-// Euclidean length of a 3-vector, without overflow or underflow.
-template <class T> inline T length(const Vec3<T>& v)
+// The same for a 3-vector: the length of the copy 2^-e v that replaces v.
+template <class T> inline T direction_length(Vec3<T>& v, int& e)
 {
-    const T m = max_abs(v);
-    if (squares_safely(m) || m == T(0) || !std::isfinite(m)) return std::sqrt(dot(v, v));
-    return std::hypot(v.x, v.y, v.z);  // rare path: hypot scales internally
+    v = rescaled(v, e);
+    return std::sqrt(dot(v, v));
 }
 
 // The unit axis of an axis-angle pair. A zero axis is accepted only with a zero
 // angle, where every axis describes the same (identity) rotation. A zero axis
 // with a non-zero angle, or an infinite one, has no direction: NaN with the
-// invalid flag. A NaN axis gives NaN quietly, as NaN arithmetic does.
+// invalid flag. A NaN axis or angle gives NaN quietly, as NaN arithmetic does.
 template <class T> inline Vec3<T> unit_axis(const Vec3<T>& axis, T angle)
 {
-    const T n = length(axis);
-    if (std::isfinite(n) && n != T(0)) return {axis.x / n, axis.y / n, axis.z / n};
+    Vec3<T> a = axis;
+    int e;
+    const T n = direction_length(a, e);
+    if (std::isfinite(n) && n != T(0)) return {a.x / n, a.y / n, a.z / n};
     if (n == T(0) && angle == T(0)) return {T(0), T(0), T(0)};
-    const T nan = std::isnan(n) ? n : undefined<T>();
+    const T nan = std::isnan(n) ? n : std::isnan(angle) ? angle : undefined<T>();
     return {nan, nan, nan};
 }
 
@@ -179,16 +189,19 @@ template <class T> inline void inv(const Quat<T>& q, Quat<T>& r)
 
 // ---------------------------------------------------------------- rotation
 
-// q v q^-1 for any non-zero q. Expanding the sandwich product with t = u x v gives
-// v' = v + (2 / ||q||^2) (w t + u x t), which is 15 multiplications instead of the
-// two Hamilton products, and equals R(q / ||q||) v.
+// q v q^-1 for any non-zero q. With q normalized to (w, u) and t = u x v, the
+// sandwich product expands to v' = v + 2 (w t + u x t), which is 15
+// multiplications instead of two Hamilton products, and equals R(q / ||q||) v.
+// Normalizing first (rather than dividing by ||q||^2 at the end) keeps every
+// intermediate the size of v, so no q of any magnitude over- or underflows.
 template <class T> inline void rotate(const Quat<T>& q, const Vec3<T>& v, Vec3<T>& r)
 {
     Quat<T> s = q;
-    const T k = T(2) / direction_norm2(s);
-    const Vec3<T> u = vector_part(s);
+    const T n = std::sqrt(direction_norm2(s));
+    const T w = s.w / n;
+    const Vec3<T> u = {s.x / n, s.y / n, s.z / n};
     const Vec3<T> t = cross(u, v);
-    r = add(v, scale(add(scale(t, s.w), cross(u, t)), k));
+    r = add(v, scale(add(scale(t, w), cross(u, t)), T(2)));
 }
 
 // Rodrigues' formula, straight from the vectors (no quaternion):
@@ -219,25 +232,30 @@ template <class T> inline void from_axis_angle(const Vec3<T>& axis, const T& ang
 // The inverse of from_axis_angle with the angle in [0, pi]: q and -q are the same
 // rotation, so the sign of w is folded into the axis. The angle comes from atan2,
 // not acos(w), which keeps full accuracy near 0 and pi and needs no unit q.
-// The identity has no axis; it gets (1, 0, 0). The zero quaternion is not a
-// rotation: NaN with the invalid flag.
+// q is rescaled as a whole (so nothing overflows) and its vector part on its own
+// (so a rotation by 1e-200 keeps its angle). The identity has no axis; it gets
+// (1, 0, 0). The zero quaternion and infinite components are not a rotation: NaN
+// with the invalid flag. NaN components give NaN quietly.
 template <class T> inline void to_axis_angle(const Quat<T>& q, Vec3<T>& axis, T& angle)
 {
-    const Vec3<T> u = vector_part(q);
-    const T n = length(u);
-    angle = T(2) * std::atan2(n, std::fabs(q.w));
-    if (n == T(0)) {
-        if (q.w == T(0)) {
-            angle = undefined<T>();
-            axis = {angle, angle, angle};
-        } else if (std::isnan(q.w)) {
-            axis = {q.w, q.w, q.w};
-        } else {
-            axis = {T(1), T(0), T(0)};
-        }
+    int e;
+    const Quat<T> s = rescaled(q, e);
+    Vec3<T> u = vector_part(s);
+    int eu;
+    const T n = direction_length(u, eu);  // of 2^-eu u
+    if (!(std::isfinite(n) && std::isfinite(s.w)) || (n == T(0) && s.w == T(0))) {
+        const T nan = (std::isnan(n) || std::isnan(s.w)) ? std::numeric_limits<T>::quiet_NaN() : undefined<T>();
+        axis = {nan, nan, nan};
+        angle = nan;
         return;
     }
-    const T k = std::signbit(q.w) ? -n : n;
+    if (n == T(0)) {
+        axis = {T(1), T(0), T(0)};
+        angle = T(0);
+        return;
+    }
+    angle = T(2) * std::atan2(eu == 0 ? n : std::ldexp(n, eu), std::fabs(s.w));
+    const T k = std::signbit(s.w) ? -n : n;
     axis = {u.x / k, u.y / k, u.z / k};
 }
 
