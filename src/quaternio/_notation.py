@@ -33,7 +33,7 @@ _TERM = re.compile(
     )
     \s*
     """,
-    re.VERBOSE,
+    re.VERBOSE | re.ASCII,  # the grammar's digits are 0-9, not any Unicode digit
 )
 _SLOT = {"": 0, "i": 1, "j": 2, "k": 3}
 

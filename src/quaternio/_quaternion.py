@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numbers
 from collections.abc import Iterator
-from typing import Any, SupportsIndex, TypeGuard, overload
+from typing import Any, SupportsIndex, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike
@@ -24,9 +24,17 @@ _BATCH_ITEMS_SHOWN = 3  # a batch repr shows this many quaternions at each end
 _BATCH_DIGITS = 6  # and rounds them, as NumPy's array repr does
 
 
-def _is_real(value: object) -> TypeGuard[float]:
-    """A real scalar (int, float, NumPy integer or floating, ...), which acts as w + 0i + 0j + 0k."""
-    return isinstance(value, numbers.Real) and not isinstance(value, np.timedelta64)
+def _real(value: object) -> Any:
+    """``value`` as a real scalar NumPy computes with, or None if it is not a real number.
+
+    Python and NumPy ints, floats and bools pass as they are (so NumPy's promotion
+    rules apply); other ``numbers.Real`` such as ``Fraction`` become floats.
+    """
+    if type(value) in (int, float, bool) or isinstance(value, (np.integer, np.floating, np.bool_)):
+        return None if isinstance(value, np.timedelta64) else value
+    if isinstance(value, numbers.Real):
+        return float(value)
+    return None
 
 
 def _float_dtype(dtype: DTypeLike | None, default: np.dtype[Any]) -> np.dtype[Any]:
@@ -39,8 +47,11 @@ def _float_dtype(dtype: DTypeLike | None, default: np.dtype[Any]) -> np.dtype[An
 
 
 def _frozen(array: FloatArray) -> FloatArray:
+    """A read-only view of ``array``: a view of a read-only array cannot be made writeable."""
     array.flags.writeable = False
-    return array
+    view: FloatArray = array.view()
+    view.flags.writeable = False
+    return view
 
 
 def _scalar_or_array(array: FloatArray) -> float | FloatArray:
@@ -112,10 +123,10 @@ class Quaternion:
             source: Any = value._q
         elif isinstance(value, str):
             source = np.array(parse_quaternion(value))
-        elif _is_real(value):
-            source = np.array(
-                [value, 0, 0, 0], dtype=computation_dtype([value], [np.asarray(value)])
-            )
+        elif (real := _real(value)) is not None:
+            scalar = as_array("value", real)  # refuses long double, as arrays are
+            source = np.zeros(4, dtype=computation_dtype([real], [scalar]))
+            source[0] = real
         else:
             source = as_array("value", value)
             check_core("value", source, QUATERNION)
@@ -223,7 +234,7 @@ class Quaternion:
     def __getitem__(self, key: Any) -> Quaternion:
         """Index the batch axes; the component axis is never indexed."""
         if not self.shape:
-            raise TypeError("a single quaternion cannot be indexed; use .w, .x, .y, .z or .array")
+            raise IndexError("a single quaternion cannot be indexed; use .w, .x, .y, .z or .array")
         key = key if isinstance(key, tuple) else (key,)
         consumed = sum(_indexed_axes(k) for k in key)
         if consumed > len(self.shape):
@@ -235,8 +246,8 @@ class Quaternion:
         return Quaternion._wrap(self._q[full].copy())
 
     def __iter__(self) -> Iterator[Quaternion]:
-        for index in range(len(self)):
-            yield self[index]
+        count = len(self)  # a single quaternion fails here, at iter(), as a 0-d array does
+        return (self[index] for index in range(count))
 
     # ---------------------------------------------------------------- text
 
@@ -263,17 +274,18 @@ class Quaternion:
         """The array of a Quaternion operand, or None for what is not one."""
         return other._q if isinstance(other, Quaternion) else None
 
-    def _real_part_added(self, value: object) -> Quaternion:
-        result = self._q.copy()
-        result[..., 0] += value
+    def _with_real_part(self, op: np.ufunc, value: Any) -> Quaternion:
+        """``op(q, value)`` for a real scalar value, which acts on w alone."""
+        result = self._q.astype(np.result_type(self._q, value))  # NumPy's promotion, a copy
+        op(result[..., 0], value, out=result[..., 0])
         return Quaternion._wrap(result)
 
     def __add__(self, other: object) -> Quaternion:
         array = self._other(other)
         if array is not None:
             return Quaternion._wrap(_broadcast_op(np.add, self._q, array))
-        if _is_real(other):
-            return self._real_part_added(other)
+        if (real := _real(other)) is not None:
+            return self._with_real_part(np.add, real)
         return NotImplemented
 
     def __radd__(self, other: object) -> Quaternion:
@@ -283,13 +295,13 @@ class Quaternion:
         array = self._other(other)
         if array is not None:
             return Quaternion._wrap(_broadcast_op(np.subtract, self._q, array))
-        if _is_real(other):
-            return self._real_part_added(-other)
+        if (real := _real(other)) is not None:
+            return self._with_real_part(np.subtract, real)
         return NotImplemented
 
     def __rsub__(self, other: object) -> Quaternion:
-        if _is_real(other):
-            return (-self)._real_part_added(other)
+        if (real := _real(other)) is not None:
+            return (-self)._with_real_part(np.add, real)
         return NotImplemented
 
     def __neg__(self) -> Quaternion:
@@ -302,26 +314,26 @@ class Quaternion:
         array = self._other(other)
         if array is not None:
             return Quaternion._wrap(f.mul(self._q, array))
-        if _is_real(other):
-            return Quaternion._wrap(self._q * other)
+        if (real := _real(other)) is not None:
+            return Quaternion._wrap(self._q * real)
         return NotImplemented
 
     def __rmul__(self, other: object) -> Quaternion:
-        if _is_real(other):  # a real scalar commutes with every quaternion
-            return Quaternion._wrap(self._q * other)
+        if (real := _real(other)) is not None:  # a real scalar commutes with every quaternion
+            return Quaternion._wrap(self._q * real)
         return NotImplemented
 
     def __truediv__(self, other: object) -> Quaternion:
         array = self._other(other)
         if array is not None:
             return Quaternion._wrap(f.mul(self._q, f.inv(array)))
-        if _is_real(other):
-            return Quaternion._wrap(self._q / other)
+        if (real := _real(other)) is not None:
+            return Quaternion._wrap(self._q / real)
         return NotImplemented
 
     def __rtruediv__(self, other: object) -> Quaternion:
-        if _is_real(other):
-            return Quaternion._wrap(f.inv(self._q) * other)
+        if (real := _real(other)) is not None:
+            return Quaternion._wrap(f.inv(self._q) * real)
         return NotImplemented
 
     def __abs__(self) -> float | FloatArray:
@@ -329,11 +341,13 @@ class Quaternion:
 
     def __eq__(self, other: object) -> Any:
         array = self._other(other)
-        if array is None:
-            if not _is_real(other):
-                return NotImplemented
-            array = np.array([other, 0, 0, 0], dtype=self._q.dtype)
-        equal = np.all(_broadcast_op(np.equal, self._q, array), axis=-1)
+        if array is not None:
+            equal = np.all(_broadcast_op(np.equal, self._q, array), axis=-1)
+        elif (real := _real(other)) is not None:
+            # w == real under NumPy's promotion (no rounding of real to our dtype)
+            equal = np.equal(self._q[..., 0], real) & np.all(self._q[..., 1:] == 0, axis=-1)
+        else:
+            return NotImplemented
         return bool(equal) if equal.ndim == 0 else equal
 
     def __ne__(self, other: object) -> Any:
@@ -341,6 +355,14 @@ class Quaternion:
         if equal is NotImplemented:
             return NotImplemented
         return not equal if isinstance(equal, bool) else ~equal
+
+    def __bool__(self) -> bool:
+        """A single quaternion is true unless it is zero; a batch is ambiguous, as in NumPy."""
+        if self.shape:
+            raise ValueError(
+                f"the truth value of a quaternion batch of shape {self.shape} is ambiguous"
+            )
+        return bool(np.any(self._q != 0))
 
     def conj(self) -> Quaternion:
         """The conjugate ``(s, −u)``; see :func:`quaternio.conj`."""
@@ -402,8 +424,8 @@ class Quaternion:
 
 def _indexed_axes(key: object) -> int:
     """How many array axes one entry of an index tuple consumes."""
-    if key is None or key is Ellipsis:
-        return 0
+    if key is None or key is Ellipsis or isinstance(key, (bool, np.bool_)):
+        return 0  # a scalar bool, like None, adds an axis
     if isinstance(key, np.ndarray) and key.dtype == np.bool_:
         return key.ndim
     return 1

@@ -48,6 +48,8 @@ def as_array(name: str, value: object) -> Any:
     else:
         if value is None:
             raise TypeError(f"{name} must be array_like of real numbers; got None")
+        if type(value) is int and not -(2**63) <= value < 2**63:
+            value = float(value)  # NumPy would make an object array of a huge int
         try:
             array = np.asarray(value)
         except (ValueError, TypeError) as error:
@@ -132,7 +134,8 @@ def check_out(out: object, shape: tuple[int, ...] | None) -> npt.NDArray[Any]:
     if not isinstance(out, np.ndarray):
         raise TypeError(f"out must be a numpy.ndarray; got {type(out).__name__}")
     if out.dtype not in (_FLOAT32, _FLOAT64):
-        raise TypeError(f"out must have dtype float32 or float64; got {out.dtype}")
+        order = "" if out.dtype.isnative else " in native byte order"
+        raise TypeError(f"out must have dtype float32 or float64{order}; got {out.dtype}")
     if shape is not None and out.shape != shape:
         raise ValueError(f"out must have shape {shape}; got shape {out.shape}")
     if not out.flags.writeable:
