@@ -180,6 +180,13 @@ def test_out_shape_mismatch_writes_nothing():
     assert (out == 7.0).all()
 
 
+def test_huge_python_int_is_a_weak_scalar_not_an_object():
+    angle = 2**70  # beyond int64: converted to float, as NumPy would compute it anyway
+    q = qn.from_axis_angle(np.array([0, 0, 1], dtype=np.float32), angle)
+    assert q.dtype == np.float32
+    np.testing.assert_allclose(q, qn.from_axis_angle([0, 0, 1], float(angle)), atol=1e-6)
+
+
 def test_non_finite_values_are_not_an_input_error():
     # Values are never inspected: NaN and inf are floating-point trouble, not bad
     # arguments, and give NaN results under np.errstate's rules.
