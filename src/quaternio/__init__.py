@@ -14,43 +14,10 @@ True
 True
 """
 
-from ._functions import (
-    conj,
-    from_axis_angle,
-    from_matrix,
-    from_xyzw,
-    inv,
-    mul,
-    norm,
-    normalize,
-    rodrigues,
-    rotate,
-    to_axis_angle,
-    to_homogeneous,
-    to_matrix,
-    to_xyzw,
-)
+from . import _functions
+from ._functions import *  # noqa: F403  (the module functions; see _functions.__all__)
 from ._quaternion import Quaternion, i, j, k
 from ._version import __version__
 
-__all__ = [
-    "Quaternion",
-    "__version__",
-    "conj",
-    "from_axis_angle",
-    "from_matrix",
-    "from_xyzw",
-    "i",
-    "inv",
-    "j",
-    "k",
-    "mul",
-    "norm",
-    "normalize",
-    "rodrigues",
-    "rotate",
-    "to_axis_angle",
-    "to_homogeneous",
-    "to_matrix",
-    "to_xyzw",
-]
+__all__ = ["Quaternion", "__version__", "i", "j", "k"]
+__all__ += _functions.__all__

@@ -61,6 +61,17 @@ for _zeros in _NO_TRANSLATION.values():
     _zeros.flags.writeable = False
 
 
+def _call(
+    ufunc: np.ufunc,
+    out: FloatArray | None,
+    out_core: tuple[int, ...],
+    *operands: tuple[str, object, tuple[int, ...]],
+) -> FloatArray:
+    """Validate ``(name, value, core_shape)`` operands and apply ``ufunc`` to them."""
+    result: FloatArray = apply(ufunc, prepare(*operands), out, out_core)
+    return result
+
+
 def _radians(angle: Any, dtype: np.dtype[Any]) -> Any:
     # Cast first: deg2rad of an int8 or float16 angle would round in float16.
     return np.deg2rad(angle.astype(dtype, copy=False))
@@ -92,9 +103,7 @@ def mul(p: ArrayLike, q: ArrayLike, *, out: FloatArray | None = None) -> FloatAr
     >>> mul([0, 1, 0, 0], [0, 0, 1, 0])  # i j = k
     array([0., 0., 0., 1.])
     """
-    ops = prepare(("p", p, QUATERNION), ("q", q, QUATERNION))
-    result: FloatArray = apply(_gufuncs.mul, ops, out, QUATERNION)
-    return result
+    return _call(_gufuncs.mul, out, QUATERNION, ("p", p, QUATERNION), ("q", q, QUATERNION))
 
 
 def conj(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
@@ -114,9 +123,7 @@ def conj(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     >>> conj([1, 2, 3, 4])
     array([ 1., -2., -3., -4.])
     """
-    ops = prepare(("q", q, QUATERNION))
-    result: FloatArray = apply(_gufuncs.conj, ops, out, QUATERNION)
-    return result
+    return _call(_gufuncs.conj, out, QUATERNION, ("q", q, QUATERNION))
 
 
 def norm(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
@@ -142,9 +149,7 @@ def norm(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     >>> float(norm([1, 2, 2, 4]))
     5.0
     """
-    ops = prepare(("q", q, QUATERNION))
-    result: FloatArray = apply(_gufuncs.norm, ops, out, SCALAR)
-    return result
+    return _call(_gufuncs.norm, out, SCALAR, ("q", q, QUATERNION))
 
 
 def normalize(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
@@ -167,9 +172,7 @@ def normalize(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     >>> normalize([0, 3, 0, 4])
     array([0. , 0.6, 0. , 0.8])
     """
-    ops = prepare(("q", q, QUATERNION))
-    result: FloatArray = apply(_gufuncs.normalize, ops, out, QUATERNION)
-    return result
+    return _call(_gufuncs.normalize, out, QUATERNION, ("q", q, QUATERNION))
 
 
 def inv(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
@@ -192,9 +195,7 @@ def inv(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     >>> inv([0, 2, 0, 0])
     array([ 0. , -0.5, -0. , -0. ])
     """
-    ops = prepare(("q", q, QUATERNION))
-    result: FloatArray = apply(_gufuncs.inv, ops, out, QUATERNION)
-    return result
+    return _call(_gufuncs.inv, out, QUATERNION, ("q", q, QUATERNION))
 
 
 # ---------------------------------------------------------------- rotation
@@ -226,9 +227,7 @@ def rotate(q: ArrayLike, v: ArrayLike, *, out: FloatArray | None = None) -> Floa
     >>> np.allclose(rotate(q, [1, 0, 0]), [0, 1, 0])
     True
     """
-    ops = prepare(("q", q, QUATERNION), ("v", v, VECTOR))
-    result: FloatArray = apply(_gufuncs.rotate, ops, out, VECTOR)
-    return result
+    return _call(_gufuncs.rotate, out, VECTOR, ("q", q, QUATERNION), ("v", v, VECTOR))
 
 
 def rodrigues(
@@ -377,9 +376,7 @@ def to_matrix(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
            [ 0., -1.,  0.],
            [ 0.,  0.,  1.]])
     """
-    ops = prepare(("q", q, QUATERNION))
-    result: FloatArray = apply(_gufuncs.to_matrix, ops, out, MATRIX3)
-    return result
+    return _call(_gufuncs.to_matrix, out, MATRIX3, ("q", q, QUATERNION))
 
 
 def to_homogeneous(
@@ -411,11 +408,11 @@ def to_homogeneous(
     >>> np.allclose(h @ [1, 0, 0, 1], [1, 3, 3, 1])
     True
     """
-    if translation is None:
-        ops = prepare(("q", q, QUATERNION))
-        ops.arrays.append(_NO_TRANSLATION[ops.dtype])
-    else:
-        ops = prepare(("q", q, QUATERNION), ("translation", translation, VECTOR))
+    if translation is not None:
+        t = ("translation", translation, VECTOR)
+        return _call(_gufuncs.to_homogeneous, out, MATRIX4, ("q", q, QUATERNION), t)
+    ops = prepare(("q", q, QUATERNION))
+    ops.arrays.append(_NO_TRANSLATION[ops.dtype])
     result: FloatArray = apply(_gufuncs.to_homogeneous, ops, out, MATRIX4)
     return result
 
@@ -456,9 +453,7 @@ def from_matrix(m: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
         raise ValueError(
             f"m must have shape (..., 3, 3) or (..., 4, 4); got shape {tuple(array.shape)}"
         )
-    ops = prepare(("m", array, MATRIX3))
-    result: FloatArray = apply(_gufuncs.from_matrix, ops, out, QUATERNION)
-    return result
+    return _call(_gufuncs.from_matrix, out, QUATERNION, ("m", array, MATRIX3))
 
 
 def from_xyzw(a: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
@@ -481,9 +476,7 @@ def from_xyzw(a: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     >>> from_xyzw([1, 2, 3, 4])
     array([4., 1., 2., 3.])
     """
-    ops = prepare(("a", a, QUATERNION))
-    result: FloatArray = apply(_gufuncs.from_xyzw, ops, out, QUATERNION)
-    return result
+    return _call(_gufuncs.from_xyzw, out, QUATERNION, ("a", a, QUATERNION))
 
 
 def to_xyzw(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
@@ -505,6 +498,4 @@ def to_xyzw(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     >>> to_xyzw([4, 1, 2, 3])
     array([1., 2., 3., 4.])
     """
-    ops = prepare(("q", q, QUATERNION))
-    result: FloatArray = apply(_gufuncs.to_xyzw, ops, out, QUATERNION)
-    return result
+    return _call(_gufuncs.to_xyzw, out, QUATERNION, ("q", q, QUATERNION))

@@ -1,0 +1,39 @@
+"""Static check of the public API's types, as a user's code sees them.
+
+Not run by pytest: `.ci/run` type-checks this file with `mypy --strict`, which
+fails if a revealed type differs from the asserted one.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+from typing_extensions import assert_type
+
+import quaternio as qn
+from quaternio import Quaternion
+
+FloatArray = npt.NDArray[np.floating[Any]]
+
+q = qn.from_axis_angle([0, 0, 1], 90, degrees=True)
+assert_type(q, FloatArray)
+assert_type(qn.mul(q, q), FloatArray)
+assert_type(qn.rotate(q, [1.0, 0.0, 0.0]), FloatArray)
+assert_type(qn.rodrigues([1, 0, 0], [0, 0, 1], 0.5), FloatArray)
+assert_type(qn.to_axis_angle(q), tuple[FloatArray, FloatArray])
+assert_type(qn.to_homogeneous(q, translation=[1, 2, 3]), FloatArray)
+assert_type(qn.from_matrix(np.eye(3), out=np.empty(4)), FloatArray)
+assert_type(qn.__version__, str)
+
+p = Quaternion(1, 2, 3, 4)
+assert_type(p * qn.i, Quaternion)
+assert_type(2 * p - 1, Quaternion)
+assert_type(p / p, Quaternion)
+assert_type(abs(p), float | FloatArray)
+assert_type(p.rotate([1, 0, 0]), FloatArray)
+assert_type(p.to_axis_angle(degrees=True), tuple[FloatArray, FloatArray])
+assert_type(p.shape, tuple[int, ...])
+assert_type(Quaternion("1 + 2i"), Quaternion)
+assert_type(Quaternion.identity((2, 3))[0], Quaternion)
