@@ -180,6 +180,17 @@ def test_out_shape_mismatch_writes_nothing():
     assert (out == 7.0).all()
 
 
+def test_ndarrays_of_a_computed_dtype_reach_the_gufunc_uncopied():
+    from quaternio._validation import QUATERNION, VECTOR, prepare
+
+    q = np.ones((5, 4), dtype=np.float32)
+    v = np.ones((5, 3), dtype=np.float32)[::-1]  # a view: still no copy
+    prepared = prepare(("q", q, QUATERNION), ("v", v, VECTOR))
+    assert prepared.arrays[0] is q
+    assert prepared.arrays[1] is v
+    assert prepared.dtype == np.float32
+
+
 def test_huge_python_int_is_a_weak_scalar_not_an_object():
     angle = 2**70  # beyond int64: converted to float, as NumPy would compute it anyway
     q = qn.from_axis_angle(np.array([0, 0, 1], dtype=np.float32), angle)
