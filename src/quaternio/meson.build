@@ -17,8 +17,10 @@ configure_file(
 )
 
 cpp = meson.get_compiler('cpp')
+# The NumPy C API of 2.0, in every translation unit alike.
+core_args = ['-DNPY_NO_DEPRECATED_API=NPY_2_0_API_VERSION', '-DNPY_TARGET_VERSION=NPY_2_0_API_VERSION']
 # errno is never read, and without it sqrt is one instruction the vectorizer can use.
-core_args = cpp.get_supported_arguments('-fno-math-errno')
+core_args += cpp.get_supported_arguments('-fno-math-errno')
 
 py.extension_module(
   '_gufuncs',

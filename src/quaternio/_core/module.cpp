@@ -3,8 +3,6 @@
 // Nothing else happens at import: NumPy itself is left unchanged.
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
-#define NPY_NO_DEPRECATED_API NPY_2_0_API_VERSION
-#define NPY_TARGET_VERSION NPY_2_0_API_VERSION
 #include <numpy/ndarrayobject.h>
 #include <numpy/ufuncobject.h>
 
