@@ -7,8 +7,8 @@
 //  * every kernel that is registered as a gufunc has the form
 //        void name(const In&... inputs, Out&... outputs)
 //    inputs first, outputs last; gufunc.hpp derives the loop from that signature;
-//  * kernels never raise and never branch on errors: degenerate input gives NaN
-//    and sets the IEEE flags, which NumPy reports according to np.errstate.
+//  * kernels never raise or report errors: degenerate input gives NaN and sets
+//    the IEEE flags, which NumPy reports according to np.errstate.
 //
 // Conventions: a quaternion is (w, x, y, z) = w + xi + yj + zk, Hamilton's rules
 // (i^2 = j^2 = k^2 = ijk = -1). Matrices act on column vectors, rotations are
@@ -196,12 +196,11 @@ template <class T> inline void inv(const Quat<T>& q, Quat<T>& r)
 // intermediate the size of v, so no q of any magnitude over- or underflows.
 template <class T> inline void rotate(const Quat<T>& q, const Vec3<T>& v, Vec3<T>& r)
 {
-    Quat<T> s = q;
-    const T n = std::sqrt(direction_norm2(s));
-    const T w = s.w / n;
-    const Vec3<T> u = {s.x / n, s.y / n, s.z / n};
+    Quat<T> unit;
+    normalize(q, unit);
+    const Vec3<T> u = vector_part(unit);
     const Vec3<T> t = cross(u, v);
-    r = add(v, scale(add(scale(t, w), cross(u, t)), T(2)));
+    r = add(v, scale(add(scale(t, unit.w), cross(u, t)), T(2)));
 }
 
 // Rodrigues' formula, straight from the vectors (no quaternion):
