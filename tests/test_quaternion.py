@@ -9,8 +9,10 @@ corresponding module function returns: the object layer adds no mathematics.
 
 from __future__ import annotations
 
+import copy
 import math
 import operator
+import pickle
 from decimal import Decimal
 from fractions import Fraction
 
@@ -695,6 +697,20 @@ def test_iteration(batch):
 def test_iterating_a_single_quaternion():
     with pytest.raises(TypeError, match="single quaternion"):
         iter(Quaternion(1, 2, 3, 4))  # fails at iter(), not at the first next()
+
+
+@pytest.mark.parametrize(
+    "duplicate", [lambda q: pickle.loads(pickle.dumps(q)), copy.copy, copy.deepcopy]
+)
+def test_pickled_and_copied_quaternions_stay_immutable(duplicate):
+    q = Quaternion(np.arange(8.0, dtype=np.float32).reshape(2, 4))
+    twin = duplicate(q)
+    assert isinstance(twin, Quaternion)
+    assert twin.array.dtype == np.float32
+    np.testing.assert_array_equal(twin.array, q.array)
+    assert not twin.array.flags.writeable
+    with pytest.raises(ValueError, match="WRITEABLE"):
+        twin.array.flags.writeable = True
 
 
 def test_truth_value():

@@ -133,6 +133,10 @@ class Quaternion:
         chosen = _float_dtype(dtype, computation_dtype([source], [source]))
         self._q = _frozen(np.array(source, dtype=chosen))
 
+    def __reduce__(self) -> tuple[type[Quaternion], tuple[FloatArray]]:
+        # Pickle and copy through the constructor, which copies and freezes the array.
+        return (Quaternion, (self._q,))
+
     @classmethod
     def _wrap(cls, array: FloatArray) -> Quaternion:
         """A Quaternion over a fresh result array, without copying it."""
