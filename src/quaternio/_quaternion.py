@@ -75,6 +75,9 @@ class Quaternion:
 
     ``dtype`` (float32 or float64) overrides the dtype taken from the input, which
     follows the module functions: float32 stays float32, everything else is float64.
+    ``str(q)`` is the notation alone, with the shortest digits that read back to the
+    same numbers, so ``Quaternion(str(q)) == q``; text parses as float64, so a
+    float32 quaternion reads back with ``Quaternion(str(q), dtype=np.float32)``.
     Products with ``*`` and ``/`` (``p / q`` is ``p * q⁻¹``), sums, differences and
     negation work between quaternions and with real scalars; ``abs(q)`` is the
     norm; ``==`` is exact and element-wise.
