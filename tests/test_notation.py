@@ -16,6 +16,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+import quaternio as qn
 from quaternio import Quaternion
 from quaternio._notation import format_quaternion, parse_quaternion
 
@@ -436,6 +437,7 @@ def test_str_round_trip_finite_float64_bit_for_bit(w, x, y, z):
 def test_str_round_trip_any_float64(w, x, y, z):
     q = Quaternion(w, x, y, z)
     assert same_floats(Quaternion(str(q)).array, q.array)
+    assert repr(q) == f"Quaternion({q})"
 
 
 @given(st.lists(st.floats(width=32, allow_nan=False), min_size=4, max_size=4))
@@ -473,6 +475,7 @@ def test_repr_and_str():
     assert repr(Quaternion(-0.0, np.inf, -np.inf, np.nan)) == (
         "Quaternion(-0 + inf*i - inf*j + nan*k)"
     )
+    assert repr(qn.i) == "Quaternion(0 + 1i + 0j + 0k)"
 
 
 @pytest.mark.parametrize(

@@ -1265,23 +1265,3 @@ def test_isclose_nan_is_never_close():
     nan = Quaternion(np.nan, 0, 0, 0)
     assert not nan.isclose(nan)
     assert not nan.isclose(nan, rotation=True)
-
-
-# ---------------------------------------------------------------- text (see test_notation)
-
-
-def test_repr_and_str_of_a_single_quaternion():
-    q = Quaternion(1, 2, -3, 0.5)
-    assert repr(q) == "Quaternion(1 + 2i - 3j + 0.5k)"
-    assert str(q) == "1 + 2i - 3j + 0.5k"
-    assert repr(Quaternion(1, 2, -3, 0.5, dtype=np.float32)) == (
-        "Quaternion(1 + 2i - 3j + 0.5k, dtype=float32)"
-    )
-    assert repr(qn.i) == "Quaternion(0 + 1i + 0j + 0k)"
-
-
-@given(quadruple)
-def test_str_round_trip(c):
-    q = Quaternion(c)
-    assert Quaternion(str(q)) == q
-    assert repr(q) == f"Quaternion({q})"
