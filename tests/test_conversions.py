@@ -170,6 +170,82 @@ def test_to_axis_angle_accepts_non_unit_quaternions(rng):
     assert_allclose(axis2, axis1, atol=1e-12)
 
 
+# ---------------------------------------------------------------- rotation vectors
+
+
+@given(unit_axes, angles)
+def test_from_rotvec_is_the_versor_of_its_axis_and_length(axis, angle):
+    axis = axis / np.linalg.norm(axis)
+    got = qn.from_rotvec(axis * angle)
+    assert same_rotation_distance(got, versor(axis, angle)) < 8 * EPS * (1 + abs(angle))
+
+
+@pytest.mark.parametrize("angle", [0.0, 5e-324, 1e-300, 1e-160, 1e-20, 1e-8, 1e-3, 1.0, 3.0, 100.0])
+def test_from_rotvec_is_accurate_at_every_length(angle):
+    # sin(θ/2)/θ and cos(θ/2) from mpmath at 50 digits, for r = θ (0.6, 0, 0.8).
+    rotvec = np.array([0.6, 0.0, 0.8]) * angle
+    with mpmath.workdps(50):
+        r = [mpmath.mpf(float(c)) for c in rotvec]
+        theta = mpmath.sqrt(sum(c * c for c in r))
+        k = mpmath.mpf(0.5) if theta == 0 else mpmath.sin(theta / 2) / theta
+        exact = [float(mpmath.cos(theta / 2))] + [float(c * k) for c in r]
+    # Relative accuracy in the vector part (tiny angles keep every digit); cos(θ/2)
+    # inherits the rounding of θ = ‖r‖, an absolute error of a few ulps of 1.
+    assert_allclose(qn.from_rotvec(rotvec)[1:], exact[1:], rtol=4 * EPS, atol=0)
+    assert_allclose(qn.from_rotvec(rotvec)[0], exact[0], rtol=0, atol=2 * EPS)
+
+
+def test_from_rotvec_of_zero_is_the_identity():
+    assert_array_equal(qn.from_rotvec([0.0, 0.0, 0.0]), [1, 0, 0, 0])
+    assert_array_equal(qn.from_rotvec([-0.0, 0.0, -0.0]), [1, -0.0, 0, -0.0])
+
+
+def test_from_rotvec_huge_components_do_not_overflow():
+    # θ = 5e300 is a meaningless angle but a finite one: the result is a unit quaternion.
+    q = qn.from_rotvec([3e300, 0.0, 4e300])
+    assert np.isfinite(q).all()
+    assert float(qn.norm(q)) == pytest.approx(1.0, rel=4 * EPS)
+
+
+def test_from_rotvec_non_finite_is_nan():
+    with np.errstate(invalid="ignore"):
+        assert np.isnan(qn.from_rotvec([np.inf, 0, 0])).all()
+    with pytest.warns(RuntimeWarning, match="invalid"):
+        qn.from_rotvec([np.inf, 0, 0])
+    assert np.isnan(qn.from_rotvec([np.nan, 0, 0])).all()  # quietly
+
+
+def test_from_rotvec_in_degrees():
+    got = qn.from_rotvec([0, 0, 90], degrees=True)
+    assert_allclose(got, [np.sqrt(0.5), 0, 0, np.sqrt(0.5)], rtol=0, atol=2 * EPS)
+    f32 = qn.from_rotvec(np.array([0, 0, 90], dtype=np.float32), degrees=True)
+    assert f32.dtype == np.float32
+
+
+@given(nonzero_quaternions())
+def test_to_rotvec_is_axis_times_angle(q):
+    axis, angle = qn.to_axis_angle(q)
+    assert_array_equal(qn.to_rotvec(q), axis * angle)
+
+
+def test_to_rotvec_inverts_from_rotvec(rng):
+    rotvec = rng.normal(size=(500, 3))
+    rotvec *= rng.uniform(0, np.pi, size=(500, 1)) / np.linalg.norm(rotvec, axis=-1, keepdims=True)
+    assert_allclose(qn.to_rotvec(qn.from_rotvec(rotvec)), rotvec, rtol=0, atol=16 * EPS)
+
+
+def test_to_rotvec_folds_sign_and_handles_identity_and_zero():
+    q = qn.from_rotvec([0.0, 0.0, 1.0])
+    assert_allclose(qn.to_rotvec(-q), [0, 0, 1], atol=4 * EPS)
+    assert_array_equal(qn.to_rotvec([2.0, 0, 0, 0]), [0, 0, 0])
+    assert_allclose(qn.to_rotvec([0, 0, 0, 1], degrees=True), [0, 0, 180], atol=1e-12)
+    out = np.empty(3, dtype=np.float32)
+    assert qn.to_rotvec([0, 0, 0, 1], degrees=True, out=out) is out
+    assert_allclose(out, [0, 0, 180], atol=1e-4)
+    with pytest.warns(RuntimeWarning, match="invalid"):
+        assert np.isnan(qn.to_rotvec([0.0, 0, 0, 0])).all()
+
+
 # ---------------------------------------------------------------- matrices
 
 

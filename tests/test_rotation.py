@@ -7,8 +7,15 @@ import numpy as np
 import pytest
 from hypothesis import given
 from numpy.testing import assert_allclose, assert_array_equal
-from reference import homogeneous, rodrigues, sandwich, versor
-from strategies import angles, nonzero_quaternions, random_axes, unit_axes, vectors
+from reference import homogeneous, rodrigues, same_rotation_distance, sandwich, versor
+from strategies import (
+    angles,
+    nonzero_quaternions,
+    random_axes,
+    random_unit_quaternions,
+    unit_axes,
+    vectors,
+)
 
 import quaternio as qn
 
@@ -177,3 +184,60 @@ def test_valid_input_raises_no_floating_point_flag(rng):
     with np.errstate(all="raise"):
         qn.rotate(q, v)
         qn.rodrigues(v, v[::-1], rng.normal(size=1000))
+
+
+# ---------------------------------------------------------------- slerp
+
+
+def angle_between(p, q):
+    """The rotation angle of p⁻¹ q for unit p, q: 2 atan2(‖u‖, |w|)."""
+    d = qn.mul(qn.conj(p), q)
+    return 2 * np.arctan2(np.linalg.norm(d[..., 1:], axis=-1), np.abs(d[..., 0]))
+
+
+def test_slerp_endpoints_and_unit_result(rng):
+    p, q = random_unit_quaternions(rng, 300), random_unit_quaternions(rng, 300)
+    assert_allclose(qn.slerp(p, q, 0.0), p, atol=4e-16)
+    assert same_rotation_distance(qn.slerp(p, q, 1.0), q).max() < 4e-16
+    t = rng.uniform(-1, 2, 300)
+    assert_allclose(np.linalg.norm(qn.slerp(p, q, t), axis=-1), 1, rtol=2e-15)
+
+
+def test_slerp_turns_at_a_constant_rate_on_the_shorter_arc(rng):
+    p, q = random_unit_quaternions(rng, 300), random_unit_quaternions(rng, 300)
+    total = angle_between(p, q)  # in [0, π]: the shorter way round
+    for t in (0.1, 0.25, 0.5, 0.9):
+        r = qn.slerp(p, q, t)
+        assert_allclose(angle_between(p, r), t * total, atol=1e-13)
+        assert_allclose(angle_between(r, q), (1 - t) * total, atol=1e-13)
+
+
+def test_slerp_is_the_lectures_geodesic():
+    # Halfway from the identity to 90° about z is 45° about z, for q and for -q.
+    q = versor(Z, np.pi / 2)
+    assert_allclose(qn.slerp([1, 0, 0, 0], q, 0.5), versor(Z, np.pi / 4), atol=4e-16)
+    assert_allclose(qn.slerp([1, 0, 0, 0], -q, 0.5), versor(Z, np.pi / 4), atol=4e-16)
+
+
+def test_slerp_normalizes_its_inputs(rng):
+    p, q = random_unit_quaternions(rng, 100), random_unit_quaternions(rng, 100)
+    t = rng.uniform(0, 1, 100)
+    scaled = qn.slerp(p * 1e200, q * 1e-200, t)
+    assert_allclose(scaled, qn.slerp(p, q, t), atol=1e-15)
+
+
+@pytest.mark.parametrize("angle", [0.0, 1e-300, 1e-12, 1e-6])
+def test_slerp_of_nearly_equal_rotations_is_accurate(angle):
+    # The exact interpolant of two nearby versors about one axis is the versor at t·angle.
+    axis = np.array([0.6, 0.0, 0.8])
+    p, q = versor(axis, 0.3), versor(axis, 0.3 + angle)
+    with mpmath.workdps(50):
+        half = (mpmath.mpf(0.3) + mpmath.mpf(angle) * mpmath.mpf(0.25)) / 2
+        exact = [float(mpmath.cos(half))] + [float(mpmath.sin(half) * c) for c in (0.6, 0.0, 0.8)]
+    assert_allclose(qn.slerp(p, q, 0.25), exact, rtol=0, atol=4e-16)
+
+
+def test_slerp_of_the_zero_quaternion_is_nan_with_a_warning():
+    with pytest.warns(RuntimeWarning, match="invalid"):
+        assert np.isnan(qn.slerp([0.0, 0, 0, 0], [1.0, 0, 0, 0], 0.5)).all()
+    assert np.isnan(qn.slerp([1.0, 0, 0, 0], [1.0, 0, 0, 0], np.nan)).all()

@@ -60,6 +60,31 @@ def test_to_axis_angle_is_as_rotvec(rng):
     assert_allclose(axis * angle[:, None], as_rotation(q).as_rotvec(), atol=1e-13)
 
 
+def test_from_rotvec_is_from_rotvec(rng):
+    rotvec = rng.normal(size=(N, 3)) * rng.uniform(0, 3, size=(N, 1))
+    expected = qn.from_xyzw(Rotation.from_rotvec(rotvec).as_quat())
+    assert same_rotation_distance(qn.from_rotvec(rotvec), expected).max() < 1e-15
+
+
+def test_to_rotvec_is_as_rotvec(rng):
+    q = random_unit_quaternions(rng, N)
+    assert_allclose(qn.to_rotvec(q), as_rotation(q).as_rotvec(), atol=1e-13)
+
+
+def test_slerp_is_scipy_slerp(rng):
+    slerp = pytest.importorskip("scipy.spatial.transform").Slerp
+    p, q = random_unit_quaternions(rng, N), random_unit_quaternions(rng, N)
+    t = rng.uniform(0, 1, N)
+    expected = np.array(
+        [
+            slerp([0.0, 1.0], Rotation.from_quat(qn.to_xyzw(np.stack([a, b]))))(s).as_quat()
+            for a, b, s in zip(p[:200], q[:200], t[:200], strict=True)
+        ]
+    )
+    got = qn.slerp(p[:200], q[:200], t[:200])
+    assert same_rotation_distance(got, qn.from_xyzw(expected)).max() < 1e-13
+
+
 def test_degrees_match(rng):
     axis = random_axes(rng, 100)
     degrees = rng.uniform(-180, 180, 100)

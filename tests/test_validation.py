@@ -54,6 +54,17 @@ BAD_INPUT = [
     ),
     (lambda: qn.from_matrix(np.ones(9)), ValueError, r"m must have shape .*got shape \(9,\)"),
     (
+        lambda: qn.from_rotvec(Q),
+        ValueError,
+        r"rotvec must have shape \(\.\.\., 3\); got shape \(4,\)",
+    ),
+    (
+        lambda: qn.slerp(np.ones((2, 4)), Q, np.ones(3)),
+        ValueError,
+        r"p, q and t do not broadcast together",
+    ),
+    (lambda: qn.slerp(Q, V, 0.5), ValueError, r"q must have shape \(\.\.\., 4\); got shape \(3,\)"),
+    (
         lambda: qn.from_xyzw([1, 2, 3]),
         ValueError,
         r"a must have shape \(\.\.\., 4\); got shape \(3,\)",

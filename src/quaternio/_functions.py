@@ -42,6 +42,7 @@ __all__ = [
     "conj",
     "from_axis_angle",
     "from_matrix",
+    "from_rotvec",
     "from_xyzw",
     "inv",
     "mul",
@@ -49,9 +50,11 @@ __all__ = [
     "normalize",
     "rodrigues",
     "rotate",
+    "slerp",
     "to_axis_angle",
     "to_homogeneous",
     "to_matrix",
+    "to_rotvec",
     "to_xyzw",
 ]
 
@@ -273,6 +276,46 @@ def rodrigues(
     return result
 
 
+def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Spherical linear interpolation from rotation ``p`` (``t = 0``) to ``q`` (``t = 1``).
+
+    ``slerp(p, q, t) = [sin((1 − t)Ω) p̂ + sin(tΩ) q̂] / sin Ω``, with ``p̂ = p / ‖p‖``,
+    ``q̂ = ±q / ‖q‖`` and ``Ω`` the angle between them as 4-vectors. The sign of
+    ``q̂`` is the one nearer ``p̂``: ``q`` and ``−q`` are the same rotation, and this
+    takes the shorter of the two arcs between them (as Eigen and GLM do), turning
+    at a constant rate through half the rotation angle between ``p`` and ``q``.
+    The result is a unit quaternion; ``t = 1`` gives ``q̂``, which may be ``−q/‖q‖``.
+    ``Ω`` is computed as ``2 atan2(‖p̂ − q̂‖, ‖p̂ + q̂‖)``, accurate for rotations
+    that are nearly equal. ``t`` outside [0, 1] extrapolates.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4)
+        Non-zero quaternions.
+    t : array_like, shape (...)
+        Where to interpolate; leading axes of all three broadcast.
+    out : ndarray, shape (..., 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> half = slerp([1, 0, 0, 0], from_axis_angle([0, 0, 1], 90, degrees=True), 0.5)
+    >>> bool(np.allclose(half, from_axis_angle([0, 0, 1], 45, degrees=True)))
+    True
+    """
+    return _call(
+        _gufuncs.slerp,
+        out,
+        QUATERNION,
+        ("p", p, QUATERNION),
+        ("q", q, QUATERNION),
+        ("t", t, SCALAR),
+    )
+
+
 # ---------------------------------------------------------------- conversions
 
 
@@ -345,6 +388,69 @@ def to_axis_angle(q: ArrayLike, *, degrees: bool = False) -> tuple[FloatArray, F
     if degrees:
         angle = np.rad2deg(angle)
     return axis, angle
+
+
+def from_rotvec(
+    rotvec: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None
+) -> FloatArray:
+    """The unit quaternion of a rotation vector ``r = θ û`` (angle times unit axis).
+
+    ``q = (cos θ/2, sin(θ/2) r / θ)`` with ``θ = ‖r‖``; the zero vector is the
+    identity. This is SciPy's ``Rotation.from_rotvec`` (in scalar-first order) and
+    the exponential map ``exp(r / 2)`` of robotics. ``sin(θ/2) / θ`` is accurate
+    for every angle, including tiny ones, and ``‖r‖`` is taken without overflow.
+
+    Parameters
+    ----------
+    rotvec : array_like, shape (..., 3)
+        Radians unless ``degrees=True``.
+    degrees : bool, optional
+    out : ndarray, shape (..., 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from_rotvec([0, 0, np.pi]).round(12)
+    array([0., 0., 0., 1.])
+    """
+    ops = prepare(("rotvec", rotvec, VECTOR))
+    if degrees:
+        ops.arrays[0] = _radians(ops.arrays[0], ops.dtype)
+    result: FloatArray = apply(_gufuncs.from_rotvec, ops, out, QUATERNION)
+    return result
+
+
+def to_rotvec(q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None) -> FloatArray:
+    """The rotation vector ``θ û`` of ``q / ‖q‖``, with θ in [0, π].
+
+    The axis and angle of :func:`to_axis_angle` multiplied together, so ``q`` and
+    ``−q`` give the same vector and the identity gives the zero vector. The zero
+    quaternion is not a rotation: NaN, with a ``RuntimeWarning``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    degrees : bool, optional
+        Return the vector in degrees.
+    out : ndarray, shape (..., 3), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> to_rotvec([0, 0, 0, 1], degrees=True)
+    array([  0.,   0., 180.])
+    """
+    result: FloatArray = _call(_gufuncs.to_rotvec, out, VECTOR, ("q", q, QUATERNION))
+    if not degrees:
+        return result
+    # In place on a fresh (or the caller's) array; a lazy Dask result has no place.
+    return np.rad2deg(result, out=result) if isinstance(result, np.ndarray) else np.rad2deg(result)
 
 
 def to_matrix(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:

@@ -9,8 +9,11 @@ normalize: np.ufunc
 inv: np.ufunc
 rotate: np.ufunc
 rodrigues: np.ufunc
+slerp: np.ufunc
 from_axis_angle: np.ufunc
 to_axis_angle: np.ufunc
+from_rotvec: np.ufunc
+to_rotvec: np.ufunc
 to_matrix: np.ufunc
 to_homogeneous: np.ufunc
 from_matrix: np.ufunc

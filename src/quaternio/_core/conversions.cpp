@@ -1,5 +1,5 @@
 // Gufunc loops that convert between quaternions and other representations:
-// axis-angle, 3x3 and 4x4 matrices, scalar-last storage.
+// axis-angle, rotation vectors, 3x3 and 4x4 matrices, scalar-last storage.
 #include "gufunc.hpp"
 
 namespace qio {
@@ -9,6 +9,8 @@ static GufuncSpec rows[] = {
                "from_axis_angle(axis, angle): (cos a/2, sin a/2 u). See quaternio.from_axis_angle."),
     QIO_GUFUNC(to_axis_angle, "(4)->(3),()",
                "to_axis_angle(q): (axis, angle in [0, pi]). See quaternio.to_axis_angle."),
+    QIO_GUFUNC(from_rotvec, "(3)->(4)", "from_rotvec(r): rotation vector to unit quaternion. See quaternio.from_rotvec."),
+    QIO_GUFUNC(to_rotvec, "(4)->(3)", "to_rotvec(q): rotation vector, angle in [0, pi]. See quaternio.to_rotvec."),
     QIO_GUFUNC(to_matrix, "(4)->(3,3)", "to_matrix(q): 3x3 rotation matrix of q/||q||. See quaternio.to_matrix."),
     QIO_GUFUNC(to_homogeneous, "(4),(3)->(4,4)",
                "to_homogeneous(q, t): 4x4 homogeneous transform. See quaternio.to_homogeneous."),

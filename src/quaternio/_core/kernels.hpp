@@ -217,6 +217,32 @@ template <class T> inline void rodrigues(const Vec3<T>& v, const Vec3<T>& axis, 
     r = add(add(scale(v, c), scale(u, one_minus_c * dot(v, u))), scale(cross(u, v), s));
 }
 
+// Spherical linear interpolation between the rotations p and q:
+//   slerp(a, b, t) = [sin((1 - t) W) a + sin(t W) b] / sin W
+// with a = p / ||p||, b = +-q / ||q|| (the sign that puts b on the same side as a,
+// so the path is the shorter of the two arcs between the rotations) and W the
+// angle between a and b as 4-vectors. W = 2 atan2(||a - b||, ||a + b||) keeps
+// full accuracy for nearly equal rotations, where acos(a.b) does not. For
+// a = b (W = 0) the weights tend to 1 - t and t. t outside [0, 1] extrapolates
+// along the same great circle.
+template <class T> inline void slerp(const Quat<T>& p, const Quat<T>& q, const T& t, Quat<T>& r)
+{
+    Quat<T> a, b;
+    normalize(p, a);
+    normalize(q, b);
+    if (std::signbit(a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z)) b = {-b.w, -b.x, -b.y, -b.z};
+    const Quat<T> d = {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
+    const Quat<T> s = {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
+    const T omega = T(2) * std::atan2(std::sqrt(sum_of_squares(d)), std::sqrt(sum_of_squares(s)));
+    const T sin_omega = std::sin(omega);
+    T ka = T(1) - t, kb = t;
+    if (sin_omega != T(0)) {
+        ka = std::sin((T(1) - t) * omega) / sin_omega;
+        kb = std::sin(t * omega) / sin_omega;
+    }
+    r = {ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z};
+}
+
 // ---------------------------------------------------------------- conversions
 
 // q = (cos(a/2), sin(a/2) u) with u = axis / ||axis||; all NaN when u is.
@@ -256,6 +282,31 @@ template <class T> inline void to_axis_angle(const Quat<T>& q, Vec3<T>& axis, T&
     angle = T(2) * std::atan2(eu == 0 ? n : std::ldexp(n, eu), std::fabs(s.w));
     const T k = std::signbit(s.w) ? -n : n;
     axis = {u.x / k, u.y / k, u.z / k};
+}
+
+// The rotation vector r = angle * unit axis (SciPy's rotvec, the exponential
+// coordinates of robotics) to q = (cos(a/2), sin(a/2) r / a) with a = ||r||.
+// sin(a/2) / a is evaluated as it reads, which is accurate to rounding for every
+// a != 0 (sin is), and is 1/2 at a = 0. ||r|| is taken without overflow.
+template <class T> inline void from_rotvec(const Vec3<T>& rotvec, Quat<T>& r)
+{
+    Vec3<T> u = rotvec;
+    int e;
+    const T n = direction_length(u, e);
+    const T angle = e == 0 ? n : std::ldexp(n, e);
+    const T half = angle / T(2);
+    const T k = angle == T(0) ? T(0.5) : std::sin(half) / angle;
+    r = {std::cos(half), rotvec.x * k, rotvec.y * k, rotvec.z * k};
+}
+
+// The inverse of from_rotvec: axis * angle of to_axis_angle, so the angle is in
+// [0, pi] and the identity gives the zero vector.
+template <class T> inline void to_rotvec(const Quat<T>& q, Vec3<T>& r)
+{
+    Vec3<T> axis;
+    T angle;
+    to_axis_angle(q, axis, angle);
+    r = scale(axis, angle);
 }
 
 // The rotation matrix of q / ||q||, in the form the lecture writes H:
