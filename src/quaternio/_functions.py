@@ -20,8 +20,6 @@ Conventions shared by every function here:
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -58,6 +56,11 @@ __all__ = [
     "to_xyzw",
 ]
 
+# Array dtypes that pass to a gufunc unvalidated: float32 and float64 in native order.
+_DIRECT = (np.dtype(np.float32), np.dtype(np.float64))
+# Each gufunc's single-item fast path (see _core/single.hpp).
+_SINGLE = _gufuncs.single
+
 # The translation of to_homogeneous(q) without one; read-only, broadcast (stride 0).
 _NO_TRANSLATION = {np.dtype(dtype): np.zeros(3, dtype=dtype) for dtype in (np.float32, np.float64)}
 for _zeros in _NO_TRANSLATION.values():
@@ -69,15 +72,39 @@ def _call(
     out: FloatArray | None,
     out_core: tuple[int, ...],
     *operands: tuple[str, object, tuple[int, ...]],
+    degrees_at: int | None = None,
 ) -> FloatArray:
-    """Validate ``(name, value, core_shape)`` operands and apply ``ufunc`` to them."""
-    result: FloatArray = apply(ufunc, prepare(*operands), out, out_core)
+    """Validate ``(name, value, core_shape)`` operands and apply ``ufunc`` to them.
+
+    ``degrees_at`` is the index of an operand given in degrees, converted to
+    radians at the computation's precision.
+    """
+    if out is None and degrees_at is None:
+        # One item of float ndarrays: one kernel call in C (None if it is not that).
+        single: FloatArray | None = _SINGLE[ufunc](operands)
+        if single is not None:
+            return single
+        # Batches of float ndarrays (or Python floats) go straight to the gufunc,
+        # whose dtype rules are ours for these inputs; anything it refuses (a
+        # wrong shape, a dtype without a loop) is diagnosed by the checks below.
+        values = [value for _, value, _ in operands]
+        if all(
+            (type(value) is np.ndarray and value.dtype in _DIRECT) or type(value) is float
+            for value in values
+        ):
+            try:
+                direct: FloatArray = ufunc(*values)
+            except (ValueError, TypeError):
+                pass
+            else:
+                return direct
+    prepared = prepare(*operands)
+    if degrees_at is not None:
+        # Cast first: deg2rad of an int8 or float16 angle would round in float16.
+        angle = prepared.arrays[degrees_at].astype(prepared.dtype, copy=False)
+        prepared.arrays[degrees_at] = np.deg2rad(angle)
+    result: FloatArray = apply(ufunc, prepared, out, out_core)
     return result
-
-
-def _radians(angle: Any, dtype: np.dtype[Any]) -> Any:
-    # Cast first: deg2rad of an int8 or float16 angle would round in float16.
-    return np.deg2rad(angle.astype(dtype, copy=False))
 
 
 # ---------------------------------------------------------------- algebra
@@ -269,11 +296,15 @@ def rodrigues(
     >>> np.allclose(rodrigues([1, 0, 0], [0, 0, 1], 90, degrees=True), [0, 1, 0])
     True
     """
-    ops = prepare(("v", v, VECTOR), ("axis", axis, VECTOR), ("angle", angle, SCALAR))
-    if degrees:
-        ops.arrays[2] = _radians(ops.arrays[2], ops.dtype)
-    result: FloatArray = apply(_gufuncs.rodrigues, ops, out, VECTOR)
-    return result
+    return _call(
+        _gufuncs.rodrigues,
+        out,
+        VECTOR,
+        ("v", v, VECTOR),
+        ("axis", axis, VECTOR),
+        ("angle", angle, SCALAR),
+        degrees_at=2 if degrees else None,
+    )
 
 
 def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
@@ -349,11 +380,14 @@ def from_axis_angle(
     >>> from_axis_angle([0, 0, 2], 180, degrees=True).round(12)
     array([0., 0., 0., 1.])
     """
-    ops = prepare(("axis", axis, VECTOR), ("angle", angle, SCALAR))
-    if degrees:
-        ops.arrays[1] = _radians(ops.arrays[1], ops.dtype)
-    result: FloatArray = apply(_gufuncs.from_axis_angle, ops, out, QUATERNION)
-    return result
+    return _call(
+        _gufuncs.from_axis_angle,
+        out,
+        QUATERNION,
+        ("axis", axis, VECTOR),
+        ("angle", angle, SCALAR),
+        degrees_at=1 if degrees else None,
+    )
 
 
 def to_axis_angle(q: ArrayLike, *, degrees: bool = False) -> tuple[FloatArray, FloatArray]:
@@ -416,11 +450,13 @@ def from_rotvec(
     >>> from_rotvec([0, 0, np.pi]).round(12)
     array([0., 0., 0., 1.])
     """
-    ops = prepare(("rotvec", rotvec, VECTOR))
-    if degrees:
-        ops.arrays[0] = _radians(ops.arrays[0], ops.dtype)
-    result: FloatArray = apply(_gufuncs.from_rotvec, ops, out, QUATERNION)
-    return result
+    return _call(
+        _gufuncs.from_rotvec,
+        out,
+        QUATERNION,
+        ("rotvec", rotvec, VECTOR),
+        degrees_at=0 if degrees else None,
+    )
 
 
 def to_rotvec(q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None) -> FloatArray:

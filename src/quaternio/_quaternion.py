@@ -5,6 +5,11 @@ It holds one float array of shape ``(..., 4)`` (a single quaternion has shape
 ``q.rotate(v)``. It adds no mathematics of its own: products, inverses, norms
 and conversions call the module functions in ``quaternio``; sums and real
 scalings are NumPy's element-wise arithmetic on the four components.
+
+Its storage is the C base class ``QuaternionBase`` (``_core/quaternion_type.cpp``),
+which keeps a single quaternion as four numbers and computes ``p * q``, ``p / q``
+and ``q.rotate(v)`` for single ones with the same kernels the gufuncs use, at
+the cost of a C call; every other case comes back to the methods here.
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, DTypeLike
 
 from . import _functions as f
+from ._gufuncs import QuaternionBase
 from ._notation import format_quaternion, parse_quaternion
 from ._validation import QUATERNION, FloatArray, as_array, check_core, computation_dtype
 
@@ -58,7 +64,7 @@ def _scalar_or_array(array: FloatArray) -> float | FloatArray:
     return float(array) if array.ndim == 0 else _frozen(array)
 
 
-class Quaternion:
+class Quaternion(QuaternionBase):
     """One quaternion ``w + xi + yj + zk``, or a batch of them, immutable.
 
     Conventions are those of the module functions: scalar first ``(w, x, y, z)``,
@@ -83,10 +89,12 @@ class Quaternion:
     norm; ``==`` is exact and element-wise.
     """
 
-    __slots__ = ("_q",)
+    # The array lives in QuaternionBase (C), which also holds a single quaternion
+    # inline and runs `*`, `/` and rotate() on single ones without NumPy; it calls
+    # the methods _mul, _rmul, _truediv, _rtruediv and _rotate below otherwise.
+    __slots__ = ()
     __array_ufunc__ = None  # NumPy operators defer to ours instead of unpacking us
     __hash__ = None  # type: ignore[assignment]  # compares element-wise, like arrays
-    _q: FloatArray
 
     @overload
     def __init__(
@@ -143,7 +151,7 @@ class Quaternion:
     @classmethod
     def _wrap(cls, array: FloatArray) -> Quaternion:
         """A Quaternion over a fresh result array, without copying it."""
-        q = object.__new__(cls)
+        q = cls.__new__(cls)
         q._q = _frozen(array)
         return q
 
@@ -317,7 +325,10 @@ class Quaternion:
     def __pos__(self) -> Quaternion:
         return self
 
-    def __mul__(self, other: object) -> Quaternion:
+    # The general cases of QuaternionBase's `*` and `/`: a Quaternion, or
+    # NotImplemented for an operand that is not a quaternion or a real number.
+
+    def _mul(self, other: object) -> Any:
         array = self._other(other)
         if array is not None:
             return Quaternion._wrap(f.mul(self._q, array))
@@ -325,12 +336,12 @@ class Quaternion:
             return Quaternion._wrap(self._q * real)
         return NotImplemented
 
-    def __rmul__(self, other: object) -> Quaternion:
+    def _rmul(self, other: object) -> Any:
         if (real := _real(other)) is not None:  # a real scalar commutes with every quaternion
             return Quaternion._wrap(self._q * real)
         return NotImplemented
 
-    def __truediv__(self, other: object) -> Quaternion:
+    def _truediv(self, other: object) -> Any:
         array = self._other(other)
         if array is not None:
             return Quaternion._wrap(f.mul(self._q, f.inv(array)))
@@ -338,7 +349,7 @@ class Quaternion:
             return Quaternion._wrap(self._q / real)
         return NotImplemented
 
-    def __rtruediv__(self, other: object) -> Quaternion:
+    def _rtruediv(self, other: object) -> Any:
         if (real := _real(other)) is not None:
             return Quaternion._wrap(f.inv(self._q) * real)
         return NotImplemented
@@ -412,8 +423,8 @@ class Quaternion:
 
     # ---------------------------------------------------------------- rotation
 
-    def rotate(self, v: ArrayLike) -> FloatArray:
-        """``q v q⁻¹`` for vectors ``v`` of shape ``(..., 3)``; see :func:`quaternio.rotate`."""
+    def _rotate(self, v: ArrayLike) -> FloatArray:
+        # rotate(v) is QuaternionBase's; this is its general case.
         return f.rotate(self._q, v)
 
     def to_matrix(self) -> FloatArray:

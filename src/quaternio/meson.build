@@ -19,6 +19,8 @@ configure_file(
 cpp = meson.get_compiler('cpp')
 # The NumPy C API of 2.0, in every translation unit alike.
 core_args = ['-DNPY_NO_DEPRECATED_API=NPY_2_0_API_VERSION', '-DNPY_TARGET_VERSION=NPY_2_0_API_VERSION']
+# One table of NumPy's C API for all files; module.cpp imports it, the rest use it.
+core_args += ['-DPY_ARRAY_UNIQUE_SYMBOL=quaternio_ARRAY_API', '-DNO_IMPORT_ARRAY']
 # errno is never read, and without it sqrt is one instruction the vectorizer can use.
 core_args += cpp.get_supported_arguments('-fno-math-errno')
 
@@ -28,6 +30,7 @@ py.extension_module(
   '_core/algebra.cpp',
   '_core/rotation.cpp',
   '_core/conversions.cpp',
+  '_core/quaternion_type.cpp',
   cpp_args: core_args,
   dependencies: numpy_dep,
   install: true,

@@ -1,5 +1,5 @@
 // Gufunc loops for quaternion algebra: product, conjugate, norm, normalization, inverse.
-#include "gufunc.hpp"
+#include "registry.hpp"
 
 namespace qio {
 

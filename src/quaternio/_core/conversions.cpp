@@ -1,6 +1,6 @@
 // Gufunc loops that convert between quaternions and other representations:
 // axis-angle, rotation vectors, 3x3 and 4x4 matrices, scalar-last storage.
-#include "gufunc.hpp"
+#include "registry.hpp"
 
 namespace qio {
 

@@ -1,14 +1,20 @@
 // The extension module quaternio._gufuncs: registers every row of the gufunc
-// tables (algebra.cpp, rotation.cpp, conversions.cpp) as a NumPy gufunc.
+// tables (algebra.cpp, rotation.cpp, conversions.cpp) as a NumPy gufunc, their
+// single-item fast paths in the dict `single` (gufunc -> function, see
+// single.hpp), and QuaternionBase (quaternion_type.cpp).
 // Nothing else happens at import: NumPy itself is left unchanged.
 #define PY_SSIZE_T_CLEAN
+// This file imports NumPy's C API; the others use it (meson.build defines
+// NO_IMPORT_ARRAY and the API table's name for every file).
+#undef NO_IMPORT_ARRAY
 #include <Python.h>
 #include <numpy/ndarrayobject.h>
 #include <numpy/ufuncobject.h>
 
 #include <type_traits>
 
-#include "gufunc.hpp"
+#include "quaternion_type.hpp"
+#include "registry.hpp"
 
 static_assert(std::is_same_v<qio::LoopFunction, PyUFuncGenericFunction>,
               "gufunc.hpp's loop type must match NumPy's");
@@ -17,27 +23,31 @@ namespace {
 
 void* const no_loop_data[2] = {nullptr, nullptr};
 
-int add_table(PyObject* module, const qio::GufuncTable& table)
+int add_row(PyObject* module, PyObject* single, qio::GufuncSpec& spec)
 {
-    for (std::size_t i = 0; i < table.count; ++i) {
-        qio::GufuncSpec& spec = table.rows[i];
-        PyObject* ufunc = PyUFunc_FromFuncAndDataAndSignature(
-            spec.loops, no_loop_data, spec.types, 2, spec.nin, spec.nout, PyUFunc_None, spec.name,
-            spec.doc, 0, spec.signature);
-        if (ufunc == nullptr) return -1;
-        const int added = PyModule_AddObjectRef(module, spec.name, ufunc);
-        Py_DECREF(ufunc);
-        if (added < 0) return -1;
-    }
-    return 0;
+    PyObject* ufunc = PyUFunc_FromFuncAndDataAndSignature(spec.loops, no_loop_data, spec.types, 2, spec.nin,
+                                                          spec.nout, PyUFunc_None, spec.name, spec.doc, 0,
+                                                          spec.signature);
+    if (ufunc == nullptr) return -1;
+    PyObject* fast = PyCFunction_New(&spec.single, nullptr);
+    int status = fast == nullptr ? -1 : PyDict_SetItem(single, ufunc, fast);
+    Py_XDECREF(fast);
+    if (status == 0) status = PyModule_AddObjectRef(module, spec.name, ufunc);
+    Py_DECREF(ufunc);
+    return status;
 }
 
 int exec_module(PyObject* module)
 {
+    PyObject* single = PyDict_New();
+    if (single == nullptr) return -1;
+    int status = PyModule_AddObjectRef(module, "single", single);
     for (const qio::GufuncTable* table : {&qio::algebra_gufuncs, &qio::rotation_gufuncs, &qio::conversion_gufuncs}) {
-        if (add_table(module, *table) < 0) return -1;
+        for (std::size_t i = 0; status == 0 && i < table->count; ++i) status = add_row(module, single, table->rows[i]);
     }
-    return 0;
+    Py_DECREF(single);
+    if (status == 0) status = qio::add_quaternion_base(module);
+    return status;
 }
 
 PyModuleDef_Slot slots[] = {

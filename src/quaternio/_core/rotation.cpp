@@ -1,6 +1,6 @@
 // Gufunc loops that rotate vectors (the quaternion sandwich, Rodrigues' formula)
 // and interpolate rotations (slerp).
-#include "gufunc.hpp"
+#include "registry.hpp"
 
 namespace qio {
 
