@@ -26,6 +26,12 @@
 
 #include "kernels.hpp"
 
+#if defined(__GNUC__) || defined(__clang__)
+#define QIO_INLINE_ALL __attribute__((flatten))
+#else
+#define QIO_INLINE_ALL
+#endif
+
 namespace qio {
 
 // The same type as NumPy's PyUFuncGenericFunction; module.cpp checks that.
@@ -177,8 +183,11 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
         run_indexed<PackedCore, PackedOuter>(args, n, steps, core, std::index_sequence_for<Params...>{});
     }
 
+    // QIO_INLINE_ALL: the whole kernel is inlined into the loop, so that its
+    // arithmetic is scheduled across items (compilers give up inlining the
+    // larger kernels, slerp and from_matrix, on their own).
     template <bool PackedCore, bool PackedOuter, std::size_t... I>
-    static void run_indexed(char** args, npy_intp n, const npy_intp* steps, const npy_intp* core,
+    QIO_INLINE_ALL static void run_indexed(char** args, npy_intp n, const npy_intp* steps, const npy_intp* core,
                             std::index_sequence<I...>)
     {
         char* ptr[] = {args[I]...};

@@ -17,7 +17,10 @@
 
 #include <cfenv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace qio {
 
@@ -58,14 +61,66 @@ template <class T> inline T undefined()
     return std::numeric_limits<T>::quiet_NaN();
 }
 
-template <class T> inline T max_abs(const Quat<T>& q)
+// |x| as an unsigned integer of the same width. For non-negative floats the
+// integer order of the bits is the numeric order, so the largest magnitude of a
+// vector is an integer max: no floating-point comparison, hence no flag raised
+// by NaN, and no call to fmax, which compilers do not inline.
+template <class T> using Bits = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+template <class T> inline Bits<T> magnitude(T x)
 {
-    return std::fmax(std::fmax(std::fabs(q.w), std::fabs(q.x)), std::fmax(std::fabs(q.y), std::fabs(q.z)));
+    static_assert(sizeof(Bits<T>) == sizeof(T));
+    Bits<T> b;
+    std::memcpy(&b, &x, sizeof b);
+    return b & ~(Bits<T>(1) << (8 * sizeof(T) - 1));
 }
-template <class T> inline T max_abs(const Vec3<T>& v)
+// The same with NaN as 0 (NaN's bits lie above +inf's): as fmax does, a NaN
+// component is passed over, so the others are still rescaled and the NaN then
+// propagates quietly instead of beside an overflow.
+template <class T> inline Bits<T> magnitude_or_zero(T x)
 {
-    return std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
+    const Bits<T> m = magnitude(x);
+    return m > magnitude(std::numeric_limits<T>::infinity()) ? Bits<T>(0) : m;
 }
+// By value (std::max returns a reference, which compilers turn into a branch).
+template <class B> inline B larger(B a, B b) { return a > b ? a : b; }
+template <class T> inline Bits<T> max_magnitude(const Quat<T>& q)
+{
+    return larger(larger(magnitude_or_zero(q.w), magnitude_or_zero(q.x)),
+                  larger(magnitude_or_zero(q.y), magnitude_or_zero(q.z)));
+}
+template <class T> inline Bits<T> max_magnitude(const Vec3<T>& v)
+{
+    return larger(larger(magnitude_or_zero(v.x), magnitude_or_zero(v.y)), magnitude_or_zero(v.z));
+}
+
+// Classification and order read from the bits (see magnitude), never from a
+// floating-point comparison: these are quiet on NaN whatever instructions the
+// compiler picks (a signaling compare would raise the invalid flag for NaN
+// input, and with -fno-trapping-math, see meson.build, compilers may pick one),
+// and they are integer selects the vectorizer can use.
+template <class T> inline bool is_zero(T x) { return magnitude(x) == 0; }
+template <class T> inline bool is_nan(T x) { return magnitude(x) > magnitude(std::numeric_limits<T>::infinity()); }
+template <class T> inline bool is_finite(T x) { return magnitude(x) < magnitude(std::numeric_limits<T>::infinity()); }
+// A signed integer in the order of the floats: the bits, negated for a negative
+// float, -0 equal to +0. a < b iff order_key(a) < order_key(b) for non-NaN a, b
+// (a NaN gets some key; callers whose result is NaN anyway need not care).
+template <class T> inline std::make_signed_t<Bits<T>> order_key(T x)
+{
+    using Signed = std::make_signed_t<Bits<T>>;
+    const Signed m = Signed(magnitude(x));
+    return std::signbit(x) ? -m : m;
+}
+
+// 1 / n for a norm n >= 0, except that n = 0 gives 0/0 = NaN with the invalid
+// flag, as q / ||q|| would, not 1/0 = inf with the divide-by-zero flag: a
+// kernel that multiplies by a reciprocal reports what one that divides would.
+template <class T> inline T reciprocal_of_norm(T n) { return (is_zero(n) ? T(0) : T(1)) / n; }
+
+// x / d on a path that only uses the result when d != 0. A zero divisor is
+// replaced by 1, so that evaluating the division before the test (as compilers
+// may, when they turn a branch into a select to vectorize a loop) raises no
+// divide-by-zero or invalid flag of its own.
+template <class T> inline T guarded_quotient(T x, T d) { return x / (is_zero(d) ? T(1) : d); }
 
 template <class T> constexpr T power_of_two(int e)
 {
@@ -78,36 +133,38 @@ template <class T> constexpr T power_of_two(int e)
 // Components whose largest magnitude m lies in [2^(emin/2), 2^(emax/2 - 2))
 // (about 1e-154 to 3e153 in double, 1e-19 to 5e18 in float) can be squared and
 // summed without overflow, and without underflow that would matter to the sum.
-// The test is made with quiet comparisons, before any squaring, so that it raises
-// no flag of its own.
-template <class T> inline bool squares_safely(T m)
+// Outside that range a vector is first multiplied by a power of two, which is
+// exact: by 2^-K above the range and by 2^K below it, with K (800 for double,
+// 100 for float) chosen so that each side of the whole float range, subnormals
+// included, lands inside the safe range. Zero, infinite and NaN values keep the
+// factor 1, so the IEEE arithmetic after them produces the NaN and the flags
+// NumPy reports. The choice compares bits (see magnitude) and selects, without
+// branches or floating-point comparisons: it raises no flag of its own, costs an
+// integer max and a few compares, and leaves the loops around it vectorizable.
+template <class T> struct Rescaling {
+    T factor;  // what the vector was multiplied by
+    T undo;    // 1 / factor, also a power of two
+};
+template <class T> inline Rescaling<T> rescaling_for(Bits<T> m)
 {
-    constexpr T low = power_of_two<T>(std::numeric_limits<T>::min_exponent / 2);
-    constexpr T high = power_of_two<T>(std::numeric_limits<T>::max_exponent / 2 - 2);
-    return std::isgreaterequal(m, low) && std::isless(m, high);
+    constexpr int k = sizeof(T) == 8 ? 800 : 100;
+    const Bits<T> low = magnitude(power_of_two<T>(std::numeric_limits<T>::min_exponent / 2));
+    const Bits<T> high = magnitude(power_of_two<T>(std::numeric_limits<T>::max_exponent / 2 - 2));
+    const Bits<T> inf = magnitude(std::numeric_limits<T>::infinity());
+    const bool huge = m >= high && m < inf;
+    const bool tiny = m < low && m != 0;
+    const T up = power_of_two<T>(k), down = power_of_two<T>(-k);
+    return {huge ? down : tiny ? up : T(1), huge ? up : tiny ? down : T(1)};
 }
-
-// v * 2^-e (v a Quat or Vec3), with e the exponent of v's largest component when
-// that is outside the safe range above, else v itself and e = 0. Multiplying by
-// a power of two is exact, so no rounding is added; the common path costs a max
-// and a compare. Zero, infinite and NaN values come back unchanged with e = 0, so
-// that the IEEE arithmetic after them produces the NaN and the flags NumPy reports.
-template <class T> inline bool needs_rescaling(T m, int& e)
+template <class T> inline Quat<T> rescaled(const Quat<T>& q, Rescaling<T>& r)
 {
-    e = 0;
-    if (squares_safely(m) || m == T(0) || !std::isfinite(m)) return false;
-    e = std::ilogb(m);
-    return true;
+    r = rescaling_for<T>(max_magnitude(q));
+    return {q.w * r.factor, q.x * r.factor, q.y * r.factor, q.z * r.factor};
 }
-template <class T> inline Quat<T> rescaled(const Quat<T>& q, int& e)
+template <class T> inline Vec3<T> rescaled(const Vec3<T>& v, Rescaling<T>& r)
 {
-    if (!needs_rescaling(max_abs(q), e)) return q;
-    return {std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e)};
-}
-template <class T> inline Vec3<T> rescaled(const Vec3<T>& v, int& e)
-{
-    if (!needs_rescaling(max_abs(v), e)) return v;
-    return {std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)};
+    r = rescaling_for<T>(max_magnitude(v));
+    return scale(v, r.factor);
 }
 
 // ||q||^2 of q or of a power-of-two rescaled copy, which then replaces q. Every
@@ -115,15 +172,16 @@ template <class T> inline Vec3<T> rescaled(const Vec3<T>& v, int& e)
 // ...) uses this: rescaling does not change the direction.
 template <class T> inline T direction_norm2(Quat<T>& q)
 {
-    int e;
-    q = rescaled(q, e);
+    Rescaling<T> r;
+    q = rescaled(q, r);
     return sum_of_squares(q);
 }
 
-// The same for a 3-vector: the length of the copy 2^-e v that replaces v.
-template <class T> inline T direction_length(Vec3<T>& v, int& e)
+// The same for a 3-vector: the length of the copy that replaces v; v's own
+// length is that times r.undo.
+template <class T> inline T direction_length(Vec3<T>& v, Rescaling<T>& r)
 {
-    v = rescaled(v, e);
+    v = rescaled(v, r);
     return std::sqrt(dot(v, v));
 }
 
@@ -134,11 +192,11 @@ template <class T> inline T direction_length(Vec3<T>& v, int& e)
 template <class T> inline Vec3<T> unit_axis(const Vec3<T>& axis, T angle)
 {
     Vec3<T> a = axis;
-    int e;
-    const T n = direction_length(a, e);
-    if (std::isfinite(n) && n != T(0)) return {a.x / n, a.y / n, a.z / n};
-    if (n == T(0) && angle == T(0)) return {T(0), T(0), T(0)};
-    const T nan = std::isnan(n) ? n : std::isnan(angle) ? angle : undefined<T>();
+    Rescaling<T> scaling;
+    const T n = direction_length(a, scaling);
+    if (is_finite(n) && !is_zero(n)) return scale(a, guarded_quotient(T(1), n));
+    if (is_zero(n) && is_zero(angle)) return {T(0), T(0), T(0)};
+    const T nan = is_nan(n) ? n : is_nan(angle) ? angle : undefined<T>();
     return {nan, nan, nan};
 }
 
@@ -162,29 +220,30 @@ template <class T> inline void conj(const Quat<T>& q, Quat<T>& r)
 // ||q|| = sqrt(w^2 + x^2 + y^2 + z^2), exact to rounding for any finite q.
 template <class T> inline void norm(const Quat<T>& q, T& r)
 {
-    int e;
-    const Quat<T> s = rescaled(q, e);
-    const T n = std::sqrt(sum_of_squares(s));
-    r = e == 0 ? n : std::ldexp(n, e);
+    Rescaling<T> scaling;
+    const Quat<T> s = rescaled(q, scaling);
+    r = std::sqrt(sum_of_squares(s)) * scaling.undo;
 }
 
-// q / ||q||. The zero quaternion gives 0/0 = NaN (invalid).
+// q / ||q||, as q * (1 / ||q||): one division instead of four (the divider is
+// the bottleneck of this loop), for at most one more rounding. The zero
+// quaternion gives NaN (invalid).
 template <class T> inline void normalize(const Quat<T>& q, Quat<T>& r)
 {
     Quat<T> s = q;
-    const T n = std::sqrt(direction_norm2(s));
-    r = {s.w / n, s.x / n, s.y / n, s.z / n};
+    const T k = reciprocal_of_norm(std::sqrt(direction_norm2(s)));
+    r = {s.w * k, s.x * k, s.y * k, s.z * k};
 }
 
-// q^-1 = conj(q) / ||q||^2. The zero quaternion gives 0/0 = NaN (invalid).
+// q^-1 = conj(q) / ||q||^2. The zero quaternion gives NaN (invalid).
 template <class T> inline void inv(const Quat<T>& q, Quat<T>& r)
 {
-    // With q = 2^e s: conj(q) / ||q||^2 = 2^-e conj(s) / ||s||^2.
-    int e;
-    const Quat<T> s = rescaled(q, e);
-    const T n2 = sum_of_squares(s);
-    r = {s.w / n2, -s.x / n2, -s.y / n2, -s.z / n2};
-    if (e != 0) r = {std::ldexp(r.w, -e), std::ldexp(r.x, -e), std::ldexp(r.y, -e), std::ldexp(r.z, -e)};
+    // With s = c q: conj(q) / ||q||^2 = c conj(s) / ||s||^2.
+    Rescaling<T> scaling;
+    const Quat<T> s = rescaled(q, scaling);
+    const T k = reciprocal_of_norm(sum_of_squares(s));  // one division, as in normalize
+    r = {(s.w * k) * scaling.factor, (-s.x * k) * scaling.factor, (-s.y * k) * scaling.factor,
+         (-s.z * k) * scaling.factor};
 }
 
 // ---------------------------------------------------------------- rotation
@@ -236,9 +295,9 @@ template <class T> inline void slerp(const Quat<T>& p, const Quat<T>& q, const T
     const T omega = T(2) * std::atan2(std::sqrt(sum_of_squares(d)), std::sqrt(sum_of_squares(s)));
     const T sin_omega = std::sin(omega);
     T ka = T(1) - t, kb = t;
-    if (sin_omega != T(0)) {
-        ka = std::sin((T(1) - t) * omega) / sin_omega;
-        kb = std::sin(t * omega) / sin_omega;
+    if (!is_zero(sin_omega)) {
+        ka = guarded_quotient(std::sin((T(1) - t) * omega), sin_omega);
+        kb = guarded_quotient(std::sin(t * omega), sin_omega);
     }
     r = {ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z};
 }
@@ -251,7 +310,7 @@ template <class T> inline void from_axis_angle(const Vec3<T>& axis, const T& ang
     const Vec3<T> u = unit_axis(axis, angle);
     const T half = angle / T(2);
     const T s = std::sin(half);
-    r = {std::isnan(u.x) ? u.x : std::cos(half), u.x * s, u.y * s, u.z * s};
+    r = {is_nan(u.x) ? u.x : std::cos(half), u.x * s, u.y * s, u.z * s};
 }
 
 // The inverse of from_axis_angle with the angle in [0, pi]: q and -q are the same
@@ -263,25 +322,24 @@ template <class T> inline void from_axis_angle(const Vec3<T>& axis, const T& ang
 // with the invalid flag. NaN components give NaN quietly.
 template <class T> inline void to_axis_angle(const Quat<T>& q, Vec3<T>& axis, T& angle)
 {
-    int e;
-    const Quat<T> s = rescaled(q, e);
+    Rescaling<T> scaling, scaling_u;
+    const Quat<T> s = rescaled(q, scaling);
     Vec3<T> u = vector_part(s);
-    int eu;
-    const T n = direction_length(u, eu);  // of 2^-eu u
-    if (!(std::isfinite(n) && std::isfinite(s.w)) || (n == T(0) && s.w == T(0))) {
-        const T nan = (std::isnan(n) || std::isnan(s.w)) ? std::numeric_limits<T>::quiet_NaN() : undefined<T>();
+    const T n = direction_length(u, scaling_u);  // of u rescaled again
+    if (!(is_finite(n) && is_finite(s.w)) || (is_zero(n) && is_zero(s.w))) {
+        const T nan = (is_nan(n) || is_nan(s.w)) ? std::numeric_limits<T>::quiet_NaN() : undefined<T>();
         axis = {nan, nan, nan};
         angle = nan;
         return;
     }
-    if (n == T(0)) {
+    if (is_zero(n)) {
         axis = {T(1), T(0), T(0)};
         angle = T(0);
         return;
     }
-    angle = T(2) * std::atan2(eu == 0 ? n : std::ldexp(n, eu), std::fabs(s.w));
+    angle = T(2) * std::atan2(n * scaling_u.undo, std::fabs(s.w));
     const T k = std::signbit(s.w) ? -n : n;
-    axis = {u.x / k, u.y / k, u.z / k};
+    axis = scale(u, guarded_quotient(T(1), k));
 }
 
 // The rotation vector r = angle * unit axis (SciPy's rotvec, the exponential
@@ -291,11 +349,10 @@ template <class T> inline void to_axis_angle(const Quat<T>& q, Vec3<T>& axis, T&
 template <class T> inline void from_rotvec(const Vec3<T>& rotvec, Quat<T>& r)
 {
     Vec3<T> u = rotvec;
-    int e;
-    const T n = direction_length(u, e);
-    const T angle = e == 0 ? n : std::ldexp(n, e);
+    Rescaling<T> scaling;
+    const T angle = direction_length(u, scaling) * scaling.undo;
     const T half = angle / T(2);
-    const T k = angle == T(0) ? T(0.5) : std::sin(half) / angle;
+    const T k = is_zero(angle) ? T(0.5) : guarded_quotient(std::sin(half), angle);
     r = {std::cos(half), rotvec.x * k, rotvec.y * k, rotvec.z * k};
 }
 
@@ -353,20 +410,26 @@ template <class T> inline void from_matrix(const Mat3<T>& a, Quat<T>& r)
 {
     const auto& m = a.m;
     const T tr = m[0][0] + m[1][1] + m[2][2];
-    Quat<T> q;
-    // std::isless is a quiet comparison: NaN input must not raise a flag here.
-    if (!std::isless(tr, m[0][0]) && !std::isless(tr, m[1][1]) && !std::isless(tr, m[2][2])) {
-        q = {T(1) + tr, m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]};
-    } else if (!std::isless(m[0][0], m[1][1]) && !std::isless(m[0][0], m[2][2])) {
-        q = {m[2][1] - m[1][2], T(1) + m[0][0] - m[1][1] - m[2][2], m[0][1] + m[1][0], m[0][2] + m[2][0]};
-    } else if (!std::isless(m[1][1], m[2][2])) {
-        q = {m[0][2] - m[2][0], m[0][1] + m[1][0], T(1) - m[0][0] + m[1][1] - m[2][2], m[1][2] + m[2][1]};
-    } else {
-        q = {m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], T(1) - m[0][0] - m[1][1] + m[2][2]};
-    }
-    const T len = std::sqrt(direction_norm2(q));
-    const T n = std::signbit(q.w) ? -len : len;
-    r = {q.w / n, q.x / n, q.y / n, q.z / n};
+    // The six off-diagonal combinations and four diagonal terms, all computed,
+    // then one candidate selected, by comparing order keys: no branch and no
+    // floating-point comparison, so NaN input raises no flag here (and every
+    // candidate uses all six off-diagonal entries, so NaN anywhere gives NaN).
+    const T a0 = m[2][1] - m[1][2], a1 = m[0][2] - m[2][0], a2 = m[1][0] - m[0][1];
+    const T s0 = m[0][1] + m[1][0], s1 = m[0][2] + m[2][0], s2 = m[1][2] + m[2][1];
+    const T t0 = T(1) + tr, t1 = T(1) + m[0][0] - m[1][1] - m[2][2];
+    const T t2 = T(1) - m[0][0] + m[1][1] - m[2][2], t3 = T(1) - m[0][0] - m[1][1] + m[2][2];
+    const auto kt = order_key(tr), k0 = order_key(m[0][0]), k1 = order_key(m[1][1]), k2 = order_key(m[2][2]);
+    const bool use_trace = kt >= k0 && kt >= k1 && kt >= k2;
+    const bool use_x = k0 >= k1 && k0 >= k2;
+    const bool use_y = k1 >= k2;
+    const Quat<T> q = use_trace ? Quat<T>{t0, a0, a1, a2}
+                      : use_x   ? Quat<T>{a0, t1, s0, s1}
+                      : use_y   ? Quat<T>{a1, s0, t2, s2}
+                                : Quat<T>{a2, s1, s2, t3};
+    Quat<T> unit = q;
+    const T len = std::sqrt(direction_norm2(unit));
+    const T k = std::copysign(reciprocal_of_norm(len), unit.w);
+    r = {unit.w * k, unit.x * k, unit.y * k, unit.z * k};
 }
 
 // ---------------------------------------------------------------- layout
