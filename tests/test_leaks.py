@@ -1,0 +1,433 @@
+"""No memory or reference leaks: every public entry point called in a long loop.
+
+Each entry of ``CASES`` (every public function and each ``Quaternion`` operator and
+method) is a list of calls: single items, batches, ``out=``, and error paths that
+must raise a named exception (bad shapes, bad dtypes, bad ``out=``, malformed text).
+One test per entry makes ``ITERATIONS`` calls in all, cycling through its list:
+
+* the first ``TRACED_ITERATIONS`` calls run under ``tracemalloc`` (which NumPy reports
+  its array buffers to): the traced memory after them may exceed the traced memory
+  after a warm-up by at most ``TRACED_BOUND`` bytes;
+* the remaining calls run without tracing, which would slow them down several times;
+  across all ``ITERATIONS`` calls the peak RSS (``ru_maxrss``) and, where
+  ``/proc/self/statm`` exists, the current RSS may grow by at most ``RSS_BOUND``;
+* the reference counts of the shared inputs must be the same before and after, which
+  catches a reference the compiled layer takes and never gives back (that leaks no
+  memory when the object is shared, so the two checks above would miss it).
+
+A leak of one small array per call is about 100 bytes: 500 kB over the traced calls
+and 10 MB over all of them. AddressSanitizer builds (``QUATERNIO_SANITIZED`` set)
+allocate differently and are skipped; they check leaks themselves.
+"""
+
+from __future__ import annotations
+
+import gc
+import os
+import pickle
+import sys
+import tracemalloc
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+import pytest
+
+import quaternio as qn
+from quaternio import Quaternion
+
+try:
+    import resource
+except ImportError:  # Windows: no getrusage; tracemalloc and reference counts still run
+    resource = None  # type: ignore[assignment]
+
+skip_if_sanitized = pytest.mark.skipif(
+    bool(os.environ.get("QUATERNIO_SANITIZED")),
+    reason="AddressSanitizer changes allocation behaviour; it reports leaks itself",
+)
+
+ITERATIONS = 100_000  # calls per entry of CASES, over all its calls, after the warm-ups
+TRACED_ITERATIONS = 5_000  # of which the first ones run under tracemalloc
+WARM_UP = 500  # calls before measuring: NumPy and Python fill their caches once
+TRACED_BOUND = 16 * 1024  # bytes; without a leak the difference is below 2 kB
+RSS_BOUND = 4 * 1024 * 1024  # bytes
+
+# ---------------------------------------------------------------- shared inputs
+
+Q = np.array([0.5, -1.0, 2.0, 0.25])
+Q32 = Q.astype(np.float32)
+QB = np.linspace(-2.0, 3.0, 16 * 4).reshape(16, 4)
+QB3 = np.ones((3, 4))
+V = np.array([1.0, -2.0, 0.5])
+VB = np.linspace(-1.0, 1.0, 16 * 3).reshape(16, 3)
+T = np.linspace(0.0, 1.0, 16)
+M3 = np.eye(3)
+M4 = np.eye(4)
+ZERO = np.zeros(4)
+COMPLEX = np.ones(4, dtype=complex)
+READ_ONLY = np.zeros(4)
+READ_ONLY.flags.writeable = False
+INT_OUT = np.zeros(4, dtype=np.int64)
+
+P = Quaternion(Q)
+PB = Quaternion(QB)
+PB3 = Quaternion(QB3)
+P32 = Quaternion(Q32)
+PZERO = Quaternion(ZERO)
+PAIR = Quaternion(QB[:2])  # a batch short enough for its repr to show it whole
+
+
+class _BadPickle:
+    """Unpickles as ``Quaternion(np.ones(3))``: the constructor's error inside ``loads``."""
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (Quaternion, (np.ones(3),))
+
+
+BAD_PICKLE = pickle.dumps(_BadPickle())
+
+SHARED = {
+    name: value
+    for name, value in globals().items()
+    if isinstance(value, (np.ndarray, Quaternion, bytes)) and name.isupper()
+}
+
+Case = tuple[Callable[[], object], type[BaseException] | None]
+
+
+def ok(call: Callable[[], object]) -> Case:
+    return (call, None)
+
+
+def fails(error: type[BaseException], call: Callable[[], object]) -> Case:
+    return (call, error)
+
+
+def function_cases(
+    function: Callable[..., Any], cores: tuple[tuple[int, ...], ...], out_core: tuple[int, ...]
+) -> list[Case]:
+    """Calls of a module function: single, list, float32, batch, out=, and bad input."""
+    single = [np.linspace(0.5, 2.0, int(np.prod(c))).reshape(c) for c in cores]
+    float32 = [a.astype(np.float32) for a in single]
+    batch = [np.broadcast_to(a, (16, *a.shape)).copy() for a in single]
+    lists = [a.tolist() for a in single]
+    out_single = np.empty(out_core)
+    out_batch = np.empty((16, *out_core))
+    wrong_out = np.empty((15, *out_core))
+    # the first operand that has a core axis gets the bad shapes and dtypes
+    first = next(n for n, c in enumerate(cores) if c)
+    wrong_core = list(single)
+    wrong_core[first] = np.ones((*cores[first][:-1], cores[first][-1] + 1))
+    complex_ = list(single)
+    complex_[first] = single[first].astype(complex)
+    none = list(single)
+    none[first] = None
+    ragged = list(lists)
+    ragged[first] = [lists[first], [1.0]]
+    cases = [
+        ok(lambda: function(*single)),
+        ok(lambda: function(*lists)),
+        ok(lambda: function(*float32)),
+        ok(lambda: function(*batch)),
+        ok(lambda: function(batch[0], *single[1:])),  # broadcast against single items
+        ok(lambda: function(*single, out=out_single)),
+        ok(lambda: function(*batch, out=out_batch)),
+        fails(ValueError, lambda: function(*wrong_core)),
+        fails(TypeError, lambda: function(*complex_)),
+        fails(TypeError, lambda: function(*none)),
+        fails(ValueError, lambda: function(*ragged)),
+        fails(ValueError, lambda: function(*batch, out=wrong_out)),
+        fails(ValueError, lambda: function(*single, out=np.broadcast_to(out_single, out_core))),
+        fails(TypeError, lambda: function(*single, out=out_single.astype(np.int32))),
+        fails(TypeError, lambda: function(*single, out=out_single.tolist())),
+    ]
+    if len(cores) > 1:
+        unmatched = [np.ones((5, *cores[0]))] + [np.ones((3, *c)) for c in cores[1:]]
+        cases.append(fails(ValueError, lambda: function(*unmatched)))
+    return cases
+
+
+# ---------------------------------------------------------------- the public functions
+
+FUNCTION_CASES: dict[str, list[Case]] = {
+    "mul": function_cases(qn.mul, ((4,), (4,)), (4,)),
+    "conj": function_cases(qn.conj, ((4,),), (4,)),
+    "norm": function_cases(qn.norm, ((4,),), ()),
+    "normalize": [
+        *function_cases(qn.normalize, ((4,),), (4,)),
+        ok(lambda: qn.normalize(ZERO)),  # NaN; the loop ignores the invalid flag
+    ],
+    "inv": [*function_cases(qn.inv, ((4,),), (4,)), ok(lambda: qn.inv(ZERO))],
+    "rotate": [*function_cases(qn.rotate, ((4,), (3,)), (3,)), ok(lambda: qn.rotate(Q, VB))],
+    "rodrigues": [
+        *function_cases(qn.rodrigues, ((3,), (3,), ()), (3,)),
+        ok(lambda: qn.rodrigues(VB, V, T, degrees=True)),
+    ],
+    "slerp": [
+        *function_cases(qn.slerp, ((4,), (4,), ()), (4,)),
+        ok(lambda: qn.slerp(Q, QB, T)),
+    ],
+    "from_axis_angle": [
+        *function_cases(qn.from_axis_angle, ((3,), ()), (4,)),
+        ok(lambda: qn.from_axis_angle(V, T, degrees=True)),
+        ok(lambda: qn.from_axis_angle(np.zeros(3), 1.0)),  # NaN
+    ],
+    "to_axis_angle": [
+        ok(lambda: qn.to_axis_angle(Q)),
+        ok(lambda: qn.to_axis_angle(Q32)),
+        ok(lambda: qn.to_axis_angle(QB, degrees=True)),
+        ok(lambda: qn.to_axis_angle(Q.tolist())),
+        ok(lambda: qn.to_axis_angle(ZERO)),  # NaN
+        fails(ValueError, lambda: qn.to_axis_angle(V)),
+        fails(TypeError, lambda: qn.to_axis_angle(COMPLEX)),
+        fails(TypeError, lambda: qn.to_axis_angle(None)),
+        fails(TypeError, lambda: qn.to_axis_angle(Q, out=QB)),  # it takes no out=
+    ],
+    "from_rotvec": [
+        *function_cases(qn.from_rotvec, ((3,),), (4,)),
+        ok(lambda: qn.from_rotvec(VB, degrees=True)),
+    ],
+    "to_rotvec": [
+        *function_cases(qn.to_rotvec, ((4,),), (3,)),
+        ok(lambda: qn.to_rotvec(QB, degrees=True)),
+    ],
+    "to_matrix": function_cases(qn.to_matrix, ((4,),), (3, 3)),
+    "to_homogeneous": [
+        *function_cases(qn.to_homogeneous, ((4,), (3,)), (4, 4)),
+        ok(lambda: qn.to_homogeneous(Q)),
+        ok(lambda: qn.to_homogeneous(QB)),
+        ok(lambda: qn.to_homogeneous(Q32)),
+    ],
+    "from_matrix": [
+        *function_cases(qn.from_matrix, ((3, 3),), (4,)),
+        ok(lambda: qn.from_matrix(M4)),
+        fails(ValueError, lambda: qn.from_matrix(np.ones(9))),
+    ],
+    "from_xyzw": function_cases(qn.from_xyzw, ((4,),), (4,)),
+    "to_xyzw": function_cases(qn.to_xyzw, ((4,),), (4,)),
+}
+
+# ---------------------------------------------------------------- Quaternion
+
+LONG_TEXT = "1" * 10_001
+OPERATOR_CASES: dict[str, list[Case]] = {
+    "*": [
+        ok(lambda: P * P),
+        ok(lambda: PB * P),
+        ok(lambda: P32 * P32),
+        ok(lambda: P * 2.0),
+        ok(lambda: 3 * PB),
+        fails(TypeError, lambda: P * "x"),
+        fails(TypeError, lambda: P * None),
+        fails(ValueError, lambda: PB * PB3),
+    ],
+    "/": [
+        ok(lambda: P / P),
+        ok(lambda: PB / P),
+        ok(lambda: P / 2.0),
+        ok(lambda: 2.0 / PB),
+        ok(lambda: P / PZERO),  # NaN
+        fails(TypeError, lambda: P / "x"),
+        fails(ValueError, lambda: PB / PB3),
+    ],
+    "+": [
+        ok(lambda: P + P),
+        ok(lambda: PB + P),
+        ok(lambda: P + 1),
+        ok(lambda: 1.5 + PB),
+        fails(TypeError, lambda: P + "x"),
+        fails(TypeError, lambda: P + [1, 2, 3, 4]),  # noqa: RUF005 (a list is no operand)
+        fails(ValueError, lambda: PB + PB3),
+    ],
+    "-": [
+        ok(lambda: P - P),
+        ok(lambda: PB - P),
+        ok(lambda: P - 1),
+        ok(lambda: 1.5 - PB),
+        fails(TypeError, lambda: P - "x"),
+        fails(TypeError, lambda: "x" - P),
+        fails(ValueError, lambda: PB - PB3),
+    ],
+    "unary -": [ok(lambda: -P), ok(lambda: -PB), ok(lambda: -P32)],
+    "abs": [ok(lambda: abs(P)), ok(lambda: abs(PB)), ok(lambda: abs(P32))],
+    "==": [
+        ok(lambda: P == P),
+        ok(lambda: PB == P),
+        ok(lambda: P == 0.5),
+        ok(lambda: P == "x"),  # not comparable: False, not an error
+        fails(ValueError, lambda: PB == PB3),
+    ],
+    "!=": [
+        ok(lambda: P != P),
+        ok(lambda: PB != P),
+        ok(lambda: P != 0.5),
+        ok(lambda: P != "x"),
+        fails(ValueError, lambda: PB != PB3),
+    ],
+    "conj": [ok(P.conj), ok(PB.conj), ok(P32.conj)],
+    "inverse": [ok(P.inverse), ok(PB.inverse), ok(PZERO.inverse)],
+    "norm": [ok(P.norm), ok(PB.norm), ok(P32.norm)],
+    "normalized": [ok(P.normalized), ok(PB.normalized), ok(PZERO.normalized)],
+    "rotate": [
+        ok(lambda: P.rotate(V)),
+        ok(lambda: PB.rotate(VB)),
+        ok(lambda: P.rotate(VB)),
+        ok(lambda: P.rotate(V.tolist())),
+        fails(ValueError, lambda: P.rotate(Q)),
+        fails(TypeError, lambda: P.rotate(None)),
+        fails(ValueError, lambda: PB.rotate(np.ones((3, 3)))),
+    ],
+    "to_matrix": [ok(P.to_matrix), ok(PB.to_matrix), ok(P32.to_matrix)],
+    "to_homogeneous": [
+        ok(P.to_homogeneous),
+        ok(lambda: PB.to_homogeneous(VB)),
+        ok(lambda: P.to_homogeneous(V)),
+        fails(ValueError, lambda: P.to_homogeneous(Q)),
+    ],
+    "to_axis_angle": [
+        ok(P.to_axis_angle),
+        ok(lambda: PB.to_axis_angle(degrees=True)),
+        ok(PZERO.to_axis_angle),
+    ],
+    "Quaternion(w, x, y, z)": [
+        ok(lambda: Quaternion(1, 2, 3, 4)),
+        ok(lambda: Quaternion(0.5, T, T, 0)),
+        ok(lambda: Quaternion(1, 2, 3, 4, dtype=np.float32)),
+        fails(TypeError, lambda: Quaternion(1, 2, 3)),
+        fails(ValueError, lambda: Quaternion(np.ones(2), np.ones(3), 0, 0)),
+        fails(TypeError, lambda: Quaternion(1, 2, 3, "x")),
+        fails(TypeError, lambda: Quaternion(1, 2, 3, None)),
+        fails(TypeError, lambda: Quaternion(1, 2, 3, 4, dtype=np.int32)),
+    ],
+    "Quaternion(array)": [
+        ok(lambda: Quaternion(Q)),
+        ok(lambda: Quaternion(QB)),
+        ok(lambda: Quaternion(Q.tolist())),
+        ok(lambda: Quaternion(P)),
+        ok(lambda: Quaternion(2.5)),
+        ok(lambda: Quaternion(QB, dtype=np.float32)),
+        fails(ValueError, lambda: Quaternion(V)),
+        fails(TypeError, lambda: Quaternion(COMPLEX)),
+        fails(TypeError, lambda: Quaternion(None)),
+        fails(ValueError, lambda: Quaternion([[1, 2, 3, 4], [1]])),
+        fails(TypeError, lambda: Quaternion(Q, dtype=np.int32)),
+    ],
+    "Quaternion(text)": [
+        ok(lambda: Quaternion("1 + 2i - 3j + 0.5k")),
+        ok(lambda: Quaternion("-0.25e3*k + inf*i - nan*j")),
+        ok(lambda: Quaternion("j", dtype=np.float32)),
+        fails(ValueError, lambda: Quaternion("")),
+        fails(ValueError, lambda: Quaternion("   ")),
+        fails(ValueError, lambda: Quaternion("1 + 2i x")),
+        fails(ValueError, lambda: Quaternion("1i + 2i")),
+        fails(ValueError, lambda: Quaternion("\u22121")),
+        fails(ValueError, lambda: Quaternion("\u0661 + 2i")),
+        fails(ValueError, lambda: Quaternion(LONG_TEXT)),
+    ],
+    "str/repr": [
+        ok(lambda: str(P)),
+        ok(lambda: repr(P)),
+        ok(lambda: repr(P32)),
+        ok(lambda: str(PB)),  # 16 items: only the ends are shown
+        ok(lambda: repr(PAIR)),
+    ],
+    "indexing": [
+        ok(lambda: PB[3]),
+        ok(lambda: PB[1:5]),
+        ok(lambda: PB[None, -1]),
+        ok(lambda: PB[...]),
+        fails(IndexError, lambda: P[0]),
+        fails(IndexError, lambda: PB[0, 0]),
+        fails(IndexError, lambda: PB[16]),
+    ],
+    "pickling": [
+        ok(lambda: pickle.loads(pickle.dumps(P))),
+        ok(lambda: pickle.loads(pickle.dumps(PB))),
+        ok(lambda: pickle.loads(pickle.dumps(P32))),
+        fails(ValueError, lambda: pickle.loads(BAD_PICKLE)),
+    ],
+}
+
+CASES = {**{f"qn.{name}": cases for name, cases in FUNCTION_CASES.items()}, **OPERATOR_CASES}
+
+
+def test_every_public_function_has_leak_cases():
+    public = {name for name in qn.__all__ if callable(getattr(qn, name)) and name != "Quaternion"}
+    assert public == set(FUNCTION_CASES)
+
+
+def run(cases: list[Case], calls: int) -> None:
+    """Make ``calls`` calls, cycling through ``cases``; each error case must raise."""
+    rounds, extra = divmod(calls, len(cases))
+    for call, error in cases * rounds + cases[:extra]:
+        if error is None:
+            call()
+            continue
+        try:
+            call()
+        except error:
+            continue
+        raise AssertionError(f"{call} did not raise {error.__name__}")
+
+
+def reference_counts() -> dict[str, int]:
+    return {key: sys.getrefcount(value) for key, value in SHARED.items()}
+
+
+def peak_rss() -> int | None:
+    """The process's peak resident set size in bytes (Linux reports kB, macOS bytes)."""
+    if resource is None:
+        return None
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak if sys.platform == "darwin" else peak * 1024
+
+
+def current_rss() -> int | None:
+    """The resident set size now, where /proc tells it (the peak alone misses a leak
+    that stays below an earlier high-water mark)."""
+    try:
+        with open("/proc/self/statm") as statm:
+            return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+@skip_if_sanitized
+@pytest.mark.parametrize("name", list(CASES))
+def test_no_leak(name):
+    cases = CASES[name]
+    # The IEEE flags of the NaN cases would be warnings, which the test settings make errors.
+    with np.errstate(invalid="ignore", divide="ignore"):
+        run(cases, WARM_UP)
+        gc.collect()
+        references = reference_counts()
+        rss_before, peak_before = current_rss(), peak_rss()
+
+        tracemalloc.start()
+        try:
+            # Free lists and caches refilled under tracing count as traced: refill them first.
+            run(cases, WARM_UP)
+            gc.collect()
+            traced_before = tracemalloc.get_traced_memory()[0]
+            run(cases, TRACED_ITERATIONS)
+            gc.collect()
+            traced_after = tracemalloc.get_traced_memory()[0]
+        finally:
+            tracemalloc.stop()
+
+        run(cases, ITERATIONS - TRACED_ITERATIONS)
+        gc.collect()
+        rss_after, peak_after = current_rss(), peak_rss()
+
+    after = reference_counts()
+    changed = {key: (references[key], after[key]) for key in after if after[key] != references[key]}
+    assert not changed, f"reference counts (before, after) of shared inputs: {changed}"
+    assert traced_after - traced_before < TRACED_BOUND, (
+        f"{traced_after - traced_before} bytes more traced after {TRACED_ITERATIONS} calls"
+    )
+    if peak_before is not None and peak_after is not None:
+        assert peak_after - peak_before < RSS_BOUND, (
+            f"peak RSS grew by {peak_after - peak_before} B"
+        )
+    if rss_before is not None and rss_after is not None:
+        assert rss_after - rss_before < RSS_BOUND, f"RSS grew by {rss_after - rss_before} B"
