@@ -13,7 +13,7 @@ import string
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import quaternio as qn
@@ -392,6 +392,46 @@ def test_generated_text_parses_to_its_values(case):
     parsed = parse_quaternion(text)
     assert same_floats(parsed, expected), (text, parsed, expected)
     assert same_floats(Quaternion(text).array, expected)
+
+
+# ---------------------------------------------------------------- any text: an error or a round trip
+
+# Pieces of the grammar, whole words among them ("inf" rarely comes up letter by letter),
+# and things next to it: the Unicode minus, huge and tiny exponents, long digit runs.
+PIECES = [
+    *"0123456789",
+    *"+-*.eEijkIJK \t",
+    *["12", "3.25", "1e308", "1e400", "5e-324", "e-", "E+", "inf", "Inf", "infinity"],
+    *["nan", "NaN", "-nan", "*i", " * k", MINUS, "\u00a0", "\u0661", "\uff11"],
+]
+pieces_text = st.lists(
+    st.one_of(
+        st.sampled_from(PIECES),
+        st.text(max_size=1),  # any character
+        st.text(alphabet=string.digits, min_size=1, max_size=25),
+    ),
+    max_size=20,
+).map("".join)
+any_text = st.one_of(
+    pieces_text, st.text(max_size=40), quaternion_texts().map(lambda case: case[0])
+)
+
+
+@settings(max_examples=5 * settings.default.max_examples)  # the parser is cheap: more text
+@given(any_text)
+def test_any_text_raises_value_error_or_round_trips_through_repr(text):
+    q, error = outcome(Quaternion, text)  # any exception but ValueError fails the test
+    if error is not None:
+        assert str(error).startswith("cannot read a quaternion from")
+        return
+    shown = repr(q)
+    assert shown.startswith("Quaternion(")
+    assert shown.endswith(")")
+    inner = shown[len("Quaternion(") : -1]
+    assert inner == str(q)
+    again = Quaternion(inner)
+    assert again.array.dtype == q.array.dtype == np.float64
+    assert same_floats(again.array, q.array), (text, inner)
 
 
 # ---------------------------------------------------------------- round trips
