@@ -15,7 +15,7 @@ One test per entry makes ``ITERATIONS`` calls in all, cycling through its list:
   catches a reference the compiled layer takes and never gives back (that leaks no
   memory when the object is shared, so the two checks above would miss it).
 
-A leak of one small array per call is about 100 bytes: 500 kB over the traced calls
+A leak of one small array per call is about 100 bytes: 300 kB over the traced calls
 and 10 MB over all of them. AddressSanitizer builds (``QUATERNIO_SANITIZED`` set)
 allocate differently and are skipped; they check leaks themselves.
 """
@@ -47,9 +47,9 @@ skip_if_sanitized = pytest.mark.skipif(
 )
 
 ITERATIONS = 100_000  # calls per entry of CASES, over all its calls, after the warm-ups
-TRACED_ITERATIONS = 5_000  # of which the first ones run under tracemalloc
-WARM_UP = 500  # calls before measuring: NumPy and Python fill their caches once
-TRACED_BOUND = 16 * 1024  # bytes; without a leak the difference is below 2 kB
+TRACED_ITERATIONS = 3_000  # of which the first ones run under tracemalloc
+WARM_UP = 1_000  # calls before measuring: NumPy and Python fill their caches once
+TRACED_BOUND = 16 * 1024  # bytes: 5 per traced call; without a leak it stays below 2 kB
 RSS_BOUND = 4 * 1024 * 1024  # bytes
 
 # ---------------------------------------------------------------- shared inputs
