@@ -225,6 +225,27 @@ BAD_INPUT = [
         TypeError,
         r"t must hold real numbers .*got dtype timedelta64\[s\]",
     ),
+    # Python ints beyond float64: no OverflowError from deep inside, a named ValueError
+    (
+        lambda: qn.from_axis_angle(V, 2**1100),
+        ValueError,
+        r"angle is an integer too large for float64 \(about 332 digits\)",
+    ),
+    (
+        lambda: qn.slerp(Q, Q, -(10**400)),
+        ValueError,
+        r"t is an integer too large for float64",
+    ),
+    (
+        lambda: qn.Quaternion(2**1100),
+        ValueError,
+        r"the real operand is an integer too large for float64",
+    ),
+    (
+        lambda: qn.Quaternion(1, 2, 3, 4) * 2**1100,
+        ValueError,
+        r"the real operand is an integer too large for float64",
+    ),
     # shapes that do not broadcast
     (
         lambda: qn.mul(np.ones((5, 4)), np.ones((3, 4))),

@@ -24,7 +24,14 @@ from numpy.typing import ArrayLike, DTypeLike
 from . import _functions as f
 from ._gufuncs import QuaternionBase
 from ._notation import format_quaternion, parse_quaternion
-from ._validation import QUATERNION, FloatArray, as_array, check_core, computation_dtype
+from ._validation import (
+    QUATERNION,
+    FloatArray,
+    as_array,
+    check_core,
+    computation_dtype,
+    huge_int_as_float,
+)
 
 _BATCH_ITEMS_SHOWN = 3  # a batch repr shows this many quaternions at each end
 _BATCH_DIGITS = 6  # and rounds them, as NumPy's array repr does
@@ -36,6 +43,8 @@ def _real(value: object) -> Any:
     Python and NumPy ints, floats and bools pass as they are (so NumPy's promotion
     rules apply); other ``numbers.Real`` such as ``Fraction`` become floats.
     """
+    if type(value) is int and not -(2**63) <= value < 2**63:
+        return huge_int_as_float("the real operand", value)  # NumPy cannot hold it as an int
     if type(value) in (int, float, bool) or isinstance(value, (np.integer, np.floating, np.bool_)):
         return None if isinstance(value, np.timedelta64) else value
     if isinstance(value, numbers.Real):

@@ -41,6 +41,16 @@ def is_lazy(value: object) -> bool:
     return hasattr(value, "__dask_graph__")
 
 
+def huge_int_as_float(name: str, value: int) -> float:
+    """A Python int beyond int64 as the float it rounds to; ValueError beyond float64."""
+    try:
+        return float(value)
+    except OverflowError:
+        raise ValueError(
+            f"{name} is an integer too large for float64 (about {len(str(abs(value)))} digits)"
+        ) from None
+
+
 def as_array(name: str, value: object) -> Any:
     """``value`` as an array of real numbers: ndarrays and Dask arrays as they are."""
     if isinstance(value, np.ndarray) or is_lazy(value):
@@ -49,7 +59,7 @@ def as_array(name: str, value: object) -> Any:
         if value is None:
             raise TypeError(f"{name} must be array_like of real numbers; got None")
         if type(value) is int and not -(2**63) <= value < 2**63:
-            value = float(value)  # NumPy would make an object array of a huge int
+            value = huge_int_as_float(name, value)  # NumPy would make an object array
         try:
             array = np.asarray(value)
         except (ValueError, TypeError) as error:
