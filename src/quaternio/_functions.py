@@ -67,6 +67,28 @@ for _zeros in _NO_TRANSLATION.values():
     _zeros.flags.writeable = False
 
 
+def _out_fits(
+    out: object,
+    out_core: tuple[int, ...],
+    operands: tuple[tuple[str, object, tuple[int, ...]], ...],
+) -> bool:
+    """True if ``out`` is a float ndarray that NumPy would fill as we do.
+
+    A gufunc broadcasts its inputs to the shape of ``out``; quaternio instead
+    requires ``out`` to have the inputs' broadcast shape. They agree when every
+    input's batch shape is ``out``'s or empty, and at least one is ``out``'s.
+    (A read-only ``out`` is refused by the gufunc itself, before it writes.)
+    """
+    if not (type(out) is np.ndarray and out.dtype in _DIRECT):
+        return False
+    batch = out.shape[: out.ndim - len(out_core)]
+    batches = [  # the values are ndarrays or Python floats here
+        value.shape[: value.ndim - len(core)] if type(value) is np.ndarray else ()
+        for _, value, core in operands
+    ]
+    return all(b in (batch, ()) for b in batches) and (batch == () or batch in batches)
+
+
 def _call(
     ufunc: np.ufunc,
     out: FloatArray | None,
@@ -79,21 +101,21 @@ def _call(
     ``degrees_at`` is the index of an operand given in degrees, converted to
     radians at the computation's precision.
     """
-    if out is None and degrees_at is None:
-        # One item of float ndarrays: one kernel call in C (None if it is not that).
-        single: FloatArray | None = _SINGLE[ufunc](operands)
-        if single is not None:
-            return single
+    if degrees_at is None:
+        if out is None:
+            # One item of float ndarrays: one kernel call in C (None if it is not that).
+            single: FloatArray | None = _SINGLE[ufunc](operands)
+            if single is not None:
+                return single
         # Batches of float ndarrays (or Python floats) go straight to the gufunc,
         # whose dtype rules are ours for these inputs; anything it refuses (a
         # wrong shape, a dtype without a loop) is diagnosed by the checks below.
-        values = [value for _, value, _ in operands]
         if all(
             (type(value) is np.ndarray and value.dtype in _DIRECT) or type(value) is float
-            for value in values
-        ):
+            for _, value, _ in operands
+        ) and (out is None or _out_fits(out, out_core, operands)):
             try:
-                direct: FloatArray = ufunc(*values)
+                direct: FloatArray = ufunc(*[value for _, value, _ in operands], out=out)
             except (ValueError, TypeError):
                 pass
             else:
