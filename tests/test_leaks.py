@@ -43,7 +43,7 @@ except ImportError:  # Windows: no getrusage; tracemalloc and reference counts s
 
 skip_if_sanitized = pytest.mark.skipif(
     bool(os.environ.get("QUATERNIO_SANITIZED")),
-    reason="AddressSanitizer changes allocation behaviour; it reports leaks itself",
+    reason="AddressSanitizer changes allocation behaviour: these bounds are for the normal build",
 )
 
 ITERATIONS = 100_000  # calls per entry of CASES, over all its calls, after the warm-ups

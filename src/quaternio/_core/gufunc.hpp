@@ -157,13 +157,14 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
     static void loop(char** args, npy_intp const* dimensions, npy_intp const* steps, void*)
     {
         const npy_intp* core = steps + nargs;
+        const npy_intp n = dimensions[0];
         if (packed_core(core, std::index_sequence_for<Params...>{})) {
             if (packed_outer(steps, std::index_sequence_for<Params...>{}))
-                run<true, true>(args, dimensions[0], steps, core);
-            else
-                run<true, false>(args, dimensions[0], steps, core);
+                run<true, true>(args, n, steps, core);
+            else if (!run_with_one_fixed(args, n, steps, core, std::make_index_sequence<nin>{}))
+                run<true, false>(args, n, steps, core);
         } else {
-            run<false, false>(args, dimensions[0], steps, core);
+            run<false, false>(args, n, steps, core);
         }
     }
 
@@ -177,23 +178,48 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
         return ((steps[I] == Layout<Value<Params>>::size) && ...);
     }
 
-    template <bool PackedCore, bool PackedOuter>
+    // One input broadcast over the others (stride 0: one quaternion rotating N
+    // vectors, one translation for N transforms), everything else packed: that
+    // input is read once, so the compiler can also compute what the kernel
+    // derives from it alone (the normalized quaternion, say) once, outside the
+    // loop. Returns false if no input is like that.
+    template <std::size_t... F>
+    static bool run_with_one_fixed(char** args, npy_intp n, const npy_intp* steps, const npy_intp* core,
+                                   std::index_sequence<F...>)
+    {
+        return ((is_only_fixed<int(F)>(steps) && (run<true, true, int(F)>(args, n, steps, core), true)) || ...);
+    }
+    template <int Fixed> static bool is_only_fixed(const npy_intp* steps)
+    {
+        constexpr npy_intp size[] = {Layout<Value<Params>>::size...};
+        for (int i = 0; i < nargs; ++i)
+            if (steps[i] != (i == Fixed ? 0 : size[i])) return false;
+        return true;
+    }
+
+    template <bool PackedCore, bool PackedOuter, int Fixed = -1>
     static void run(char** args, npy_intp n, const npy_intp* steps, const npy_intp* core)
     {
-        run_indexed<PackedCore, PackedOuter>(args, n, steps, core, std::index_sequence_for<Params...>{});
+        run_indexed<PackedCore, PackedOuter, Fixed>(args, n, steps, core, std::index_sequence_for<Params...>{});
     }
 
     // QIO_INLINE_ALL: the whole kernel is inlined into the loop, so that its
     // arithmetic is scheduled across items (compilers give up inlining the
     // larger kernels, slerp and from_matrix, on their own).
-    template <bool PackedCore, bool PackedOuter, std::size_t... I>
+    template <bool PackedCore, bool PackedOuter, int Fixed, std::size_t... I>
     QIO_INLINE_ALL static void run_indexed(char** args, npy_intp n, const npy_intp* steps, const npy_intp* core,
-                            std::index_sequence<I...>)
+                                           std::index_sequence<I...>)
     {
+        if (n <= 0) return;
         char* ptr[] = {args[I]...};
-        const npy_intp step[] = {(PackedOuter ? Layout<Value<Params>>::size : steps[I])...};
+        const npy_intp step[] = {(int(I) == Fixed ? 0 : PackedOuter ? Layout<Value<Params>>::size : steps[I])...};
+        // NumPy copies inputs that overlap an output, so a fixed input cannot
+        // change while the loop writes.
+        const std::tuple<Value<Params>...> first{load<PackedCore, Params>(ptr[I], core + core_offset(I))...};
         for (npy_intp item = 0; item < n; ++item) {
-            std::tuple<Value<Params>...> values{load<PackedCore, Params>(ptr[I], core + core_offset(I))...};
+            std::tuple<Value<Params>...> values{
+                (int(I) == Fixed ? std::get<I>(first)
+                                 : load<PackedCore, Params>(ptr[I], core + core_offset(I)))...};
             Kernel(std::get<I>(values)...);
             (store<PackedCore, Params>(ptr[I], core + core_offset(I), std::get<I>(values)), ...);
             ((ptr[I] += step[I]), ...);

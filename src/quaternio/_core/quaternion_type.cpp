@@ -238,7 +238,8 @@ PyNumberMethods number_methods = [] {
 }();
 
 PyTypeObject quaternion_base_type = [] {
-    PyTypeObject t{PyVarObject_HEAD_INIT(nullptr, 0)};
+    PyTypeObject t{};  // the fields not set below are zero, as PyVarObject_HEAD_INIT would leave them
+    Py_SET_REFCNT(reinterpret_cast<PyObject*>(&t), 1);
     t.tp_name = "quaternio._gufuncs.QuaternionBase";
     t.tp_basicsize = sizeof(QuaternionObject);
     t.tp_dealloc = dealloc;
