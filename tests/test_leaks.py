@@ -16,8 +16,8 @@ One test per entry makes ``ITERATIONS`` calls in all, cycling through its list:
   memory when the object is shared, so the two checks above would miss it).
 
 A leak of one small array per call is about 100 bytes: 300 kB over the traced calls
-and 10 MB over all of them. AddressSanitizer builds (``QUATERNIO_SANITIZED`` set)
-allocate differently and are skipped; they check leaks themselves.
+and 10 MB over all of them. Under AddressSanitizer (``QUATERNIO_SANITIZED`` set) the
+allocator is not the one these bounds are for, and the tests are skipped.
 """
 
 from __future__ import annotations
