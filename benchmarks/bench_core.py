@@ -66,6 +66,8 @@ import math
 import os
 import platform
 import statistics
+import subprocess
+import sys
 import time
 import timeit
 from collections.abc import Callable, Iterator, Mapping, Sequence
@@ -108,10 +110,22 @@ SLERP_T = 0.375
 
 # Full run, and the --quick smoke run (tiny sizes; still every code path).
 DEFAULTS = SimpleNamespace(
-    n=10**6, repeat=7, dask_n=10**8, threads_n=4 * 10**6, latency_target_s=0.02, slow=False
+    n=10**6,
+    repeat=7,
+    dask_n=10**8,
+    threads_n=4 * 10**6,
+    latency_target_s=0.02,
+    slow=False,
+    imports=21,
 )
 QUICK = SimpleNamespace(
-    n=500, repeat=3, dask_n=2 * 10**5, threads_n=2 * 10**4, latency_target_s=2e-4, slow=True
+    n=500,
+    repeat=3,
+    dask_n=2 * 10**5,
+    threads_n=2 * 10**4,
+    latency_target_s=2e-4,
+    slow=True,
+    imports=3,
 )
 DASK_CHUNK = 10**6  # points per Dask chunk, fewer where that would leave under 16 chunks
 DASK_MAX_REPEAT = 3  # a full Dask run takes seconds: fewer rounds
@@ -811,8 +825,25 @@ def latency(
     # Called as every cell is (a partial of a lambda), so it carries the same overhead.
     hypot = functools.partial(lambda _: math.hypot(1.0, 2.0), None)
     floor = Cell("floor", "math.hypot(1.0, 2.0)", hypot)
+    # That overhead, timed in the same rounds and then taken off every row, so that
+    # the times are those of the calls themselves.
+    empty = Cell("harness", "", functools.partial(lambda _: None, None))
     sampler = functools.partial(_per_call, target_s=target_s)
-    return measure(floor, entries, sampler, repeat, row, warm_up=False)  # calibration warmed
+    rows = measure(floor, [*entries, empty], sampler, repeat, row, warm_up=False)
+    overhead = rows.pop().seconds or 0.0
+    return [_net_of(r, overhead) for r in rows]
+
+
+def _net_of(r: Row, overhead: float) -> Row:
+    """``r`` with the harness's own call overhead taken off its times."""
+
+    def net(seconds: float | None) -> float | None:
+        return None if seconds is None else max(seconds - overhead, 0.0)
+
+    note = f"net of {overhead * 1e9:.0f} ns of harness overhead" if r.library == "floor" else r.note
+    return replace(
+        r, seconds=net(r.seconds), floor=net(r.floor), reference=net(r.reference), note=note
+    )
 
 
 def hold_all(data: Data) -> dict[str, Any]:
@@ -1044,6 +1075,7 @@ def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
         if getattr(args, name) is None:
             setattr(args, name, getattr(preset, name))
     args.latency_target_s = preset.latency_target_s
+    args.imports = preset.imports
     for name, least in (("n", 1), ("repeat", 1), ("dask_n", 1), ("threads_n", 2)):
         if getattr(args, name) < least:
             parser.error(f"--{name.replace('_', '-')} must be at least {least}")
@@ -1097,6 +1129,25 @@ def run_scaling(args: argparse.Namespace) -> list[Scaling]:
     return scaling
 
 
+def import_cost(runs: int) -> tuple[float, float]:
+    """Median wall time of a fresh interpreter importing NumPy, and NumPy then quaternio.
+
+    The two commands take turns, so drift hits both; the difference is what
+    ``import quaternio`` adds for a user who has NumPy already.
+    """
+    commands = {
+        "numpy": [sys.executable, "-c", "import numpy"],
+        "quaternio": [sys.executable, "-c", "import numpy, quaternio"],
+    }
+    times: dict[str, list[float]] = {name: [] for name in commands}
+    for _ in range(runs):
+        for name, command in commands.items():
+            start = time.perf_counter()
+            subprocess.run(command, check=True)
+            times[name].append(time.perf_counter() - start)
+    return statistics.median(times["numpy"]), statistics.median(times["quaternio"])
+
+
 def main(argv: Sequence[str] | None = None) -> Results:
     """Run the benchmark and print it; the exit status is 1 where a peer disagrees."""
     args = parse_args(argv)
@@ -1131,6 +1182,14 @@ def main(argv: Sequence[str] | None = None) -> Results:
             f"{bullet}{s.label} ({args.dtypes[0].name}): 1 thread {s.one_s * 1e3:.1f} ms, "
             f"2 threads {s.two_s * 1e3:.1f} ms, speedup {s.speedup:.2f}"
         )
+
+    heading("Import")
+    numpy_s, both_s = import_cost(args.imports)
+    print(
+        f"{bullet}fresh interpreter, median of {args.imports}: `import numpy` {numpy_s * 1e3:.1f} ms, "
+        f"`import numpy, quaternio` {both_s * 1e3:.1f} ms: quaternio adds "
+        f"{(both_s - numpy_s) * 1e3:.1f} ms"
+    )
 
     results = Results(throughput_rows, latency_rows, scaling)
     if results.disagreements:

@@ -22,6 +22,7 @@ from test_layout import NAMES, SPECS, make_input
 
 import quaternio as qn
 from quaternio import Quaternion, _gufuncs
+from quaternio._validation import prepare
 
 SPECIAL = [0.0, -0.0, np.inf, -np.inf, np.nan, 5e-324, -1e-310, 1e300, -3e307, 1e-300]
 TRIALS = 60
@@ -97,6 +98,26 @@ def test_module_functions_raise_under_errstate_as_the_gufunc_does(name):
                 spec.function(*args)
         else:
             spec.function(*args)  # must not raise either
+
+
+@pytest.mark.parametrize("scalar", [float, np.float64, np.float32])
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+@pytest.mark.parametrize("name", [n for n in NAMES if () in SPECS[n].cores])
+def test_scalar_operands_keep_numpys_promotion(rng, name, dtype, scalar):
+    # A Python float is weak (it takes the arrays' dtype), a NumPy scalar is not.
+    spec = SPECS[name]
+    args = [
+        scalar(0.375) if core == () else np.asarray(make_input(rng, core, ()), dtype=dtype)
+        for core in spec.cores
+    ]
+    batch = [a[np.newaxis] if isinstance(a, np.ndarray) else a for a in args]
+    expected = getattr(_gufuncs, name)(*batch)[0]
+    assert_identical(spec.function(*args), expected)
+    # ... whose dtype is the one the validating path picks for the same inputs.
+    operands = [
+        (f"a{i}", a, core) for i, (a, core) in enumerate(zip(args, spec.cores, strict=True))
+    ]
+    assert expected.dtype == prepare(*operands).dtype
 
 
 def test_module_function_single_path_declines_what_it_does_not_cover():

@@ -56,8 +56,10 @@ __all__ = [
     "to_xyzw",
 ]
 
-# Array dtypes that pass to a gufunc unvalidated: float32 and float64 in native order.
+# Array dtypes that pass to a gufunc unvalidated: float32 and float64 in native order;
+# and scalars, whose dtype rules in a gufunc are ours (Python floats weak, NumPy's not).
 _DIRECT = (np.dtype(np.float32), np.dtype(np.float64))
+_SCALARS = (float, np.float32, np.float64)
 # Each gufunc's single-item fast path (see _core/single.hpp).
 _SINGLE = _gufuncs.single
 
@@ -82,7 +84,7 @@ def _out_fits(
     if not (type(out) is np.ndarray and out.dtype in _DIRECT):
         return False
     batch = out.shape[: out.ndim - len(out_core)]
-    batches = [  # the values are ndarrays or Python floats here
+    batches = [  # the values are ndarrays or scalars here
         value.shape[: value.ndim - len(core)] if type(value) is np.ndarray else ()
         for _, value, core in operands
     ]
@@ -107,11 +109,11 @@ def _call(
             single: FloatArray | None = _SINGLE[ufunc](operands)
             if single is not None:
                 return single
-        # Batches of float ndarrays (or Python floats) go straight to the gufunc,
+        # Batches of float ndarrays (or float scalars) go straight to the gufunc,
         # whose dtype rules are ours for these inputs; anything it refuses (a
         # wrong shape, a dtype without a loop) is diagnosed by the checks below.
         if all(
-            (type(value) is np.ndarray and value.dtype in _DIRECT) or type(value) is float
+            (type(value) is np.ndarray and value.dtype in _DIRECT) or type(value) in _SCALARS
             for _, value, _ in operands
         ) and (out is None or _out_fits(out, out_core, operands)):
             try:

@@ -133,28 +133,40 @@ template <class T> constexpr T power_of_two(int e)
 // Components whose largest magnitude m lies in [2^(emin/2), 2^(emax/2 - 2))
 // (about 1e-154 to 3e153 in double, 1e-19 to 5e18 in float) can be squared and
 // summed without overflow, and without underflow that would matter to the sum.
-// Outside that range a vector is first multiplied by a power of two, which is
-// exact: by 2^-K above the range and by 2^K below it, with K (800 for double,
-// 100 for float) chosen so that each side of the whole float range, subnormals
-// included, lands inside the safe range. Zero, infinite and NaN values keep the
-// factor 1, so the IEEE arithmetic after them produces the NaN and the flags
-// NumPy reports. The choice compares bits (see magnitude) and selects, without
-// branches or floating-point comparisons: it raises no flag of its own, costs an
-// integer max and a few compares, and leaves the loops around it vectorizable.
+// Outside that range a vector is first multiplied by the power of two that
+// brings m to [1, 2) (as hypot and frexp would), which is exact: the direction
+// is unchanged and only components below 2^-1022 of m can lose digits. Zero,
+// infinite and NaN values keep the factor 1, so the IEEE arithmetic after them
+// produces the NaN and the flags NumPy reports. The factor is made from m's
+// exponent bits with integer arithmetic and selects: no branch, no call, no
+// floating-point comparison, so it raises no flag of its own and leaves the
+// loops around it free of branches.
 template <class T> struct Rescaling {
     T factor;  // what the vector was multiplied by
     T undo;    // 1 / factor, also a power of two
 };
+template <class T> inline T from_bits(Bits<T> b)
+{
+    T x;
+    std::memcpy(&x, &b, sizeof x);
+    return x;
+}
 template <class T> inline Rescaling<T> rescaling_for(Bits<T> m)
 {
-    constexpr int k = sizeof(T) == 8 ? 800 : 100;
+    constexpr int mantissa = std::numeric_limits<T>::digits - 1;                    // 52, 23
+    constexpr Bits<T> top = Bits<T>(2 * std::numeric_limits<T>::max_exponent - 2);  // 2046, 254: twice the bias
     const Bits<T> low = magnitude(power_of_two<T>(std::numeric_limits<T>::min_exponent / 2));
     const Bits<T> high = magnitude(power_of_two<T>(std::numeric_limits<T>::max_exponent / 2 - 2));
     const Bits<T> inf = magnitude(std::numeric_limits<T>::infinity());
-    const bool huge = m >= high && m < inf;
-    const bool tiny = m < low && m != 0;
-    const T up = power_of_two<T>(k), down = power_of_two<T>(-k);
-    return {huge ? down : tiny ? up : T(1), huge ? up : tiny ? down : T(1)};
+    const bool outside = (m >= high && m < inf) || (m < low && m != 0);
+    // m = 2^(E - bias) * 1.f with biased exponent E; 2^(bias - E) has biased
+    // exponent top - E, kept within the normal range [1, top - 1] (E = 0 is a
+    // subnormal m, E = top the last binade below infinity), and 1 / factor has
+    // biased exponent top minus the factor's.
+    const Bits<T> exponent = m >> mantissa;
+    const Bits<T> e = exponent >= top ? Bits<T>(1) : exponent == 0 ? top - 1 : top - exponent;
+    const T factor = from_bits<T>(e << mantissa), undo = from_bits<T>((top - e) << mantissa);
+    return {outside ? factor : T(1), outside ? undo : T(1)};
 }
 template <class T> inline Quat<T> rescaled(const Quat<T>& q, Rescaling<T>& r)
 {
@@ -198,6 +210,25 @@ template <class T> inline Vec3<T> unit_axis(const Vec3<T>& axis, T angle)
     if (is_zero(n) && is_zero(angle)) return {T(0), T(0), T(0)};
     const T nan = is_nan(n) ? n : is_nan(angle) ? angle : undefined<T>();
     return {nan, nan, nan};
+}
+
+// sin x and cos x in one call where the C library has one: glibc's sincos does
+// the argument reduction once, which makes the pair about a third cheaper.
+inline void sin_cos(double x, double& s, double& c)
+{
+#if defined(__GLIBC__)
+    ::sincos(x, &s, &c);
+#else
+    s = std::sin(x), c = std::cos(x);
+#endif
+}
+inline void sin_cos(float x, float& s, float& c)
+{
+#if defined(__GLIBC__)
+    ::sincosf(x, &s, &c);
+#else
+    s = std::sin(x), c = std::cos(x);
+#endif
 }
 
 // ---------------------------------------------------------------- algebra
@@ -269,8 +300,8 @@ template <class T> inline void rotate(const Quat<T>& q, const Vec3<T>& v, Vec3<T
 template <class T> inline void rodrigues(const Vec3<T>& v, const Vec3<T>& axis, const T& angle, Vec3<T>& r)
 {
     const Vec3<T> u = unit_axis(axis, angle);
-    const T c = std::cos(angle);
-    const T s = std::sin(angle);
+    T s, c;
+    sin_cos(angle, s, c);
     const T h = std::sin(angle / T(2));
     const T one_minus_c = T(2) * h * h;
     r = add(add(scale(v, c), scale(u, one_minus_c * dot(v, u))), scale(cross(u, v), s));
@@ -309,8 +340,9 @@ template <class T> inline void from_axis_angle(const Vec3<T>& axis, const T& ang
 {
     const Vec3<T> u = unit_axis(axis, angle);
     const T half = angle / T(2);
-    const T s = std::sin(half);
-    r = {is_nan(u.x) ? u.x : std::cos(half), u.x * s, u.y * s, u.z * s};
+    T s, c;
+    sin_cos(half, s, c);
+    r = {is_nan(u.x) ? u.x : c, u.x * s, u.y * s, u.z * s};
 }
 
 // The inverse of from_axis_angle with the angle in [0, pi]: q and -q are the same
@@ -352,8 +384,10 @@ template <class T> inline void from_rotvec(const Vec3<T>& rotvec, Quat<T>& r)
     Rescaling<T> scaling;
     const T angle = direction_length(u, scaling) * scaling.undo;
     const T half = angle / T(2);
-    const T k = is_zero(angle) ? T(0.5) : guarded_quotient(std::sin(half), angle);
-    r = {std::cos(half), rotvec.x * k, rotvec.y * k, rotvec.z * k};
+    T s, c;
+    sin_cos(half, s, c);
+    const T k = is_zero(angle) ? T(0.5) : guarded_quotient(s, angle);
+    r = {c, rotvec.x * k, rotvec.y * k, rotvec.z * k};
 }
 
 // The inverse of from_rotvec: axis * angle of to_axis_angle, so the angle is in

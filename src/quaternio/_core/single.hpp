@@ -3,8 +3,9 @@
 //
 // It is an optimization only, never a second set of rules. It takes the call
 // when every operand is a native-order, aligned float32 or float64 ndarray (all
-// of one dtype) of exactly the core shape, or a Python float for a scalar
-// operand, and it gives the gufunc's result for those inputs. For anything else
+// of one dtype) of exactly the core shape, or for a scalar operand a Python
+// float (weak, as in NEP 50) or a NumPy float scalar of that dtype, and it gives
+// the gufunc's result for those inputs. For anything else
 // it returns None and the caller goes the general way. If the kernel raised an
 // IEEE flag (invalid, divide by zero, overflow, underflow) the result is dropped
 // and None returned too, so that the gufunc recomputes it and reports the flag
@@ -82,9 +83,12 @@ template <class T> struct CoreShape<Mat4<T>> {
     static constexpr npy_intp dims[2] = {4, 4};
 };
 
-// The NumPy type number of an ndarray the fast path may read, or -1.
+// The NumPy type number of an ndarray (or NumPy float scalar, which is typed
+// as strongly as an array) the fast path may read, or -1.
 inline int fast_type_of(PyObject* value)
 {
+    if (PyArray_IsScalar(value, Double)) return NPY_DOUBLE;
+    if (PyArray_IsScalar(value, Float)) return NPY_FLOAT;
     if (!PyArray_CheckExact(value)) return -1;
     auto* array = reinterpret_cast<PyArrayObject*>(value);
     const int type = PyArray_TYPE(array);
@@ -104,6 +108,17 @@ template <class V> bool read_item(PyObject* value, V& item)
         if (PyFloat_CheckExact(value)) {
             item = static_cast<T>(PyFloat_AS_DOUBLE(value));  // weak: takes the arrays' type
             return true;
+        }
+        if constexpr (std::is_same_v<T, double>) {
+            if (PyArray_IsScalar(value, Double)) {
+                item = PyArrayScalar_VAL(value, Double);
+                return true;
+            }
+        } else {
+            if (PyArray_IsScalar(value, Float)) {
+                item = PyArrayScalar_VAL(value, Float);
+                return true;
+            }
         }
     }
     if (fast_type_of(value) != npy_type_of<T>()) return false;
