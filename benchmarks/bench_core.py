@@ -1129,6 +1129,51 @@ def run_scaling(args: argparse.Namespace) -> list[Scaling]:
     return scaling
 
 
+# The single-item latency targets, as a user writes them: timeit statements, so
+# the times hold no harness call at all (the table above goes through lambdas).
+STATEMENTS = {
+    "math.hypot(1.0, 2.0)": "math.hypot(1.0, 2.0)",
+    "qn.mul(p, q)": "qn.mul(p, q)",
+    "qn.rotate(p, v)": "qn.rotate(p, v)",
+    "qn.to_matrix(p)": "qn.to_matrix(p)",
+    "qn.from_axis_angle(v, angle)": "qn.from_axis_angle(v, angle)",
+    "Quaternion: P * Q": "P * Q",
+    "Quaternion: P.rotate(v)": "P.rotate(v)",
+    "numpy-quaternion: a * b": "a * b",
+}
+
+
+def statement_latency(repeat: int, target_s: float) -> list[tuple[str, float]]:
+    """Median ns per execution of each of STATEMENTS, taking turns."""
+    p, q, v = (
+        np.array([1.0, 2.0, 3.0, 4.0]),
+        np.array([0.5, 0.1, 0.2, 0.3]),
+        np.array([1.0, 2.0, 3.0]),
+    )
+    names: dict[str, Any] = {
+        "math": math,
+        "qn": qn,
+        "p": p,
+        "q": q,
+        "v": v,
+        "angle": np.float64(0.5),
+        "P": qn.Quaternion(p),
+        "Q": qn.Quaternion(q),
+    }
+    statements = dict(STATEMENTS)
+    if quaternion is not None:
+        names["a"], names["b"] = quaternion.quaternion(*p), quaternion.quaternion(*q)
+    else:
+        del statements["numpy-quaternion: a * b"]
+    samplers = []
+    for statement in statements.values():
+        timer = timeit.Timer(statement, globals=names)
+        number = max(1, round(target_s / max(timer.timeit(1000) / 1000, 1e-9)))
+        samplers.append(lambda timer=timer, number=number: timer.timeit(number) / number)
+    medians = round_robin(samplers, repeat, warm_up=True)
+    return [(label, seconds * 1e9) for label, seconds in zip(statements, medians, strict=True)]
+
+
 def import_cost(runs: int) -> tuple[float, float]:
     """Median wall time of a fresh interpreter importing NumPy, and NumPy then quaternio.
 
@@ -1172,6 +1217,12 @@ def main(argv: Sequence[str] | None = None) -> Results:
         f"median of {args.repeat} round-robin rounds"
     )
     print("\n".join(render(LATENCY_COLUMNS, latency_rows, args.markdown)))
+
+    heading(f"Latency of the statements themselves: ns, timeit, median of {args.repeat} rounds")
+    with _single_threaded():
+        statements = statement_latency(args.repeat, args.latency_target_s)
+    for label, ns in statements:
+        print(f"{bullet}`{label}`: {ns:.0f} ns")
 
     heading("Threads: one against two")
     scaling = run_scaling(args)
