@@ -95,9 +95,9 @@ template <class T> inline Bits<T> max_magnitude(const Vec3<T>& v)
 
 // Classification and order read from the bits (see magnitude), never from a
 // floating-point comparison: these are quiet on NaN whatever instructions the
-// compiler picks (a signaling compare would raise the invalid flag for NaN
-// input, and with -fno-trapping-math, see meson.build, compilers may pick one),
-// and they are integer selects the vectorizer can use.
+// compiler picks (a signaling compare, which vector code often uses, would
+// raise the invalid flag for NaN input), and the compiler keeps them as integer
+// selects instead of branches, so the loops around them have no branches.
 template <class T> inline bool is_zero(T x) { return magnitude(x) == 0; }
 template <class T> inline bool is_nan(T x) { return magnitude(x) > magnitude(std::numeric_limits<T>::infinity()); }
 template <class T> inline bool is_finite(T x) { return magnitude(x) < magnitude(std::numeric_limits<T>::infinity()); }
