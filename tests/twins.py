@@ -83,7 +83,8 @@ def _unit_axis(axis: Array, angle: Array) -> list[Array]:
     usable = np.isfinite(n) & (n != 0)
     identity = (n == 0) & (angle == 0)
     fallback = np.where(identity, _constant(n, 0), _constant(n, np.nan))
-    return [np.where(usable, c / n, fallback) for c in a]
+    k = 1 / np.where(usable, n, 1)  # one reciprocal, as the kernel multiplies by it
+    return [np.where(usable, c * k, fallback) for c in a]
 
 
 # ---------------------------------------------------------------- algebra
@@ -113,19 +114,25 @@ def norm(q: Array) -> Array:
     return np.ldexp(np.sqrt(_sum_of_squares(s)), e)
 
 
+def _reciprocal_of_norm(n: Array) -> Array:
+    """1 / n, with 0/0 = NaN (invalid) for n = 0, as dividing by n would give."""
+    return np.where(n == 0, 0, 1).astype(n.dtype) / n
+
+
 def normalize(q: Array) -> Array:
-    # Rescaling does not change the direction, so the scaled copy is divided.
+    # Rescaling does not change the direction, so the scaled copy is normalized,
+    # by one reciprocal, as the kernel does.
     s, _ = _rescaled(_parts(q))
-    n = np.sqrt(_sum_of_squares(s))
-    return _stack([c / n for c in s])
+    k = _reciprocal_of_norm(np.sqrt(_sum_of_squares(s)))
+    return _stack([c * k for c in s])
 
 
 def inv(q: Array) -> Array:
     # q = 2^e s, so q̄ / ‖q‖² = 2^-e s̄ / ‖s‖².
     s, e = _rescaled(_parts(q))
-    n2 = _sum_of_squares(s)
+    k = _reciprocal_of_norm(_sum_of_squares(s))
     w, x, y, z = s
-    return _stack([np.ldexp(c / n2, -e) for c in (w, -x, -y, -z)])
+    return _stack([np.ldexp(c * k, -e) for c in (w, -x, -y, -z)])
 
 
 # ---------------------------------------------------------------- rotation
@@ -205,9 +212,9 @@ def to_axis_angle(q: Array, degrees: bool = False) -> tuple[Array, Array]:
     undefined = ~(np.isfinite(n) & np.isfinite(w)) | ((n == 0) & (w == 0))
     identity = ~undefined & (n == 0)
     nan = _constant(n, np.nan)
-    k = np.where(np.signbit(w), -n, n)
+    k = 1 / np.where(undefined | identity, 1, np.where(np.signbit(w), -n, n))
     axis = [
-        np.where(undefined, nan, np.where(identity, _constant(n, one), c / k))
+        np.where(undefined, nan, np.where(identity, _constant(n, one), c * k))
         for c, one in zip(u, (1, 0, 0), strict=True)
     ]
     angle = 2 * np.arctan2(np.ldexp(n, eu), np.abs(w))
@@ -306,9 +313,9 @@ def shepperd_vector(m: Array) -> Array:
 def from_matrix(m: Array) -> Array:
     """Shepperd's vector normalized, its sign chosen so that w ≥ 0."""
     c, _ = _rescaled(_parts(shepperd_vector(m)))
-    length = np.sqrt(_sum_of_squares(c))
-    n = np.where(np.signbit(c[0]), -length, length)
-    return _stack([ci / n for ci in c])
+    k = _reciprocal_of_norm(np.sqrt(_sum_of_squares(c)))
+    k = np.where(np.signbit(c[0]), -k, k)
+    return _stack([ci * k for ci in c])
 
 
 # ---------------------------------------------------------------- layout
