@@ -1175,22 +1175,22 @@ def statement_latency(repeat: int, target_s: float) -> list[tuple[str, float]]:
 
 
 def import_cost(runs: int) -> tuple[float, float]:
-    """Median wall time of a fresh interpreter importing NumPy, and NumPy then quaternio.
-
-    The two commands take turns, so drift hits both; the difference is what
-    ``import quaternio`` adds for a user who has NumPy already.
-    """
-    commands = {
-        "numpy": [sys.executable, "-c", "import numpy"],
-        "quaternio": [sys.executable, "-c", "import numpy, quaternio"],
-    }
-    times: dict[str, list[float]] = {name: [] for name in commands}
+    """Medians over fresh interpreters of what ``import numpy`` and then ``import
+    quaternio`` take, in seconds, from ``python -X importtime`` (cumulative times
+    of the two top-level imports, so interpreter start-up noise is left out)."""
+    numpy_s: list[float] = []
+    quaternio_s: list[float] = []
+    command = [sys.executable, "-X", "importtime", "-c", "import numpy, quaternio"]
     for _ in range(runs):
-        for name, command in commands.items():
-            start = time.perf_counter()
-            subprocess.run(command, check=True)
-            times[name].append(time.perf_counter() - start)
-    return statistics.median(times["numpy"]), statistics.median(times["quaternio"])
+        report = subprocess.run(command, check=True, capture_output=True, text=True).stderr
+        cumulative = {}
+        for line in report.splitlines():  # "import time: self [us] | cumulative | name"
+            parts = line.split("|")
+            if len(parts) == 3 and parts[2].strip() in ("numpy", "quaternio"):
+                cumulative[parts[2].strip()] = int(parts[1]) * 1e-6
+        numpy_s.append(cumulative["numpy"])
+        quaternio_s.append(cumulative["quaternio"])
+    return statistics.median(numpy_s), statistics.median(quaternio_s)
 
 
 def main(argv: Sequence[str] | None = None) -> Results:
@@ -1235,11 +1235,11 @@ def main(argv: Sequence[str] | None = None) -> Results:
         )
 
     heading("Import")
-    numpy_s, both_s = import_cost(args.imports)
+    numpy_s, quaternio_s = import_cost(args.imports)
     print(
-        f"{bullet}fresh interpreter, median of {args.imports}: `import numpy` {numpy_s * 1e3:.1f} ms, "
-        f"`import numpy, quaternio` {both_s * 1e3:.1f} ms: quaternio adds "
-        f"{(both_s - numpy_s) * 1e3:.1f} ms"
+        f"{bullet}`python -X importtime`, median of {args.imports} fresh interpreters: "
+        f"`import numpy` {numpy_s * 1e3:.1f} ms, then `import quaternio` adds "
+        f"{quaternio_s * 1e3:.1f} ms"
     )
 
     results = Results(throughput_rows, latency_rows, scaling)
