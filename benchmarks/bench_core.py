@@ -1174,6 +1174,24 @@ def statement_latency(repeat: int, target_s: float) -> list[tuple[str, float]]:
     return [(label, seconds * 1e9) for label, seconds in zip(statements, medians, strict=True)]
 
 
+def arithmetic_cost(
+    ops: Sequence[Op], dtype: np.dtype[Any], n: int, calls: int
+) -> list[tuple[str, float]]:
+    """ns per item of quaternio's call of each op on ``n`` items that stay in cache.
+
+    The best of ``calls`` back-to-back calls: the cost of the arithmetic alone,
+    with no memory traffic to wait for (the throughput table takes turns between
+    libraries, so there every call starts with a cold cache).
+    """
+    data = make_data(n, dtype)
+    costs = []
+    for op in ops:
+        cell = quaternio_cell(op, data, np.empty_like(_reference(op, data)))
+        best = min(_time_once(cell.thunk) for _ in range(calls))
+        costs.append((op.name, best / n * 1e9))
+    return costs
+
+
 def import_cost(runs: int) -> tuple[float, float]:
     """Medians over fresh interpreters of what ``import numpy`` and then ``import
     quaternio`` take, in seconds, from ``python -X importtime`` (cumulative times
@@ -1217,6 +1235,14 @@ def main(argv: Sequence[str] | None = None) -> Results:
         f"median of {args.repeat} round-robin rounds"
     )
     print("\n".join(render(LATENCY_COLUMNS, latency_rows, args.markdown)))
+
+    n_cache = min(args.n, 10**4)
+    heading(
+        f"Arithmetic alone: quaternio on {n_cache:_} items in cache, ns per item, best of 200 calls"
+    )
+    for dtype in args.dtypes:
+        costs = arithmetic_cost([op for op in OPS if op.name in args.ops], dtype, n_cache, 200)
+        print(f"{bullet}{dtype.name}: " + ", ".join(f"{name} {ns:.1f}" for name, ns in costs))
 
     heading(f"Latency of the statements themselves: ns, timeit, median of {args.repeat} rounds")
     with _single_threaded():
