@@ -101,7 +101,8 @@ def _call(
     """Validate ``(name, value, core_shape)`` operands and apply ``ufunc`` to them.
 
     ``degrees_at`` is the index of an operand given in degrees, converted to
-    radians at the computation's precision.
+    radians at the computation's precision. A gufunc with several results
+    (``to_axis_angle``) gives a tuple of them, and takes no ``out``.
     """
     if degrees_at is None:
         if out is None:
@@ -441,8 +442,7 @@ def to_axis_angle(q: ArrayLike, *, degrees: bool = False) -> tuple[FloatArray, F
     >>> axis, float(angle)
     (array([0., 0., 1.]), 180.0)
     """
-    ops = prepare(("q", q, QUATERNION))
-    axis, angle = apply(_gufuncs.to_axis_angle, ops)
+    axis, angle = _call(_gufuncs.to_axis_angle, None, (), ("q", q, QUATERNION))
     if degrees:
         angle = np.rad2deg(angle)
     return axis, angle
