@@ -236,13 +236,55 @@ def test_inline_storage_gives_a_frozen_array():
     assert q.array.tolist() == [1, 2, 3, 4]
 
 
+def read_only(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
+
+
 def test_the_array_slot_checks_what_it_is_given():
     q = Quaternion(1, 2, 3, 4)
-    for bad in ("1 + 2i", np.ones(3), np.ones(4, dtype=np.int64), np.ones(4, dtype=">f8")):
-        with pytest.raises(TypeError, match=r"_q must be a native float32 or float64 array"):
+    bad_values = [
+        "1 + 2i",
+        read_only(np.ones(3)),
+        read_only(np.ones(4, dtype=np.int64)),
+        read_only(np.ones(4, dtype=">f8")),
+        np.ones(4),  # writeable: the inline copy of a single quaternion would go stale
+    ]
+    for bad in bad_values:
+        with pytest.raises(TypeError, match=r"_q must be a read-only native float32 or float64"):
             q._q = bad
     with pytest.raises(AttributeError):
         del q._q
     assert q == Quaternion(1, 2, 3, 4)
     with pytest.raises(AttributeError):
         Quaternion.__new__(Quaternion).array  # noqa: B018  (never initialised)
+
+
+def test_quaternion_base_is_not_instantiable():
+    with pytest.raises(
+        TypeError, match=r"QuaternionBase is not instantiable; use quaternio\.Quaternion"
+    ):
+        _gufuncs.QuaternionBase()
+
+
+def test_subclasses_get_what_the_general_path_gives():
+    class Tagged(Quaternion):
+        __slots__ = ()
+
+    p, q = Tagged(1.0, 2.0, 3.0, 4.0), Tagged(0.5, 0.0, 0.0, 1.0)
+    batch = Tagged(np.ones((2, 4)))
+    for result in (p * q, p / q, batch * q, p * 2.0):
+        assert type(result) is Quaternion
+    np.testing.assert_array_equal((p * q).array, qn.mul(p.array, q.array))
+
+
+def test_a_python_float_that_overflows_float32_is_reported_as_numpy_does():
+    p = np.array([np.nan, 0, 0, 0], dtype=np.float32)  # NaN: the kernel itself stays quiet
+    q = np.array([1, 0, 0, 0], dtype=np.float32)
+    with np.errstate(all="raise"):
+        with pytest.raises(FloatingPointError, match="overflow"):
+            _gufuncs.slerp(p[np.newaxis], q[np.newaxis], 1e300)
+        with pytest.raises(FloatingPointError, match="overflow"):
+            qn.slerp(p, q, 1e300)
+    with np.errstate(all="ignore"):
+        assert qn.slerp(p, q, 1e300).dtype == np.float32

@@ -110,10 +110,12 @@ int set_array(PyObject* o, PyObject* value, void*)
     }
     auto* array = reinterpret_cast<PyArrayObject*>(value);
     const int type = PyArray_Check(value) ? PyArray_TYPE(array) : -1;
+    // Read-only too: the inline copy of a single quaternion must not go stale.
     if ((type != NPY_DOUBLE && type != NPY_FLOAT) || PyArray_NDIM(array) < 1 ||
         PyArray_DIMS(array)[PyArray_NDIM(array) - 1] != 4 || !PyArray_ISNOTSWAPPED(array) ||
-        !PyArray_ISALIGNED(array)) {
-        PyErr_SetString(PyExc_TypeError, "_q must be a native float32 or float64 array of shape (..., 4)");
+        !PyArray_ISALIGNED(array) || PyArray_ISWRITEABLE(array)) {
+        PyErr_SetString(PyExc_TypeError,
+                        "_q must be a read-only native float32 or float64 array of shape (..., 4)");
         return -1;
     }
     self->type = 0;
@@ -166,7 +168,10 @@ PyObject* product(PyObject* a, PyObject* b, bool divide)
 {
     QuaternionObject* p = as_quaternion(a);
     QuaternionObject* q = as_quaternion(b);
-    if (p != nullptr && q != nullptr && p->type != 0 && p->type == q->type) {
+    // Only for quaternio.Quaternion itself (QuaternionBase's direct subclass):
+    // its Python methods return a Quaternion whatever the operands' class, so a
+    // user's subclass takes them, and keeps its own __new__ and __init__ in play.
+    if (p != nullptr && q != nullptr && p->type != 0 && p->type == q->type && Py_TYPE(a)->tp_base == base_type) {
         PyObject* r = p->type == NPY_DOUBLE ? binary<double>(p, q, divide) : binary<float>(p, q, divide);
         if (r != nullptr || PyErr_Occurred()) return r;
     }
@@ -230,6 +235,17 @@ PyMethodDef methods[] = {
     {nullptr, nullptr, 0, nullptr},
 };
 
+// QuaternionBase is a base class only: its operators call methods that the
+// Python subclass defines.
+PyObject* new_object(PyTypeObject* type, PyObject*, PyObject*)
+{
+    if (type == base_type) {
+        PyErr_SetString(PyExc_TypeError, "QuaternionBase is not instantiable; use quaternio.Quaternion");
+        return nullptr;
+    }
+    return type->tp_alloc(type, 0);
+}
+
 PyNumberMethods number_methods = [] {
     PyNumberMethods n{};
     n.nb_multiply = nb_multiply;
@@ -248,7 +264,7 @@ PyTypeObject quaternion_base_type = [] {
     t.tp_doc = "The C storage and fast operators of quaternio.Quaternion; use Quaternion.";
     t.tp_methods = methods;
     t.tp_getset = getset;
-    t.tp_new = PyType_GenericNew;
+    t.tp_new = new_object;
     return t;
 }();
 

@@ -18,7 +18,9 @@
 #include <numpy/arrayscalars.h>
 
 #include <cfenv>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -106,8 +108,13 @@ template <class V> bool read_item(PyObject* value, V& item)
     using Shape = CoreShape<V>;
     if constexpr (Shape::ndim == 0) {
         if (PyFloat_CheckExact(value)) {
-            item = static_cast<T>(PyFloat_AS_DOUBLE(value));  // weak: takes the arrays' type
-            return true;
+            const double x = PyFloat_AS_DOUBLE(value);
+            item = static_cast<T>(x);  // weak: takes the arrays' type
+            // A cast that overflows or underflows is NumPy's to report ("in cast"),
+            // and the flag would be cleared before the kernel runs: decline.
+            const double back = double(item);
+            return !(std::isgreater(std::fabs(x), double(std::numeric_limits<T>::max())) ||
+                     (x != 0 && std::isless(std::fabs(back), double(std::numeric_limits<T>::min()))));
         }
         if constexpr (std::is_same_v<T, double>) {
             if (PyArray_IsScalar(value, Double)) {
@@ -204,7 +211,11 @@ template <class... Params, void (*Kernel)(Params...)> struct Single<Kernel> {
 
     template <class P> static void collect(const Value<P>& item, PyObject** results, int& k)
     {
-        if constexpr (is_output<P>) results[k++] = new_result(item);
+        if constexpr (is_output<P>) {
+            const bool failed_before = k > 0 && results[k - 1] == nullptr;  // stop allocating
+            results[k] = failed_before ? nullptr : new_result(item);
+            ++k;
+        }
     }
 };
 
