@@ -5,12 +5,11 @@
 // when every operand is a native-order, aligned float32 or float64 ndarray (all
 // of one dtype) of exactly the core shape, or for a scalar operand a Python
 // float (weak, as in NEP 50) or a NumPy float scalar of that dtype, and it gives
-// the gufunc's result for those inputs. For anything else
-// it returns None and the caller goes the general way. If the kernel raised an
-// IEEE flag (invalid, divide by zero, overflow, underflow) the result is dropped
-// and None returned too, so that the gufunc recomputes it and reports the flag
-// as np.errstate says; the cost of that second computation is paid only on
-// degenerate input.
+// the gufunc's result for those inputs. For anything else it returns None and
+// the caller goes the general way. If the kernel raised an IEEE flag (invalid,
+// divide by zero, overflow, underflow) the result is dropped and None returned
+// too, so that the gufunc recomputes it and reports the flag as np.errstate
+// says; the cost of that second computation is paid only on degenerate input.
 #pragma once
 
 #include <Python.h>
@@ -99,9 +98,9 @@ inline int fast_type_of(PyObject* value)
     return type;
 }
 
-// Reads one item of value type V from `value` (an ndarray of type T with exactly
-// V's core shape, any strides; or, for a scalar, a Python float). False if it
-// is neither.
+// Reads one item of value type V from `value`: an ndarray of type T with exactly
+// V's core shape (any strides), or for a scalar a Python float or a NumPy scalar
+// of type T. False for anything else.
 template <class V> bool read_item(PyObject* value, V& item)
 {
     using T = typename Layout<V>::Scalar;
