@@ -116,11 +116,6 @@ template <class T> inline std::make_signed_t<Bits<T>> order_key(T x)
 // kernel that multiplies by a reciprocal reports what one that divides would.
 template <class T> inline T reciprocal_of_norm(T n) { return (is_zero(n) ? T(0) : T(1)) / n; }
 
-// x / d on a path that only uses the result when d != 0. A zero divisor is
-// replaced by 1, so that evaluating the division before the test (as compilers
-// may, when they turn a branch into a select to vectorize a loop) raises no
-// divide-by-zero or invalid flag of its own.
-template <class T> inline T guarded_quotient(T x, T d) { return x / (is_zero(d) ? T(1) : d); }
 
 template <class T> constexpr T power_of_two(int e)
 {
@@ -155,8 +150,9 @@ template <class T> inline Rescaling<T> rescaling_for(Bits<T> m)
 {
     constexpr int mantissa = std::numeric_limits<T>::digits - 1;                    // 52, 23
     constexpr Bits<T> top = Bits<T>(2 * std::numeric_limits<T>::max_exponent - 2);  // 2046, 254: twice the bias
-    const Bits<T> low = magnitude(power_of_two<T>(std::numeric_limits<T>::min_exponent / 2));
-    const Bits<T> high = magnitude(power_of_two<T>(std::numeric_limits<T>::max_exponent / 2 - 2));
+    constexpr T low_value = power_of_two<T>(std::numeric_limits<T>::min_exponent / 2);
+    constexpr T high_value = power_of_two<T>(std::numeric_limits<T>::max_exponent / 2 - 2);
+    const Bits<T> low = magnitude(low_value), high = magnitude(high_value);
     const Bits<T> inf = magnitude(std::numeric_limits<T>::infinity());
     const bool outside = (m >= high && m < inf) || (m < low && m != 0);
     // m = 2^(E - bias) * 1.f with biased exponent E; 2^(bias - E) has biased
@@ -206,7 +202,7 @@ template <class T> inline Vec3<T> unit_axis(const Vec3<T>& axis, T angle)
     Vec3<T> a = axis;
     Rescaling<T> scaling;
     const T n = direction_length(a, scaling);
-    if (is_finite(n) && !is_zero(n)) return scale(a, guarded_quotient(T(1), n));
+    if (is_finite(n) && !is_zero(n)) return scale(a, T(1) / n);
     if (is_zero(n) && is_zero(angle)) return {T(0), T(0), T(0)};
     const T nan = is_nan(n) ? n : is_nan(angle) ? angle : undefined<T>();
     return {nan, nan, nan};
@@ -327,8 +323,8 @@ template <class T> inline void slerp(const Quat<T>& p, const Quat<T>& q, const T
     const T sin_omega = std::sin(omega);
     T ka = T(1) - t, kb = t;
     if (!is_zero(sin_omega)) {
-        ka = guarded_quotient(std::sin((T(1) - t) * omega), sin_omega);
-        kb = guarded_quotient(std::sin(t * omega), sin_omega);
+        ka = std::sin((T(1) - t) * omega) / sin_omega;
+        kb = std::sin(t * omega) / sin_omega;
     }
     r = {ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z};
 }
@@ -371,7 +367,7 @@ template <class T> inline void to_axis_angle(const Quat<T>& q, Vec3<T>& axis, T&
     }
     angle = T(2) * std::atan2(n * scaling_u.undo, std::fabs(s.w));
     const T k = std::signbit(s.w) ? -n : n;
-    axis = scale(u, guarded_quotient(T(1), k));
+    axis = scale(u, T(1) / k);
 }
 
 // The rotation vector r = angle * unit axis (SciPy's rotvec, the exponential
@@ -386,7 +382,7 @@ template <class T> inline void from_rotvec(const Vec3<T>& rotvec, Quat<T>& r)
     const T half = angle / T(2);
     T s, c;
     sin_cos(half, s, c);
-    const T k = is_zero(angle) ? T(0.5) : guarded_quotient(s, angle);
+    const T k = is_zero(angle) ? T(0.5) : s / angle;
     r = {c, rotvec.x * k, rotvec.y * k, rotvec.z * k};
 }
 
