@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import doctest
 import re
+import sys
 import types
 from pathlib import Path
 
@@ -11,10 +12,18 @@ import numpy as np
 import pytest
 
 import quaternio
-from quaternio import _functions, _quaternion
+from quaternio import _quaternion
+
+# quaternio itself, the object layer, and every module a public function lives
+# in (one per family: _algebra, _rotation, _conversions, ...).
+MODULES = sorted(
+    {quaternio, _quaternion}
+    | {sys.modules[f.__module__] for f in map(quaternio.__dict__.get, quaternio.__all__) if callable(f)},
+    key=lambda m: m.__name__,
+)
 
 
-@pytest.mark.parametrize("module", [quaternio, _functions, _quaternion], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", MODULES, ids=lambda m: m.__name__)
 def test_docstring_examples(module: types.ModuleType) -> None:
     result = doctest.testmod(
         module, extraglobs={"np": np}, optionflags=doctest.NORMALIZE_WHITESPACE

@@ -1,7 +1,10 @@
 # Type stub of the compiled core (src/quaternio/_core/module.cpp): one gufunc per
-# operation, their single-item fast paths, and the C base of Quaternion. Call them
-# through the typed functions in quaternio, which validate.
+# table row, their single-item fast paths, the kernels' condition channel, and
+# the C base of Quaternion. Call the gufuncs through the typed functions in
+# quaternio, which validate. The gufuncs are not listed one by one: each is an
+# np.ufunc named as its kernel, and the tables (_core/*.cpp) are the list.
 from collections.abc import Callable
+from types import ModuleType
 from typing import Any
 
 import numpy as np
@@ -10,7 +13,10 @@ from typing_extensions import Self
 
 _FloatArray = npt.NDArray[np.floating[Any]]
 
-single: dict[np.ufunc, Callable[[tuple[tuple[str, object, tuple[int, ...]], ...]], Any]]
+single: dict[np.ufunc, Callable[[tuple[object, ...]], Any]]
+_testing: ModuleType
+
+def take_conditions() -> list[str]: ...
 
 class QuaternionBase:
     _q: _FloatArray
@@ -18,22 +24,6 @@ class QuaternionBase:
     def __rmul__(self, other: object) -> Self: ...
     def __truediv__(self, other: object) -> Self: ...
     def __rtruediv__(self, other: object) -> Self: ...
-    def rotate(self, v: npt.ArrayLike) -> _FloatArray: ...
+    def rotate(self, v: npt.ArrayLike, /) -> _FloatArray: ...
 
-mul: np.ufunc
-conj: np.ufunc
-norm: np.ufunc
-normalize: np.ufunc
-inv: np.ufunc
-rotate: np.ufunc
-rodrigues: np.ufunc
-slerp: np.ufunc
-from_axis_angle: np.ufunc
-to_axis_angle: np.ufunc
-from_rotvec: np.ufunc
-to_rotvec: np.ufunc
-to_matrix: np.ufunc
-to_homogeneous: np.ufunc
-from_matrix: np.ufunc
-from_xyzw: np.ufunc
-to_xyzw: np.ufunc
+def __getattr__(name: str) -> np.ufunc: ...

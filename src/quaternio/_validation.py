@@ -14,26 +14,25 @@ from __future__ import annotations
 import functools
 import itertools
 import re
+import warnings
 from collections.abc import Sequence
 from typing import Any, NamedTuple, TypeAlias
 
 import numpy as np
 import numpy.typing as npt
 
+from . import _gufuncs
+
 FloatArray: TypeAlias = npt.NDArray[np.floating[Any]]
 
 QUATERNION = (4,)
-VECTOR = (3,)
-SCALAR = ()
 MATRIX3 = (3, 3)
 MATRIX4 = (4, 4)
 
 _FLOAT32 = np.dtype(np.float32)
 _FLOAT64 = np.dtype(np.float64)
-
-
-def _shape_text(core: tuple[int, ...]) -> str:
-    return "(" + ", ".join(["..."] + [str(n) for n in core]) + ")" if core else "any shape"
+# Each gufunc's single-item fast path (see _core/single.hpp).
+_SINGLE = _gufuncs.single
 
 
 def is_lazy(value: object) -> bool:
@@ -53,8 +52,12 @@ def huge_int_as_float(name: str, value: int) -> float:
 
 def as_array(name: str, value: object) -> Any:
     """``value`` as an array of real numbers: ndarrays and Dask arrays as they are."""
-    if isinstance(value, np.ndarray) or is_lazy(value):
+    if type(value) is np.ndarray or is_lazy(value):
         array: Any = value
+    elif isinstance(value, np.ndarray):
+        # A subclass (np.matrix, a user's) as a plain ndarray view: results are
+        # plain arrays, and np.matrix's 2-d rules cannot reshape them.
+        array = value.view(np.ndarray)
     else:
         if value is None:
             raise TypeError(f"{name} must be array_like of real numbers; got None")
@@ -78,11 +81,39 @@ def as_array(name: str, value: object) -> Any:
     return array
 
 
-def check_core(name: str, array: Any, core: tuple[int, ...]) -> None:
-    """Raise ValueError unless ``array.shape`` ends in ``core``."""
+Core = tuple[int | str, ...]  # a core shape: fixed sizes, or names of variable-length dimensions
+
+
+def core_text(core: Core) -> str:
+    """``(..., 4)``, ``(..., n, 4)``; "any shape" for a scalar core."""
+    return "(" + ", ".join(["..."] + [str(n) for n in core]) + ")" if core else "any shape"
+
+
+def check_core(name: str, array: Any, core: Core) -> None:
+    """Raise ValueError unless ``array.shape`` ends in ``core`` (names match any length)."""
     shape = tuple(array.shape)
-    if len(shape) < len(core) or shape[len(shape) - len(core) :] != core:
-        raise ValueError(f"{name} must have shape {_shape_text(core)}; got shape {shape}")
+    trailing = shape[len(shape) - len(core) :] if core else ()
+    if len(shape) < len(core) or any(
+        isinstance(want, int) and got != want for got, want in zip(trailing, core, strict=True)
+    ):
+        raise ValueError(f"{name} must have shape {core_text(core)}; got shape {shape}")
+
+
+def _dimension_signature(part: str) -> tuple[Core, ...]:
+    return tuple(
+        tuple(int(d) if d.isdigit() else d for d in group.split(",") if d)
+        for group in re.findall(r"\(([^)]*)\)", part)
+    )
+
+
+@functools.cache
+def core_shapes(signature: str) -> tuple[tuple[Core, ...], tuple[Core, ...]]:
+    """The input and output core shapes of a gufunc signature.
+
+    ``"(n,4),(n)->(4)"`` gives ``((("n", 4), ("n",)), ((4,),))``.
+    """
+    inputs, outputs = signature.replace(" ", "").split("->")
+    return _dimension_signature(inputs), _dimension_signature(outputs)
 
 
 def computation_dtype(values: Sequence[object], arrays: Sequence[Any]) -> np.dtype[Any]:
@@ -108,19 +139,39 @@ class Prepared(NamedTuple):
     arrays: list[Any]
     dtype: np.dtype[Any]
     batch: tuple[int, ...] | None  # None when a lazy array's shape is not known
+    lengths: dict[str, int]  # the length of each named core dimension, where known
 
 
 def _names(names: Sequence[str]) -> str:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
 
 
-def prepare(*operands: tuple[str, object, tuple[int, ...]]) -> Prepared:
+def _check_lengths(
+    operands: Sequence[tuple[str, object, Core]], arrays: Sequence[Any]
+) -> dict[str, int]:
+    """The length of each named core dimension; ValueError unless the operands agree."""
+    seen: dict[str, tuple[str, int]] = {}
+    for (name, _, core), array in zip(operands, arrays, strict=True):
+        for dim, length in zip(core, array.shape[array.ndim - len(core) :], strict=True):
+            if isinstance(dim, int) or not isinstance(length, int):
+                continue  # a fixed size, or a Dask length not known yet
+            first = seen.setdefault(dim, (name, length))
+            if first[1] != length:
+                raise ValueError(
+                    f"{first[0]} and {name} must have the same length along their "
+                    f"dimension {dim}; got {first[1]} and {length}"
+                )
+    return {dim: length for dim, (_, length) in seen.items()}
+
+
+def prepare(*operands: tuple[str, object, Core]) -> Prepared:
     """Validate ``(name, value, core_shape)`` triples for one gufunc call."""
     arrays = []
     for name, value, core in operands:
         array = as_array(name, value)
         check_core(name, array, core)
         arrays.append(array)
+    lengths = _check_lengths(operands, arrays)
     dtype = computation_dtype([value for _, value, _ in operands], arrays)
     batches = [
         tuple(array.shape[: array.ndim - len(core)])
@@ -136,7 +187,7 @@ def prepare(*operands: tuple[str, object, tuple[int, ...]]) -> Prepared:
             raise ValueError(f"{names} do not broadcast together: shapes {shapes}") from None
     else:  # a Dask array with unknown chunk sizes: Dask checks when it knows
         batch = None
-    return Prepared(arrays, dtype, batch)
+    return Prepared(arrays, dtype, batch, lengths)
 
 
 def check_out(out: object, shape: tuple[int, ...] | None) -> npt.NDArray[Any]:
@@ -187,18 +238,101 @@ def _apply_lazy(ufunc: np.ufunc, prepared: Prepared) -> Any:
     )
 
 
-def apply(
-    ufunc: np.ufunc,
-    prepared: Prepared,
-    out: object = None,
-    out_core: tuple[int, ...] = (),
-) -> Any:
-    """Call ``ufunc`` on validated operands; ``out_core`` is the result's core shape."""
+def apply(ufunc: np.ufunc, prepared: Prepared, out: object = None) -> Any:
+    """Call ``ufunc`` on validated operands, into ``out`` if given (its first output)."""
     if any(is_lazy(array) for array in prepared.arrays):
         if out is not None:
             raise TypeError("out= is not supported with Dask arrays; the result is lazy")
         return _apply_lazy(ufunc, prepared)
     if out is None:
         return ufunc(*prepared.arrays, dtype=prepared.dtype)
-    shape = None if prepared.batch is None else prepared.batch + out_core
+    out_core = core_shapes(ufunc.signature)[1][0]
+    shape = None
+    if prepared.batch is not None and all(
+        isinstance(d, int) or d in prepared.lengths for d in out_core
+    ):
+        shape = prepared.batch + tuple(
+            d if isinstance(d, int) else prepared.lengths[d] for d in out_core
+        )
     return ufunc(*prepared.arrays, out=check_out(out, shape), dtype=prepared.dtype)
+
+
+# ---------------------------------------------------------------- the call
+
+# Array dtypes that pass to a gufunc unvalidated: float32 and float64 in native order;
+# and scalars, whose dtype rules in a gufunc are ours (Python floats weak, NumPy's not).
+_DIRECT = (_FLOAT32, _FLOAT64)
+_SCALARS = (float, np.float32, np.float64)
+
+
+def _out_fits(out: object, ufunc: np.ufunc, values: Sequence[object]) -> bool:
+    """True if ``out`` is a float ndarray that NumPy would fill as we do.
+
+    A gufunc broadcasts its inputs to the shape of ``out``; quaternio instead
+    requires ``out`` to have the inputs' broadcast shape. They agree when every
+    input's batch shape is ``out``'s or empty, and at least one is ``out``'s.
+    (A read-only ``out`` is refused by the gufunc itself, before it writes.)
+    Only for fixed core shapes: a named dimension's length needs the checks.
+    """
+    if not (type(out) is np.ndarray and out.dtype in _DIRECT):
+        return False
+    in_cores, out_cores = core_shapes(ufunc.signature)
+    if not all(isinstance(d, int) for core in (*in_cores, out_cores[0]) for d in core):
+        return False
+    batch = out.shape[: out.ndim - len(out_cores[0])]
+    batches = [  # the values are ndarrays or scalars here
+        value.shape[: value.ndim - len(core)] if type(value) is np.ndarray else ()
+        for value, core in zip(values, in_cores, strict=True)
+    ]
+    return all(b in (batch, ()) for b in batches) and (batch == () or batch in batches)
+
+
+def call(
+    ufunc: np.ufunc,
+    out: Any,
+    *operands: tuple[str, object],
+    degrees_at: int | None = None,
+) -> Any:
+    """Validate ``(name, value)`` operands and apply ``ufunc`` to them.
+
+    The operands' core shapes come from ``ufunc.signature``. ``degrees_at`` is
+    the index of an operand given in degrees, converted to radians at the
+    computation's precision. A gufunc with several results gives a tuple.
+    Conditions the kernels report (see ``_gufuncs.take_conditions``) become
+    ``UserWarning``s at the caller's line.
+    """
+    values = tuple(value for _, value in operands)
+    if degrees_at is None:
+        if out is None:
+            # One item of float ndarrays: one kernel call in C (None if it is not that).
+            single = _SINGLE[ufunc](values)
+            if single is not None:
+                return single
+        # Batches of float ndarrays (or float scalars) go straight to the gufunc,
+        # whose dtype rules are ours for these inputs; anything it refuses (a
+        # wrong shape, a dtype without a loop) is diagnosed by the checks below.
+        if all(
+            (type(value) is np.ndarray and value.dtype in _DIRECT) or type(value) in _SCALARS
+            for value in values
+        ) and (out is None or _out_fits(out, ufunc, values)):
+            try:
+                direct = ufunc(*values, out=out)
+            except (ValueError, TypeError):
+                pass
+            else:
+                return direct
+    in_cores = core_shapes(ufunc.signature)[0]
+    prepared = prepare(
+        *[(name, value, core) for (name, value), core in zip(operands, in_cores, strict=True)]
+    )
+    if degrees_at is not None:
+        # Cast first: deg2rad of an int8 or float16 angle would round in float16.
+        angle = prepared.arrays[degrees_at].astype(prepared.dtype, copy=False)
+        prepared.arrays[degrees_at] = np.deg2rad(angle)
+    return apply(ufunc, prepared, out)
+
+
+def warn_conditions(stacklevel: int) -> None:
+    """Turn the conditions the kernels reported in this thread into UserWarnings."""
+    for message in _gufuncs.take_conditions():
+        warnings.warn(message, UserWarning, stacklevel=stacklevel + 1)

@@ -1,16 +1,32 @@
-// From a scalar kernel to a NumPy gufunc inner loop.
+// From a scalar kernel to a NumPy gufunc inner loop and its signature.
 //
 // A kernel `void k(const A& a, const B& b, C& c)` (inputs by const reference,
-// outputs by reference, see kernels.hpp) becomes the loop Gufunc<&k<T>>::loop:
-// for each of the n items of the outer loop it reads every input operand from
-// strided memory into a value, calls the kernel, and writes the outputs back.
-// Layout<V> says how a value of type V sits in its operand's core dimensions.
+// outputs by reference, see kernels/common.hpp) becomes the loop
+// Gufunc<&k<T>>::loop: for each of the n items of the outer loop it reads every
+// input operand from strided memory into a value, calls the kernel, and writes
+// the outputs back. Layout<V> says how a value of type V sits in its operand's
+// core dimensions, and gives the text of those dimensions, so the gufunc
+// signature ("(4),(3)->(3)") is derived from the kernel's parameter types
+// (Gufunc<K>::signature) and never typed by hand.
 //
-// Three variants of the same loop are compiled, chosen per call:
+// What a kernel's parameter list may hold:
+//   * float or double (a core shape of ()), Vec3<T> (3), Quat<T> (4),
+//     Mat3<T> (3,3), Mat4<T> (4,4): one floating-point type T per kernel;
+//   * bool and std::int64_t operands (masks, counts, indices) beside them;
+//   * Rows<V, 'n'>: a variable-length core dimension named n of V values
+//     ("(n,4)" for Rows<Quat<T>>), read through the view, or written through it
+//     for an output; operands that share the name share the length;
+//   * first, optionally, `const P&` with P derived from Parameters: data fixed
+//     per gufunc (the axes of an Euler sequence, say), passed through NumPy's
+//     loop data, so that one kernel serves many gufuncs.
+//
+// Four variants of the same loop are compiled, chosen per call:
 //   * packed core and packed outer strides (plain C-contiguous batches): constant
 //     strides throughout, which the compiler can unroll and vectorize;
+//   * the same but for one input broadcast over the rest (stride 0), read once;
 //   * packed core, any outer stride (e.g. every other quaternion of a batch);
-//   * anything else (transposed views, negative or zero strides).
+//   * anything else (transposed views, negative or zero strides), and every
+//     kernel with a Rows operand.
 // NumPy has already checked the core dimensions against the signature, so the
 // loop never sees a wrong shape; it only walks memory. NumPy also guarantees
 // aligned data for loops like these (it buffers unaligned input).
@@ -19,12 +35,15 @@
 #include <Python.h>
 #include <numpy/ndarraytypes.h>
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <string>
 #include <tuple>
 #include <type_traits>
 #include <utility>
 
-#include "kernels.hpp"
+#include "kernels/common.hpp"
 
 #if defined(__GNUC__) || defined(__clang__)
 #define QIO_INLINE_ALL __attribute__((flatten))
@@ -37,6 +56,21 @@ namespace qio {
 // The same type as NumPy's PyUFuncGenericFunction; module.cpp checks that.
 using LoopFunction = void (*)(char** args, npy_intp const* dimensions, npy_intp const* steps, void* data);
 
+// Per-gufunc constants a kernel may take as its first parameter: derive from this.
+struct Parameters {};
+
+constexpr int max_args = 6;
+
+// What NumPy's loop data pointer points to, one per gufunc (registry.hpp).
+struct LoopData {
+    const void* parameters;     // the kernel's Parameters, or nullptr
+    int dim_index[max_args];    // per operand: its first core dimension in dimensions[1:]
+};
+
+// A variable-length core dimension named Name of V values: a view into the
+// operand's memory for one item of the outer loop.
+template <class V, char Name = 'n'> class Rows;
+
 template <class T> inline T read(const char* p, npy_intp offset)
 {
     return *reinterpret_cast<const T*>(p + offset);
@@ -46,16 +80,30 @@ template <class T> inline void write(char* p, npy_intp offset, T value)
     *reinterpret_cast<T*>(p + offset) = value;
 }
 
-// Layout<V>: ncore core dimensions; packed(core) tells whether the core strides
-// are the C-contiguous ones; load/store take the core strides (ignored when
-// Packed, so the compiler sees constants).
+template <class T> constexpr char npy_type_of();
+template <> constexpr char npy_type_of<float>() { return NPY_FLOAT; }
+template <> constexpr char npy_type_of<double>() { return NPY_DOUBLE; }
+template <> constexpr char npy_type_of<bool>() { return NPY_BOOL; }
+template <> constexpr char npy_type_of<std::int64_t>() { return NPY_INT64; }
+static_assert(sizeof(bool) == sizeof(npy_bool), "NumPy's bool is one byte, as C++'s");
+
+// Layout<V>: ncore core dimensions and their text in a signature; `fixed` when
+// the core shape is known at compile time (then `size` is its packed byte size
+// and packed(core) tells whether the core strides are the C-contiguous ones);
+// load/store take the core strides (ignored when Packed, so the compiler sees
+// constants) and, for a Rows operand, the length of its named dimension.
+// Scalar is the floating-point type of the operand, or void for bool and int.
 template <class V> struct Layout {  // a scalar: no core dimension
-    static_assert(std::is_floating_point_v<V>, "kernel operands are float, double or qio:: types");
-    using Scalar = V;
+    static_assert(std::is_arithmetic_v<V>, "kernel operands are float, double, bool, int64 or qio:: types");
+    using Scalar = std::conditional_t<std::is_floating_point_v<V>, V, void>;
     static constexpr int ncore = 0;
+    static constexpr bool fixed = true;
+    static constexpr bool is_view = false;
     static constexpr npy_intp size = sizeof(V);
+    static constexpr char npy_type = npy_type_of<V>();
+    static std::string text() { return ""; }
     static bool packed(const npy_intp*) { return true; }
-    template <bool Packed> static V load(const char* p, const npy_intp*) { return read<V>(p, 0); }
+    template <bool Packed> static V load(const char* p, const npy_intp*, npy_intp) { return read<V>(p, 0); }
     template <bool Packed> static void store(char* p, const npy_intp*, const V& v) { write<V>(p, 0, v); }
 };
 
@@ -63,7 +111,11 @@ template <class V> struct Layout {  // a scalar: no core dimension
 template <class T, int N> struct VectorLayout {
     using Scalar = T;
     static constexpr int ncore = 1;
+    static constexpr bool fixed = true;
+    static constexpr bool is_view = false;
     static constexpr npy_intp size = N * sizeof(T);
+    static constexpr char npy_type = npy_type_of<T>();
+    static std::string text() { return std::to_string(N); }
     static bool packed(const npy_intp* core) { return core[0] == npy_intp(sizeof(T)); }
     template <bool Packed> static npy_intp stride(const npy_intp* core)
     {
@@ -72,7 +124,7 @@ template <class T, int N> struct VectorLayout {
 };
 
 template <class T> struct Layout<Quat<T>> : VectorLayout<T, 4> {
-    template <bool Packed> static Quat<T> load(const char* p, const npy_intp* core)
+    template <bool Packed> static Quat<T> load(const char* p, const npy_intp* core, npy_intp = 0)
     {
         const npy_intp s = Layout::template stride<Packed>(core);
         return {read<T>(p, 0), read<T>(p, s), read<T>(p, 2 * s), read<T>(p, 3 * s)};
@@ -85,7 +137,7 @@ template <class T> struct Layout<Quat<T>> : VectorLayout<T, 4> {
 };
 
 template <class T> struct Layout<Vec3<T>> : VectorLayout<T, 3> {
-    template <bool Packed> static Vec3<T> load(const char* p, const npy_intp* core)
+    template <bool Packed> static Vec3<T> load(const char* p, const npy_intp* core, npy_intp = 0)
     {
         const npy_intp s = Layout::template stride<Packed>(core);
         return {read<T>(p, 0), read<T>(p, s), read<T>(p, 2 * s)};
@@ -101,12 +153,16 @@ template <class T> struct Layout<Vec3<T>> : VectorLayout<T, 3> {
 template <class T, int N, class M> struct MatrixLayout {
     using Scalar = T;
     static constexpr int ncore = 2;
+    static constexpr bool fixed = true;
+    static constexpr bool is_view = false;
     static constexpr npy_intp size = N * N * sizeof(T);
+    static constexpr char npy_type = npy_type_of<T>();
+    static std::string text() { return std::to_string(N) + "," + std::to_string(N); }
     static bool packed(const npy_intp* core)
     {
         return core[0] == npy_intp(N * sizeof(T)) && core[1] == npy_intp(sizeof(T));
     }
-    template <bool Packed> static M load(const char* p, const npy_intp* core)
+    template <bool Packed> static M load(const char* p, const npy_intp* core, npy_intp = 0)
     {
         const npy_intp rs = Packed ? npy_intp(N * sizeof(T)) : core[0];
         const npy_intp cs = Packed ? npy_intp(sizeof(T)) : core[1];
@@ -127,55 +183,184 @@ template <class T, int N, class M> struct MatrixLayout {
 template <class T> struct Layout<Mat3<T>> : MatrixLayout<T, 3, Mat3<T>> {};
 template <class T> struct Layout<Mat4<T>> : MatrixLayout<T, 4, Mat4<T>> {};
 
-template <class T> constexpr char npy_type_of();
-template <> constexpr char npy_type_of<float>() { return NPY_FLOAT; }
-template <> constexpr char npy_type_of<double>() { return NPY_DOUBLE; }
+template <class V, char Name> class Rows {
+  public:
+    Rows() = default;
+    Rows(char* data, npy_intp count, npy_intp stride, const npy_intp* item_core)
+        : data_(data), count_(count), stride_(stride), item_core_(item_core)
+    {
+    }
+    npy_intp size() const { return count_; }
+    V operator[](npy_intp i) const { return Layout<V>::template load<false>(data_ + i * stride_, item_core_, 0); }
+    // Only through a non-const view: the kernel's outputs.
+    void set(npy_intp i, const V& v) { Layout<V>::template store<false>(data_ + i * stride_, item_core_, v); }
+
+  private:
+    char* data_ = nullptr;
+    npy_intp count_ = 0;
+    npy_intp stride_ = 0;
+    const npy_intp* item_core_ = nullptr;
+};
+
+template <class V, char Name> struct Layout<Rows<V, Name>> {
+    static_assert(Layout<V>::fixed, "one variable-length dimension per operand");
+    using Scalar = typename Layout<V>::Scalar;
+    static constexpr int ncore = 1 + Layout<V>::ncore;
+    static constexpr bool fixed = false;
+    static constexpr bool is_view = true;  // loaded for outputs too, never stored
+    static constexpr npy_intp size = 0;
+    static constexpr char npy_type = Layout<V>::npy_type;
+    static std::string text()
+    {
+        const std::string item = Layout<V>::text();
+        return std::string(1, Name) + (item.empty() ? "" : "," + item);
+    }
+    static bool packed(const npy_intp*) { return false; }
+    template <bool Packed> static Rows<V, Name> load(const char* p, const npy_intp* core, npy_intp count)
+    {
+        // A view: an output's memory is written through it.
+        return {const_cast<char*>(p), count, core[0], core + 1};
+    }
+    template <bool Packed> static void store(char*, const npy_intp*, const Rows<V, Name>&) {}
+};
+
+// A kernel's parameter list, split into its optional Parameters and its operands.
+template <class P> using Value = std::remove_cv_t<std::remove_reference_t<P>>;
+template <class P> constexpr bool is_output = !std::is_const_v<std::remove_reference_t<P>>;
+
+template <class... Ps> struct Operands {
+    static constexpr bool has_parameters = false;
+    using ParameterType = void;
+    using Tuple = std::tuple<Ps...>;
+};
+template <class P0, class... Ps> struct Operands<P0, Ps...> {
+    static constexpr bool has_parameters = std::is_base_of_v<Parameters, Value<P0>>;
+    using ParameterType = std::conditional_t<has_parameters, Value<P0>, void>;
+    using Tuple = std::conditional_t<has_parameters, std::tuple<Ps...>, std::tuple<P0, Ps...>>;
+};
+
+template <class Tuple> struct ScalarOf;
+template <class... Ps> struct ScalarOf<std::tuple<Ps...>> {
+    // The first floating-point type among the operands; all must share it.
+    using Candidates = std::tuple<typename Layout<Value<Ps>>::Scalar...>;
+    template <std::size_t I = 0> static constexpr auto pick()
+    {
+        if constexpr (I == sizeof...(Ps))
+            return static_cast<void*>(nullptr);
+        else if constexpr (!std::is_void_v<std::tuple_element_t<I, Candidates>>)
+            return std::tuple_element_t<I, Candidates>{};
+        else
+            return pick<I + 1>();
+    }
+    using type = decltype(pick());
+    static constexpr bool consistent =
+        ((std::is_void_v<typename Layout<Value<Ps>>::Scalar> ||
+          std::is_same_v<typename Layout<Value<Ps>>::Scalar, type>)&&...);
+};
 
 template <auto Kernel> struct Gufunc;
 
 template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
-    template <class P> using Value = std::remove_cv_t<std::remove_reference_t<P>>;
-    template <class P> static constexpr bool is_output = !std::is_const_v<std::remove_reference_t<P>>;
+    using Split = Operands<Params...>;
+    using Args = typename Split::Tuple;  // the operands, without the Parameters
+    static constexpr bool has_parameters = Split::has_parameters;
+    using ParameterType = typename Split::ParameterType;
 
-    static constexpr int nargs = int(sizeof...(Params));
-    static constexpr int nout = (int(is_output<Params>) + ...);
+    template <std::size_t I> using Arg = std::tuple_element_t<I, Args>;
+    template <std::size_t I> using ArgLayout = Layout<Value<Arg<I>>>;
+
+    static constexpr int nargs = int(std::tuple_size_v<Args>);
+    using Indices = std::make_index_sequence<std::size_t(nargs)>;
+
+    template <std::size_t... I> static constexpr int count_outputs(std::index_sequence<I...>)
+    {
+        return (int(is_output<Arg<I>>) + ... + 0);
+    }
+    template <std::size_t... I> static constexpr bool all_fixed(std::index_sequence<I...>)
+    {
+        return (ArgLayout<I>::fixed && ...);
+    }
+    template <std::size_t... I> static constexpr bool inputs_first(std::index_sequence<I...>)
+    {
+        bool seen_output = false, ok = true;
+        ((ok = ok && !(seen_output && !is_output<Arg<I>>), seen_output = seen_output || is_output<Arg<I>>), ...);
+        return ok;
+    }
+
+    static constexpr int nout = count_outputs(Indices{});
     static constexpr int nin = nargs - nout;
-    using Scalar = typename Layout<Value<std::tuple_element_t<0, std::tuple<Params...>>>>::Scalar;
-    static_assert((std::is_same_v<typename Layout<Value<Params>>::Scalar, Scalar> && ...),
-                  "all operands of a kernel share one floating-point type");
+    static constexpr bool fixed = all_fixed(Indices{});
+    using Scalar = typename ScalarOf<Args>::type;
+    static_assert(std::is_floating_point_v<Scalar>, "a kernel has at least one float or double operand");
+    static_assert(ScalarOf<Args>::consistent, "all floating-point operands of a kernel share one type");
     static_assert((std::is_reference_v<Params> && ...), "kernel parameters are references");
+    static_assert(inputs_first(Indices{}), "a kernel's inputs come before its outputs");
+    static_assert(nargs <= max_args, "raise max_args");
+
+    // The gufunc signature, from the operands' layouts: "(4),(3)->(3)".
+    static const char* signature()
+    {
+        static const std::string text = make_signature(Indices{});
+        return text.c_str();
+    }
+
+    // The NumPy type of each operand in order (float or double where Scalar is).
+    static constexpr char npy_type(int i) { return npy_types(Indices{})[std::size_t(i)]; }
 
     // Where operand i's core strides start within steps[nargs:].
     static constexpr int core_offset(int i)
     {
-        constexpr int ncore[] = {Layout<Value<Params>>::ncore...};
+        const auto ncore = ncores(Indices{});
         int offset = 0;
-        for (int j = 0; j < i; ++j) offset += ncore[j];
+        for (int j = 0; j < i; ++j) offset += ncore[std::size_t(j)];
         return offset;
     }
 
-    static void loop(char** args, npy_intp const* dimensions, npy_intp const* steps, void*)
+    static void loop(char** args, npy_intp const* dimensions, npy_intp const* steps, void* data)
     {
+        const auto* loop_data = static_cast<const LoopData*>(data);
         const npy_intp* core = steps + nargs;
         const npy_intp n = dimensions[0];
-        if (packed_core(core, std::index_sequence_for<Params...>{})) {
-            if (packed_outer(steps, std::index_sequence_for<Params...>{}))
-                run<true, true>(args, n, steps, core);
-            else if (!run_with_one_fixed(args, n, steps, core, std::make_index_sequence<nin>{}))
-                run<true, false>(args, n, steps, core);
-        } else {
-            run<false, false>(args, n, steps, core);
+        if constexpr (fixed) {
+            if (packed_core(core, Indices{})) {
+                if (packed_outer(steps, Indices{}))
+                    run<true, true>(args, dimensions, steps, core, loop_data, n);
+                else if (!run_with_one_fixed(args, dimensions, steps, core, loop_data, n,
+                                             std::make_index_sequence<std::size_t(nin)>{}))
+                    run<true, false>(args, dimensions, steps, core, loop_data, n);
+                return;
+            }
         }
+        run<false, false>(args, dimensions, steps, core, loop_data, n);
     }
 
   private:
+    template <std::size_t... I> static constexpr std::array<char, sizeof...(I)> npy_types(std::index_sequence<I...>)
+    {
+        return {ArgLayout<I>::npy_type...};
+    }
+    template <std::size_t... I> static constexpr std::array<int, sizeof...(I)> ncores(std::index_sequence<I...>)
+    {
+        return {ArgLayout<I>::ncore...};
+    }
+
+    template <std::size_t... I> static std::string make_signature(std::index_sequence<I...>)
+    {
+        std::string in, out;
+        const auto append = [](std::string& list, const std::string& core) {
+            list += (list.empty() ? "(" : ",(") + core + ")";
+        };
+        (append(is_output<Arg<I>> ? out : in, ArgLayout<I>::text()), ...);
+        return in + "->" + out;
+    }
+
     template <std::size_t... I> static bool packed_core(const npy_intp* core, std::index_sequence<I...>)
     {
-        return (Layout<Value<Params>>::packed(core + core_offset(I)) && ...);
+        return (ArgLayout<I>::packed(core + core_offset(int(I))) && ...);
     }
     template <std::size_t... I> static bool packed_outer(const npy_intp* steps, std::index_sequence<I...>)
     {
-        return ((steps[I] == Layout<Value<Params>>::size) && ...);
+        return ((steps[I] == ArgLayout<I>::size) && ...);
     }
 
     // One input broadcast over the others (stride 0: one quaternion rotating N
@@ -184,54 +369,61 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
     // derives from it alone (the normalized quaternion, say) once, outside the
     // loop. Returns false if no input is like that.
     template <std::size_t... F>
-    static bool run_with_one_fixed(char** args, npy_intp n, const npy_intp* steps, const npy_intp* core,
-                                   std::index_sequence<F...>)
+    static bool run_with_one_fixed(char** args, npy_intp const* dimensions, npy_intp const* steps,
+                                   const npy_intp* core, const LoopData* data, npy_intp n, std::index_sequence<F...>)
     {
-        return ((is_only_fixed<int(F)>(steps) && (run<true, true, int(F)>(args, n, steps, core), true)) || ...);
+        return ((is_only_fixed<int(F)>(steps, Indices{}) &&
+                 (run<true, true, int(F)>(args, dimensions, steps, core, data, n), true)) ||
+                ...);
     }
-    template <int Fixed> static bool is_only_fixed(const npy_intp* steps)
+    template <int Fixed, std::size_t... I> static bool is_only_fixed(const npy_intp* steps, std::index_sequence<I...>)
     {
-        constexpr npy_intp size[] = {Layout<Value<Params>>::size...};
-        for (int i = 0; i < nargs; ++i)
-            if (steps[i] != (i == Fixed ? 0 : size[i])) return false;
-        return true;
+        return ((steps[I] == (int(I) == Fixed ? 0 : ArgLayout<I>::size)) && ...);
     }
 
     template <bool PackedCore, bool PackedOuter, int Fixed = -1>
-    static void run(char** args, npy_intp n, const npy_intp* steps, const npy_intp* core)
+    static void run(char** args, npy_intp const* dimensions, npy_intp const* steps, const npy_intp* core,
+                    const LoopData* data, npy_intp n)
     {
-        run_indexed<PackedCore, PackedOuter, Fixed>(args, n, steps, core, std::index_sequence_for<Params...>{});
+        run_indexed<PackedCore, PackedOuter, Fixed>(args, dimensions, steps, core, data, n, Indices{});
     }
 
     // QIO_INLINE_ALL: the whole kernel is inlined into the loop, so that its
     // arithmetic is scheduled across items (compilers give up inlining the
     // larger kernels, slerp and from_matrix, on their own).
     template <bool PackedCore, bool PackedOuter, int Fixed, std::size_t... I>
-    QIO_INLINE_ALL static void run_indexed(char** args, npy_intp n, const npy_intp* steps, const npy_intp* core,
+    QIO_INLINE_ALL static void run_indexed(char** args, npy_intp const* dimensions, npy_intp const* steps,
+                                           const npy_intp* core, const LoopData* data, npy_intp n,
                                            std::index_sequence<I...>)
     {
         if (n <= 0) return;
         char* ptr[] = {args[I]...};
-        const npy_intp step[] = {(int(I) == Fixed ? 0 : PackedOuter ? Layout<Value<Params>>::size : steps[I])...};
+        const npy_intp step[] = {(int(I) == Fixed ? 0 : PackedOuter ? ArgLayout<I>::size : steps[I])...};
+        // The length of each operand's variable dimension (unused for fixed ones).
+        const npy_intp length[] = {(ArgLayout<I>::fixed ? 0 : dimensions[1 + data->dim_index[I]])...};
         // NumPy copies inputs that overlap an output, so a fixed input cannot
         // change while the loop writes.
-        const std::tuple<Value<Params>...> first{load<PackedCore, Params>(ptr[I], core + core_offset(I))...};
+        const std::tuple<Value<Arg<I>>...> first{
+            load<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), length[I])...};
         for (npy_intp item = 0; item < n; ++item) {
-            std::tuple<Value<Params>...> values{
+            std::tuple<Value<Arg<I>>...> values{
                 (int(I) == Fixed ? std::get<I>(first)
-                                 : load<PackedCore, Params>(ptr[I], core + core_offset(I)))...};
-            Kernel(std::get<I>(values)...);
-            (store<PackedCore, Params>(ptr[I], core + core_offset(I), std::get<I>(values)), ...);
+                                 : load<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), length[I]))...};
+            if constexpr (has_parameters)
+                Kernel(*static_cast<const ParameterType*>(data->parameters), std::get<I>(values)...);
+            else
+                Kernel(std::get<I>(values)...);
+            (store<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), std::get<I>(values)), ...);
             ((ptr[I] += step[I]), ...);
         }
     }
 
-    template <bool PackedCore, class P> static Value<P> load(const char* p, const npy_intp* core)
+    template <bool PackedCore, class P> static Value<P> load(const char* p, const npy_intp* core, npy_intp length)
     {
-        if constexpr (is_output<P>)
+        if constexpr (is_output<P> && !Layout<Value<P>>::is_view)
             return Value<P>{};  // outputs are only written
         else
-            return Layout<Value<P>>::template load<PackedCore>(p, core);
+            return Layout<Value<P>>::template load<PackedCore>(p, core, length);
     }
     template <bool PackedCore, class P> static void store(char* p, const npy_intp* core, const Value<P>& v)
     {

@@ -1,7 +1,8 @@
 // The extension module quaternio._gufuncs: registers every row of the gufunc
-// tables (algebra.cpp, rotation.cpp, conversions.cpp) as a NumPy gufunc, their
-// single-item fast paths in the dict `single` (gufunc -> function, see
-// single.hpp), and QuaternionBase (quaternion_type.cpp).
+// tables (algebra.cpp, rotation.cpp, conversions.cpp; testing.cpp into the
+// submodule _testing) as a NumPy gufunc, their single-item fast paths in the
+// dict `single` (gufunc -> function, see single.hpp), take_conditions (the
+// kernels' warning channel), and QuaternionBase (quaternion_type.cpp).
 // Nothing else happens at import: NumPy itself is left unchanged.
 #define PY_SSIZE_T_CLEAN
 // This file imports NumPy's C API; the others use it (meson.build defines
@@ -11,6 +12,7 @@
 #include <numpy/ndarrayobject.h>
 #include <numpy/ufuncobject.h>
 
+#include <string>
 #include <type_traits>
 
 #include "quaternion_type.hpp"
@@ -21,15 +23,22 @@ static_assert(std::is_same_v<qio::LoopFunction, PyUFuncGenericFunction>,
 
 namespace {
 
-void* const no_loop_data[2] = {nullptr, nullptr};
-
 int add_row(PyObject* module, PyObject* single, qio::GufuncSpec& spec)
 {
-    PyObject* ufunc = PyUFunc_FromFuncAndDataAndSignature(spec.loops, no_loop_data, spec.types, 2, spec.nin,
+    spec.loop_data[0] = spec.loop_data[1] = &spec.data;
+    PyObject* ufunc = PyUFunc_FromFuncAndDataAndSignature(spec.loops, spec.loop_data, spec.types, 2, spec.nin,
                                                           spec.nout, PyUFunc_None, spec.name, spec.doc, 0,
-                                                          spec.signature);
+                                                          spec.signature());
     if (ufunc == nullptr) return -1;
-    PyObject* fast = PyCFunction_New(&spec.single, nullptr);
+    // Which entry of the loop's dimensions[1:] is each operand's first core
+    // dimension, as NumPy numbered them in parsing the signature: the length
+    // of a variable-length (Rows) operand is read from there.
+    const auto* parsed = reinterpret_cast<PyUFuncObject*>(ufunc);
+    for (int i = 0; i < spec.nin + spec.nout; ++i)
+        spec.data.dim_index[i] = parsed->core_num_dims[i] > 0 ? parsed->core_dim_ixs[parsed->core_offsets[i]] : -1;
+    PyObject* data = PyCapsule_New(&spec.data, nullptr, nullptr);
+    PyObject* fast = data == nullptr ? nullptr : PyCFunction_New(&spec.single, data);
+    Py_XDECREF(data);
     int status = fast == nullptr ? -1 : PyDict_SetItem(single, ufunc, fast);
     Py_XDECREF(fast);
     if (status == 0) status = PyModule_AddObjectRef(module, spec.name, ufunc);
@@ -37,15 +46,56 @@ int add_row(PyObject* module, PyObject* single, qio::GufuncSpec& spec)
     return status;
 }
 
+// take_conditions(): the messages of the conditions the kernels reported in
+// this thread since the last call (see kernels/common.hpp), and clears them.
+PyObject* take_conditions(PyObject*, PyObject*)
+{
+    const unsigned reported = qio::reported_conditions;
+    qio::reported_conditions = 0;
+    PyObject* messages = PyList_New(0);
+    for (const auto& text : qio::condition_texts) {
+        if (messages == nullptr || !(reported & text.condition)) continue;
+        PyObject* message = PyUnicode_FromString(text.message);
+        if (message == nullptr || PyList_Append(messages, message) < 0) Py_CLEAR(messages);
+        Py_XDECREF(message);
+    }
+    return messages;
+}
+
+PyMethodDef module_methods[] = {
+    {"take_conditions", take_conditions, METH_NOARGS,
+     "take_conditions()\n--\n\nThe messages of the conditions reported in this thread since the last call; "
+     "clears them."},
+    {nullptr, nullptr, 0, nullptr},
+};
+
+// The module a table registers into: the extension itself or a new submodule.
+PyObject* table_module(PyObject* module, const qio::GufuncTable& table)
+{
+    if (table.module[0] == '\0') return Py_NewRef(module);
+    PyObject* existing = PyObject_GetAttrString(module, table.module);
+    if (existing != nullptr) return existing;
+    PyErr_Clear();
+    const std::string name = std::string(PyModule_GetName(module)) + "." + table.module;
+    PyObject* submodule = PyModule_New(name.c_str());
+    if (submodule == nullptr || PyModule_AddObjectRef(module, table.module, submodule) < 0) Py_CLEAR(submodule);
+    return submodule;
+}
+
 int exec_module(PyObject* module)
 {
     PyObject* single = PyDict_New();
     if (single == nullptr) return -1;
     int status = PyModule_AddObjectRef(module, "single", single);
-    for (const qio::GufuncTable* table : {&qio::algebra_gufuncs, &qio::rotation_gufuncs, &qio::conversion_gufuncs}) {
-        for (std::size_t i = 0; status == 0 && i < table->count; ++i) status = add_row(module, single, table->rows[i]);
+    for (const qio::GufuncTable* table :
+         {&qio::algebra_gufuncs, &qio::rotation_gufuncs, &qio::conversion_gufuncs, &qio::testing_gufuncs}) {
+        PyObject* target = status == 0 ? table_module(module, *table) : nullptr;
+        if (target == nullptr) status = -1;
+        for (std::size_t i = 0; status == 0 && i < table->count; ++i) status = add_row(target, single, table->rows[i]);
+        Py_XDECREF(target);
     }
     Py_DECREF(single);
+    if (status == 0) status = PyModule_AddFunctions(module, module_methods);
     if (status == 0) status = qio::add_quaternion_base(module);
     return status;
 }

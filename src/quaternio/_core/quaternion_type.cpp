@@ -2,10 +2,9 @@
 // hottest operators, so that one quaternion times another costs a C call, not
 // a trip through NumPy.
 //
-// A batch is held as its read-only (..., 4) array. A single quaternion is held
-// inline as four numbers, and its array is made only when asked for (then kept).
-// `p * q`, `p / q` and `q.rotate(v)` on single quaternions (and one vector) call
-// the kernels of kernels.hpp directly, as single.hpp does for the module
+// The storage itself (the array slot, the inline single quaternion) is the
+// template of value_object.hpp. `p * q`, `p / q` and `q.rotate(v)` on single
+// quaternions (and one vector) call the kernels of kernels/ directly, as single.hpp does for the module
 // functions; everything else, including any call whose kernel raised an IEEE
 // flag, goes to the Python methods `_mul`, `_rmul`, `_truediv`, `_rtruediv` and
 // `_rotate` of the Python subclass, which call the module functions. The
@@ -18,45 +17,20 @@
 #include <cfenv>
 
 #include "quaternion_type.hpp"
+#include "kernels/rotation.hpp"
 #include "single.hpp"
+#include "value_object.hpp"
 
 namespace qio {
 namespace {
 
-struct QuaternionObject {
-    PyObject_HEAD
-    PyObject* array;  // the read-only (..., 4) array; nullptr for a single one until asked for
-    int type;         // NPY_DOUBLE or NPY_FLOAT: a single quaternion, held in `value`; 0: a batch
-    union {
-        Quat<double> d;
-        Quat<float> f;
-    } value;
-};
+using QuaternionObject = ValueObject<Quat>;
 
 PyTypeObject* base_type = nullptr;  // set by add_quaternion_base
 
 QuaternionObject* as_quaternion(PyObject* o)
 {
     return PyObject_TypeCheck(o, base_type) ? reinterpret_cast<QuaternionObject*>(o) : nullptr;
-}
-
-template <class T> Quat<T>& inline_value(QuaternionObject* q)
-{
-    if constexpr (std::is_same_v<T, double>)
-        return q->value.d;
-    else
-        return q->value.f;
-}
-
-// A new single quaternion of `type` (the operands' Python type) holding r.
-template <class T> PyObject* new_single(PyTypeObject* type, const Quat<T>& r)
-{
-    auto* q = reinterpret_cast<QuaternionObject*>(type->tp_alloc(type, 0));
-    if (q == nullptr) return nullptr;
-    q->array = nullptr;
-    q->type = npy_type_of<T>();
-    inline_value<T>(q) = r;
-    return reinterpret_cast<PyObject*>(q);
 }
 
 // The general-case methods of the Python subclass, by name (interned at import).
@@ -69,81 +43,12 @@ PyObject* call_method(PyObject* self, Method method, PyObject* arg)
     return PyObject_CallMethodOneArg(self, method_name_objects[method], arg);
 }
 
-// ---------------------------------------------------------------- storage
-
-PyObject* get_array(PyObject* o, void*)
-{
-    auto* self = reinterpret_cast<QuaternionObject*>(o);
-    if (self->array == nullptr) {
-        if (self->type == 0) {
-            PyErr_SetString(PyExc_AttributeError, "_q");  // never initialised, as an empty slot
-            return nullptr;
-        }
-        npy_intp four = 4;
-        PyObject* owner = PyArray_SimpleNew(1, &four, self->type);
-        if (owner == nullptr) return nullptr;
-        auto* data = PyArray_BYTES(reinterpret_cast<PyArrayObject*>(owner));
-        if (self->type == NPY_DOUBLE)
-            Layout<Quat<double>>::store<true>(data, nullptr, self->value.d);
-        else
-            Layout<Quat<float>>::store<true>(data, nullptr, self->value.f);
-        // As _frozen() in _quaternion.py: a read-only view of a read-only array,
-        // which no one can make writeable again.
-        PyArray_CLEARFLAGS(reinterpret_cast<PyArrayObject*>(owner), NPY_ARRAY_WRITEABLE);
-        PyObject* view = PyArray_View(reinterpret_cast<PyArrayObject*>(owner), nullptr, nullptr);
-        Py_DECREF(owner);
-        if (view == nullptr) return nullptr;
-        PyArray_CLEARFLAGS(reinterpret_cast<PyArrayObject*>(view), NPY_ARRAY_WRITEABLE);
-        self->array = view;
-    }
-    Py_INCREF(self->array);
-    return self->array;
-}
-
-// Set once by the subclass's constructor, with a frozen float array of shape (..., 4).
-int set_array(PyObject* o, PyObject* value, void*)
-{
-    auto* self = reinterpret_cast<QuaternionObject*>(o);
-    if (value == nullptr) {
-        PyErr_SetString(PyExc_AttributeError, "cannot delete _q");
-        return -1;
-    }
-    auto* array = reinterpret_cast<PyArrayObject*>(value);
-    const int type = PyArray_Check(value) ? PyArray_TYPE(array) : -1;
-    // Read-only too: the inline copy of a single quaternion must not go stale.
-    if ((type != NPY_DOUBLE && type != NPY_FLOAT) || PyArray_NDIM(array) < 1 ||
-        PyArray_DIMS(array)[PyArray_NDIM(array) - 1] != 4 || !PyArray_ISNOTSWAPPED(array) ||
-        !PyArray_ISALIGNED(array) || PyArray_ISWRITEABLE(array)) {
-        PyErr_SetString(PyExc_TypeError,
-                        "_q must be a read-only native float32 or float64 array of shape (..., 4)");
-        return -1;
-    }
-    self->type = 0;
-    if (PyArray_NDIM(array) == 1) {
-        const char* data = PyArray_BYTES(array);
-        const npy_intp* strides = PyArray_STRIDES(array);
-        if (type == NPY_DOUBLE)
-            self->value.d = Layout<Quat<double>>::load<false>(data, strides);
-        else
-            self->value.f = Layout<Quat<float>>::load<false>(data, strides);
-        self->type = type;
-    }
-    Py_INCREF(value);
-    Py_XSETREF(self->array, value);
-    return 0;
-}
-
+char array_slot_name[] = "_q";
 PyGetSetDef getset[] = {
-    {"_q", get_array, set_array, "The read-only float array of shape (..., 4).", nullptr},
+    {array_slot_name, QuaternionObject::get_array, QuaternionObject::set_array,
+     "The read-only float array of shape (..., 4), set once.", array_slot_name},
     {nullptr, nullptr, nullptr, nullptr, nullptr},
 };
-
-void dealloc(PyObject* o)
-{
-    auto* self = reinterpret_cast<QuaternionObject*>(o);
-    Py_CLEAR(self->array);
-    Py_TYPE(o)->tp_free(o);
-}
 
 // ---------------------------------------------------------------- operators
 
@@ -151,7 +56,7 @@ void dealloc(PyObject* o)
 // path does not apply (the caller then goes to the Python method).
 template <class T> PyObject* binary(QuaternionObject* p, QuaternionObject* q, bool divide)
 {
-    Quat<T> a = inline_value<T>(p), b = inline_value<T>(q), r;
+    Quat<T> a = p->inline_value<T>(), b = q->inline_value<T>(), r;
     const bool quiet = divide ? run_quietly(
                                     [](const Quat<T>& x, const Quat<T>& y, Quat<T>& xy) {
                                         Quat<T> y_inv;
@@ -161,7 +66,7 @@ template <class T> PyObject* binary(QuaternionObject* p, QuaternionObject* q, bo
                                     a, b, r)
                               : run_quietly(mul<T>, a, b, r);
     if (!quiet) return nullptr;  // the Python method recomputes it and NumPy reports it
-    return new_single(Py_TYPE(p), r);
+    return QuaternionObject::new_single(Py_TYPE(p), r);
 }
 
 PyObject* product(PyObject* a, PyObject* b, bool divide)
@@ -212,7 +117,7 @@ template <class T> PyObject* rotate_single(QuaternionObject* self, PyObject* v)
     bool read = read_item(v, vec);
     if constexpr (std::is_same_v<T, double>) read = read || read_sequence(v, vec);
     if (!read) return nullptr;
-    Quat<T> q = inline_value<T>(self);
+    Quat<T> q = self->inline_value<T>();
     Vec3<T> r;
     if (!run_quietly(rotate<T>, q, vec, r)) return nullptr;
     return new_result(r);
@@ -230,21 +135,10 @@ PyObject* method_rotate(PyObject* o, PyObject* v)
 
 PyMethodDef methods[] = {
     {"rotate", method_rotate, METH_O,
-     "rotate(v)\n--\n\n"
+     "rotate($self, v, /)\n--\n\n"
      "``q v q⁻¹`` for vectors ``v`` of shape ``(..., 3)``; see :func:`quaternio.rotate`."},
     {nullptr, nullptr, 0, nullptr},
 };
-
-// QuaternionBase is a base class only: its operators call methods that the
-// Python subclass defines.
-PyObject* new_object(PyTypeObject* type, PyObject*, PyObject*)
-{
-    if (type == base_type) {
-        PyErr_SetString(PyExc_TypeError, "QuaternionBase is not instantiable; use quaternio.Quaternion");
-        return nullptr;
-    }
-    return type->tp_alloc(type, 0);
-}
 
 PyNumberMethods number_methods = [] {
     PyNumberMethods n{};
@@ -254,17 +148,11 @@ PyNumberMethods number_methods = [] {
 }();
 
 PyTypeObject quaternion_base_type = [] {
-    PyTypeObject t{};  // the fields not set below are zero, as PyVarObject_HEAD_INIT would leave them
-    Py_SET_REFCNT(reinterpret_cast<PyObject*>(&t), 1);
-    t.tp_name = "quaternio._gufuncs.QuaternionBase";
-    t.tp_basicsize = sizeof(QuaternionObject);
-    t.tp_dealloc = dealloc;
+    PyTypeObject t = QuaternionObject::base_type(
+        "quaternio._gufuncs.QuaternionBase", "The C storage and fast operators of quaternio.Quaternion; use Quaternion.",
+        getset);
     t.tp_as_number = &number_methods;
-    t.tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_BASETYPE;
-    t.tp_doc = "The C storage and fast operators of quaternio.Quaternion; use Quaternion.";
     t.tp_methods = methods;
-    t.tp_getset = getset;
-    t.tp_new = new_object;
     return t;
 }();
 

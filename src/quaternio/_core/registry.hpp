@@ -1,5 +1,7 @@
 // The registration tables: one row per gufunc, filled by the family files
-// (algebra.cpp, rotation.cpp, conversions.cpp) and read by module.cpp.
+// (algebra.cpp, rotation.cpp, conversions.cpp, testing.cpp) and read by
+// module.cpp. A row names a kernel template and gives a docstring; its
+// signature, operand types and loops are derived from the kernel.
 #pragma once
 
 #include <Python.h>
@@ -12,53 +14,62 @@
 
 namespace qio {
 
-// One row: a gufunc's name, signature, docstring, its float32 and float64 loops
-// (all operands of one dtype per loop), and its single-item fast path.
-constexpr int max_args = 4;
+// One row: a gufunc's name and docstring, what is derived from its kernel (the
+// signature, the float32 and float64 loops with each operand's NumPy type, the
+// single-item fast path), and the loop data NumPy passes to both loops.
 struct GufuncSpec {
     const char* name;
-    const char* signature;
     const char* doc;
+    const char* (*signature)();
     int nin;
     int nout;
     LoopFunction loops[2];
     char types[2 * max_args];
-    PyMethodDef single;  // METH_O: single_entry, see single.hpp
+    LoopData data;         // dim_index filled in by module.cpp from the parsed signature
+    void* loop_data[2];    // both &data (set by module.cpp: the row's address is final there)
+    PyMethodDef single;    // METH_O: single_entry, see single.hpp
 };
 
 template <auto KernelFloat, auto KernelDouble>
-constexpr GufuncSpec make_spec(const char* name, const char* signature, const char* doc)
+constexpr GufuncSpec make_spec(const char* name, const char* doc, const void* parameters = nullptr)
 {
     using F = Gufunc<KernelFloat>;
     using D = Gufunc<KernelDouble>;
     static_assert(F::nin == D::nin && F::nout == D::nout, "one kernel, two dtypes");
     static_assert(std::is_same_v<typename F::Scalar, float> && std::is_same_v<typename D::Scalar, double>);
-    static_assert(F::nargs <= max_args, "raise max_args");
+    static_assert(F::has_parameters == D::has_parameters);
     GufuncSpec spec{name,
-                    signature,
                     doc,
+                    &D::signature,
                     F::nin,
                     F::nout,
                     {&F::loop, &D::loop},
                     {},
+                    {parameters, {}},
+                    {nullptr, nullptr},
                     {name, &single_entry<KernelFloat, KernelDouble>, METH_O, nullptr}};
     for (int i = 0; i < F::nargs; ++i) {
-        spec.types[i] = npy_type_of<float>();
-        spec.types[F::nargs + i] = npy_type_of<double>();
+        spec.types[i] = F::npy_type(i);
+        spec.types[F::nargs + i] = D::npy_type(i);
     }
     return spec;
 }
 
-// A table row for kernel template K, instantiated for float and double.
-#define QIO_GUFUNC(K, signature, doc) ::qio::make_spec<&::qio::K<float>, &::qio::K<double>>(#K, signature, doc)
+// A table row for kernel template K, instantiated for float and double, named K.
+#define QIO_GUFUNC(K, doc) ::qio::make_spec<&::qio::K<float>, &::qio::K<double>>(#K, doc)
+// A row named `name` for kernel template K with the per-gufunc Parameters `parameters`.
+#define QIO_GUFUNC_WITH(name, K, parameters, doc) \
+    ::qio::make_spec<&::qio::K<float>, &::qio::K<double>>(name, doc, &(parameters))
 
 struct GufuncTable {
-    GufuncSpec* rows;  // not const: NumPy keeps pointers into the rows
+    const char* module;  // "": the extension module itself; else the name of a submodule
+    GufuncSpec* rows;    // not const: NumPy keeps pointers into the rows
     std::size_t count;
 };
 
 extern const GufuncTable algebra_gufuncs;
 extern const GufuncTable rotation_gufuncs;
 extern const GufuncTable conversion_gufuncs;
+extern const GufuncTable testing_gufuncs;
 
 }  // namespace qio

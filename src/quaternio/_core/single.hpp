@@ -84,18 +84,25 @@ template <class T> struct CoreShape<Mat4<T>> {
     static constexpr npy_intp dims[2] = {4, 4};
 };
 
-// The NumPy type number of an ndarray (or NumPy float scalar, which is typed
-// as strongly as an array) the fast path may read, or -1.
-inline int fast_type_of(PyObject* value)
+// The NumPy type number of an ndarray the fast path may read, or -1.
+inline int array_type_of(PyObject* value)
 {
-    if (PyArray_IsScalar(value, Double)) return NPY_DOUBLE;
-    if (PyArray_IsScalar(value, Float)) return NPY_FLOAT;
     if (!PyArray_CheckExact(value)) return -1;
     auto* array = reinterpret_cast<PyArrayObject*>(value);
     const int type = PyArray_TYPE(array);
     if ((type != NPY_DOUBLE && type != NPY_FLOAT) || !PyArray_ISNOTSWAPPED(array) || !PyArray_ISALIGNED(array))
         return -1;
     return type;
+}
+
+// The same for an ndarray or a NumPy float scalar (typed as strongly as an
+// array): the dtype an operand imposes on the call. A scalar is only ever
+// read as a scalar (read_item), never as an array.
+inline int fast_type_of(PyObject* value)
+{
+    if (PyArray_IsScalar(value, Double)) return NPY_DOUBLE;
+    if (PyArray_IsScalar(value, Float)) return NPY_FLOAT;
+    return array_type_of(value);
 }
 
 // Reads one item of value type V from `value`: an ndarray of type T with exactly
@@ -127,12 +134,12 @@ template <class V> bool read_item(PyObject* value, V& item)
             }
         }
     }
-    if (fast_type_of(value) != npy_type_of<T>()) return false;
+    if (array_type_of(value) != npy_type_of<T>()) return false;
     auto* array = reinterpret_cast<PyArrayObject*>(value);
     if (PyArray_NDIM(array) != Shape::ndim) return false;
     for (int d = 0; d < Shape::ndim; ++d)
         if (PyArray_DIMS(array)[d] != Shape::dims[d]) return false;
-    item = Layout<V>::template load<false>(PyArray_BYTES(array), PyArray_STRIDES(array));
+    item = Layout<V>::template load<false>(PyArray_BYTES(array), PyArray_STRIDES(array), 0);
     return true;
 }
 
@@ -158,26 +165,47 @@ template <class V> PyObject* new_result(const V& item)
 template <auto Kernel> struct Single;
 
 template <class... Params, void (*Kernel)(Params...)> struct Single<Kernel> {
-    template <class P> using Value = std::remove_cv_t<std::remove_reference_t<P>>;
-    template <class P> static constexpr bool is_output = !std::is_const_v<std::remove_reference_t<P>>;
+    using G = Gufunc<Kernel>;
+    using Args = typename G::Args;
+    template <std::size_t I> using Arg = std::tuple_element_t<I, Args>;
+    using Indices = typename G::Indices;
+    static constexpr int nout = G::nout;
+
+    // Only fixed shapes of float operands: anything else goes to the gufunc.
+    template <std::size_t... I> static constexpr bool supported(std::index_sequence<I...>)
+    {
+        return G::fixed && (std::is_floating_point_v<typename Layout<Value<Arg<I>>>::Scalar> && ...);
+    }
 
     // values: the input operands in order (nin of them). A new reference, None
     // for "not taken here", or nullptr with a Python error (allocation failed).
-    static PyObject* call(PyObject* const* values)
+    static PyObject* call(PyObject* const* values, const LoopData* data)
     {
-        return call_indexed(values, std::index_sequence_for<Params...>{});
+        if constexpr (supported(Indices{}))
+            return call_indexed(values, data, Indices{});
+        else
+            Py_RETURN_NONE;
     }
 
   private:
-    template <std::size_t... I> static PyObject* call_indexed(PyObject* const* values, std::index_sequence<I...>)
+    template <std::size_t... I>
+    static PyObject* call_indexed(PyObject* const* values, const LoopData* data, std::index_sequence<I...>)
     {
-        std::tuple<Value<Params>...> items{};
-        // Inputs come first in a kernel's parameter list, so input I is values[I].
-        if (!(read_input<Params>(values, I, std::get<I>(items)) && ...)) Py_RETURN_NONE;
-        if (!run_quietly(Kernel, std::get<I>(items)...)) Py_RETURN_NONE;  // the gufunc reports it
+        std::tuple<Value<Arg<I>>...> items{};
+        // Inputs come first in a kernel's operand list, so input I is values[I].
+        if (!(read_input<Arg<I>>(values, I, std::get<I>(items)) && ...)) Py_RETURN_NONE;
+        bool quiet;
+        if constexpr (G::has_parameters) {
+            const auto& parameters = *static_cast<const typename G::ParameterType*>(data->parameters);
+            quiet = run_quietly([&parameters](Value<Arg<I>>&... v) { Kernel(parameters, v...); },
+                                std::get<I>(items)...);
+        } else {
+            quiet = run_quietly(Kernel, std::get<I>(items)...);
+        }
+        if (!quiet) Py_RETURN_NONE;  // the gufunc reports it
         PyObject* results[nout] = {};
         int k = 0;
-        (collect<Params>(std::get<I>(items), results, k), ...);
+        (collect<Arg<I>>(std::get<I>(items), results, k), ...);
         for (PyObject* r : results) {
             if (r == nullptr) {  // out of memory: give back what was made
                 for (PyObject* made : results) Py_XDECREF(made);
@@ -198,8 +226,6 @@ template <class... Params, void (*Kernel)(Params...)> struct Single<Kernel> {
         }
     }
 
-    static constexpr int nout = (int(is_output<Params>) + ...);
-
     template <class P> static bool read_input(PyObject* const* values, std::size_t i, Value<P>& item)
     {
         if constexpr (is_output<P>)
@@ -218,27 +244,28 @@ template <class... Params, void (*Kernel)(Params...)> struct Single<Kernel> {
     }
 };
 
-// The METH_O entry point for the Python layer: `operands` is the tuple of
-// (name, value, core shape) triples that quaternio._functions._call receives.
-// float32 and float64 inputs are dispatched to the kernel of their type.
-template <auto KernelFloat, auto KernelDouble> PyObject* single_entry(PyObject*, PyObject* operands)
+// The METH_O entry point for the Python layer: `operands` is the tuple of the
+// call's input values, `self` a capsule holding the gufunc's LoopData (for
+// kernels with Parameters). float32 and float64 inputs are dispatched to the
+// kernel of their type.
+template <auto KernelFloat, auto KernelDouble> PyObject* single_entry(PyObject* self, PyObject* operands)
 {
     constexpr std::size_t nin = std::size_t(Gufunc<KernelDouble>::nin);
     if (!PyTuple_CheckExact(operands) || PyTuple_GET_SIZE(operands) != Py_ssize_t(nin)) Py_RETURN_NONE;
     PyObject* values[nin];
     int type = -1;
     for (std::size_t i = 0; i < nin; ++i) {
-        PyObject* operand = PyTuple_GET_ITEM(operands, i);
-        if (!PyTuple_CheckExact(operand) || PyTuple_GET_SIZE(operand) != 3) Py_RETURN_NONE;
-        values[i] = PyTuple_GET_ITEM(operand, 1);
+        values[i] = PyTuple_GET_ITEM(operands, i);
         const int t = fast_type_of(values[i]);
         if (t != -1) {
             if (type != -1 && t != type) Py_RETURN_NONE;  // mixed dtypes: NumPy's promotion decides
             type = t;
         }
     }
-    if (type == NPY_FLOAT) return Single<KernelFloat>::call(values);
-    if (type == NPY_DOUBLE) return Single<KernelDouble>::call(values);
+    const auto* data = static_cast<const LoopData*>(PyCapsule_GetPointer(self, nullptr));
+    if (data == nullptr) return nullptr;
+    if (type == NPY_FLOAT) return Single<KernelFloat>::call(values, data);
+    if (type == NPY_DOUBLE) return Single<KernelDouble>::call(values, data);
     Py_RETURN_NONE;
 }
 

@@ -1,0 +1,329 @@
+"""The conversions family: axis-angle, rotation vectors, 3x3 and 4x4 matrices,
+scalar-last storage (kernels: ``_core/kernels/conversions.hpp``; gufunc table:
+``_core/conversions.cpp``; tests: ``tests/test_conversions.py``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _gufuncs
+from ._docstrings import fill
+from ._validation import MATRIX3, MATRIX4, QUATERNION, FloatArray, apply, as_array, call, prepare
+
+__all__ = [
+    "from_axis_angle",
+    "from_matrix",
+    "from_rotvec",
+    "from_xyzw",
+    "to_axis_angle",
+    "to_homogeneous",
+    "to_matrix",
+    "to_rotvec",
+    "to_xyzw",
+]
+
+# The translation of to_homogeneous(q) without one; read-only, broadcast (stride 0).
+_NO_TRANSLATION = {np.dtype(dtype): np.zeros(3, dtype=dtype) for dtype in (np.float32, np.float64)}
+for _zeros in _NO_TRANSLATION.values():
+    _zeros.flags.writeable = False
+
+
+@fill(_gufuncs.from_axis_angle)
+def from_axis_angle(
+    axis: ArrayLike,
+    angle: ArrayLike,
+    *,
+    degrees: bool = False,
+    out: FloatArray | None = None,
+) -> FloatArray:
+    """The unit quaternion ``(cos θ/2, sin θ/2 û)`` of a rotation by θ about ``axis``.
+
+    The axis is normalized for you (without overflow for huge components). A zero
+    axis gives the identity for a zero angle and NaN, with a ``RuntimeWarning``,
+    for any other angle.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+    angle : array_like, shape (...)
+        Right-handed about ``axis``; radians unless ``degrees=True``.
+    {degrees}
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from_axis_angle([0, 0, 2], 180, degrees=True).round(12)
+    array([0., 0., 0., 1.])
+    """
+    return call(
+        _gufuncs.from_axis_angle,
+        out,
+        ("axis", axis),
+        ("angle", angle),
+        degrees_at=1 if degrees else None,
+    )
+
+
+@fill(_gufuncs.to_axis_angle)
+def to_axis_angle(q: ArrayLike, *, degrees: bool = False) -> tuple[FloatArray, FloatArray]:
+    """The axis and angle of the rotation ``q / ‖q‖``, with the angle in [0, π].
+
+    ``q`` and ``−q`` are the same rotation; the sign of ``w`` is folded into the
+    axis so the angle never exceeds π. The angle is ``2 atan2(‖u‖, |w|)``, accurate
+    near 0 and π where ``2 acos(w)`` is not. The identity has no axis: it returns
+    the axis (1, 0, 0) and angle 0. The zero quaternion is not a rotation: NaN,
+    with a ``RuntimeWarning``.
+
+    Parameters
+    ----------
+    {q}
+    degrees : bool, optional
+        Return the angle in degrees.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit vectors.
+    angle : ndarray, shape (...)
+
+    Examples
+    --------
+    >>> axis, angle = to_axis_angle([0, 0, 0, 1], degrees=True)
+    >>> axis, float(angle)
+    (array([0., 0., 1.]), 180.0)
+    """
+    axis, angle = call(_gufuncs.to_axis_angle, None, ("q", q))
+    if degrees:
+        angle = np.rad2deg(angle)
+    return axis, angle
+
+
+@fill(_gufuncs.from_rotvec)
+def from_rotvec(
+    rotvec: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None
+) -> FloatArray:
+    """The unit quaternion of a rotation vector ``r = θ û`` (angle times unit axis).
+
+    ``q = (cos θ/2, sin(θ/2) r / θ)`` with ``θ = ‖r‖``; the zero vector is the
+    identity. This is SciPy's ``Rotation.from_rotvec`` (in scalar-first order) and
+    the exponential map ``exp(r / 2)`` of robotics. ``sin(θ/2) / θ`` is accurate
+    for every angle, including tiny ones, and ``‖r‖`` is taken without overflow.
+
+    Parameters
+    ----------
+    rotvec : array_like, shape (..., 3)
+        Radians unless ``degrees=True``.
+    {degrees}
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from_rotvec([0, 0, np.pi]).round(12)
+    array([0., 0., 0., 1.])
+    """
+    return call(
+        _gufuncs.from_rotvec,
+        out,
+        ("rotvec", rotvec),
+        degrees_at=0 if degrees else None,
+    )
+
+
+@fill(_gufuncs.to_rotvec)
+def to_rotvec(q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None) -> FloatArray:
+    """The rotation vector ``θ û`` of ``q / ‖q‖``, with θ in [0, π].
+
+    The axis and angle of :func:`to_axis_angle` multiplied together, so ``q`` and
+    ``−q`` give the same vector and the identity gives the zero vector. The zero
+    quaternion is not a rotation: NaN, with a ``RuntimeWarning``.
+
+    Parameters
+    ----------
+    {q}
+    degrees : bool, optional
+        Return the vector in degrees.
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> to_rotvec([0, 0, 0, 1], degrees=True)
+    array([  0.,   0., 180.])
+    """
+    result: FloatArray = call(_gufuncs.to_rotvec, out, ("q", q))
+    if not degrees:
+        return result
+    # In place on a fresh (or the caller's) array; a lazy Dask result has no place.
+    return np.rad2deg(result, out=result) if isinstance(result, np.ndarray) else np.rad2deg(result)
+
+
+@fill(_gufuncs.to_matrix)
+def to_matrix(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """The 3x3 rotation matrix of ``q / ‖q‖``, so that ``to_matrix(q) @ v == rotate(q, v)``.
+
+    For a unit quaternion ``(q0, q1, q2, q3)``::
+
+        [q0²+q1²−q2²−q3²   2(q1q2 − q0q3)    2(q1q3 + q0q2) ]
+        [2(q1q2 + q0q3)    q0²−q1²+q2²−q3²   2(q2q3 − q0q1) ]
+        [2(q1q3 − q0q2)    2(q2q3 + q0q1)    q0²−q1²−q2²+q3²]
+
+    A non-unit ``q`` is divided by ``‖q‖²`` inside the formula, so the matrix is
+    orthonormal for any non-zero ``q``. Rotating many vectors by one quaternion
+    is cheapest through this matrix.
+
+    Parameters
+    ----------
+    {q}
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Examples
+    --------
+    >>> to_matrix([0, 0, 0, 1])  # 180° about z
+    array([[-1.,  0.,  0.],
+           [ 0., -1.,  0.],
+           [ 0.,  0.,  1.]])
+    """
+    return call(_gufuncs.to_matrix, out, ("q", q))
+
+
+@fill(_gufuncs.to_homogeneous)
+def to_homogeneous(
+    q: ArrayLike,
+    translation: ArrayLike | None = None,
+    *,
+    out: FloatArray | None = None,
+) -> FloatArray:
+    """The 4x4 homogeneous transform ``H = [R t; 0 0 0 1]``, acting as ``H @ [v, 1]``.
+
+    ``R = to_matrix(q)`` is the rotation of ``q / ‖q‖`` and ``t`` the translation
+    column (zero by default), so ``H @ [v, 1] = [R v + t, 1]``: rotate, then
+    translate.
+
+    Parameters
+    ----------
+    {q}
+    translation : array_like, shape (..., 3), optional
+        Broadcasts against the batch of ``q``.
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+
+    Examples
+    --------
+    >>> h = to_homogeneous(from_axis_angle([0, 0, 1], np.pi / 2), [1, 2, 3])
+    >>> np.allclose(h @ [1, 0, 0, 1], [1, 3, 3, 1])
+    True
+    """
+    if translation is not None:
+        t = ("translation", translation)
+        return call(_gufuncs.to_homogeneous, out, ("q", q), t)
+    ops = prepare(("q", q, QUATERNION))
+    ops.arrays.append(_NO_TRANSLATION[ops.dtype])
+    result: FloatArray = apply(_gufuncs.to_homogeneous, ops, out)
+    return result
+
+
+@fill(_gufuncs.from_matrix)
+def from_matrix(m: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """The unit quaternion, with ``w ≥ 0``, of a rotation matrix.
+
+    ``m`` is ``(..., 3, 3)``, or ``(..., 4, 4)`` of which the upper-left 3x3
+    rotation block is used (the rest is ignored). The method is Shepperd's (1978)
+    as written by Markley (2008): of the four ways to read q off the matrix, the
+    one with the largest divisor is taken, which is accurate for every angle,
+    including π where the plain trace formula divides by zero.
+
+    Input that is not a rotation is not checked (values are never inspected):
+    for a nearly orthogonal matrix the result is close to its nearest rotation;
+    for anything else (a reflection, a scaled or singular matrix) it is a unit
+    quaternion without a meaning. Orthonormalize such input first.
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 3, 3) or (..., 4, 4)
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from_matrix(np.diag([-1, -1, 1]))  # 180° about z
+    array([0., 0., 0., 1.])
+    """
+    array = as_array("m", m)
+    trailing = tuple(array.shape[-2:])
+    if trailing == MATRIX4:
+        array = array[..., :3, :3]  # a view: no copy
+    elif trailing != MATRIX3:
+        raise ValueError(
+            f"m must have shape (..., 3, 3) or (..., 4, 4); got shape {tuple(array.shape)}"
+        )
+    return call(_gufuncs.from_matrix, out, ("m", array))
+
+
+@fill(_gufuncs.from_xyzw)
+def from_xyzw(a: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Scalar-last ``(x, y, z, w)`` to quaternio's scalar-first ``(w, x, y, z)``.
+
+    For quaternions from SciPy's ``Rotation.as_quat()``, ROS, Unity, three.js and
+    Eigen's ``coeffs()``, which all store the scalar last.
+
+    Parameters
+    ----------
+    a : array_like, shape (..., 4)
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from_xyzw([1, 2, 3, 4])
+    array([4., 1., 2., 3.])
+    """
+    return call(_gufuncs.from_xyzw, out, ("a", a))
+
+
+@fill(_gufuncs.to_xyzw)
+def to_xyzw(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Scalar-first ``(w, x, y, z)`` to scalar-last ``(x, y, z, w)``.
+
+    The inverse of :func:`from_xyzw`, e.g. for ``scipy.spatial.transform.Rotation.from_quat``.
+
+    Parameters
+    ----------
+    {q}
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> to_xyzw([4, 1, 2, 3])
+    array([1., 2., 3., 4.])
+    """
+    return call(_gufuncs.to_xyzw, out, ("q", q))

@@ -1,0 +1,266 @@
+// What every kernel family builds on: the value types, the lane model, and the
+// bit-level helpers (classification, order, rescaling, reciprocals).
+//
+// Rules for the kernels (kernels/*.hpp, see docs/architecture.md):
+//  * no Python.h, no NumPy: plain C++17 on plain values, so the math can be read
+//    (and tested, tests/cpp/) without the gufunc machinery around it;
+//  * a kernel registered as a gufunc has the form
+//        void name([const Parameters& p,] const In&... inputs, Out&... outputs)
+//    inputs first, outputs last; gufunc.hpp derives the loop and the gufunc
+//    signature from that parameter list;
+//  * kernels never raise: degenerate input gives NaN and sets the IEEE flags,
+//    which NumPy reports according to np.errstate; a condition that is not a
+//    floating-point exception (gimbal lock, say) is reported with report().
+//  * the lane model: choices between values are select(mask, a, b), and masks
+//    come from the bit tests below (is_zero, is_nan, order_key, ...), never from
+//    ?: or if on values, so that one source compiles to one item now and to a
+//    batch of SIMD lanes later (where T is a lane type and a mask a lane mask).
+//
+// Conventions: a quaternion is (w, x, y, z) = w + xi + yj + zk, Hamilton's rules
+// (i^2 = j^2 = k^2 = ijk = -1). Matrices act on column vectors, rotations are
+// active and right-handed.
+#pragma once
+
+#include <cfenv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+namespace qio {
+
+template <class T> struct Quat { T w, x, y, z; };
+template <class T> struct Vec3 { T x, y, z; };
+template <class T> struct Mat3 { T m[3][3]; };  // m[row][col]
+template <class T> struct Mat4 { T m[4][4]; };  // m[row][col]
+
+// ---------------------------------------------------------------- lane model
+
+// select(mask, a, b): a where mask holds, else b. For one item a mask is a
+// bool; a lane type will give its own overloads (a blend on a lane mask), so a
+// kernel written with select compiles to either without change.
+template <class V> inline V select(bool mask, const V& a, const V& b) { return mask ? a : b; }
+
+// ---------------------------------------------------------------- conditions
+
+// What a kernel reports that is not a floating-point exception: each is a bit,
+// OR-ed into the calling thread's word by report() without a branch and read
+// (and cleared) by the Python layer after the gufunc call, which turns each
+// bit into a UserWarning with the message below. NumPy runs a gufunc's loop
+// in the thread that called it, so the word is the caller's.
+enum Condition : unsigned {
+    condition_gimbal_lock = 1u << 0,
+    condition_testing = 1u << 31,  // raised only by the _testing gufuncs
+};
+struct ConditionText {
+    Condition condition;
+    const char* message;
+};
+constexpr ConditionText condition_texts[] = {
+    {condition_gimbal_lock,
+     "gimbal lock: the first and third angles are not independent; the third angle was set to zero"},
+    {condition_testing, "a test condition was reported"},
+};
+inline thread_local unsigned reported_conditions = 0;
+inline void report(bool when, Condition condition) { reported_conditions |= when ? unsigned(condition) : 0u; }
+
+// ---------------------------------------------------------------- helpers
+
+template <class T> inline T dot(const Vec3<T>& a, const Vec3<T>& b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+template <class T> inline Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b)
+{
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+template <class T> inline Vec3<T> scale(const Vec3<T>& a, T s) { return {a.x * s, a.y * s, a.z * s}; }
+template <class T> inline Vec3<T> add(const Vec3<T>& a, const Vec3<T>& b)
+{
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T> inline Vec3<T> vector_part(const Quat<T>& q) { return {q.x, q.y, q.z}; }
+
+template <class T> inline T sum_of_squares(const Quat<T>& q)
+{
+    return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+}
+
+// The invalid-operation flag, raised on purpose where a result is undefined but
+// no arithmetic would raise it by itself (e.g. the axis of the zero quaternion).
+template <class T> inline T undefined()
+{
+    std::feraiseexcept(FE_INVALID);
+    return std::numeric_limits<T>::quiet_NaN();
+}
+
+// |x| as an unsigned integer of the same width. For non-negative floats the
+// integer order of the bits is the numeric order, so the largest magnitude of a
+// vector is an integer max: no floating-point comparison, hence no flag raised
+// by NaN, and no call to fmax, which compilers do not inline.
+template <class T> using Bits = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+template <class T> inline Bits<T> magnitude(T x)
+{
+    static_assert(sizeof(Bits<T>) == sizeof(T));
+    Bits<T> b;
+    std::memcpy(&b, &x, sizeof b);
+    return b & ~(Bits<T>(1) << (8 * sizeof(T) - 1));
+}
+// The same with NaN as 0 (NaN's bits lie above +inf's): as fmax does, a NaN
+// component is passed over, so the others are still rescaled and the NaN then
+// propagates quietly instead of beside an overflow.
+template <class T> inline Bits<T> magnitude_or_zero(T x)
+{
+    const Bits<T> m = magnitude(x);
+    return m > magnitude(std::numeric_limits<T>::infinity()) ? Bits<T>(0) : m;
+}
+// By value (std::max returns a reference, which compilers turn into a branch).
+template <class B> inline B larger(B a, B b) { return a > b ? a : b; }
+template <class T> inline Bits<T> max_magnitude(const Quat<T>& q)
+{
+    return larger(larger(magnitude_or_zero(q.w), magnitude_or_zero(q.x)),
+                  larger(magnitude_or_zero(q.y), magnitude_or_zero(q.z)));
+}
+template <class T> inline Bits<T> max_magnitude(const Vec3<T>& v)
+{
+    return larger(larger(magnitude_or_zero(v.x), magnitude_or_zero(v.y)), magnitude_or_zero(v.z));
+}
+
+// Classification and order read from the bits (see magnitude), never from a
+// floating-point comparison: these are quiet on NaN whatever instructions the
+// compiler picks (a signaling compare, which vector code often uses, would
+// raise the invalid flag for NaN input), and the compiler keeps them as integer
+// selects instead of branches, so the loops around them have no branches.
+template <class T> inline bool is_zero(T x) { return magnitude(x) == 0; }
+template <class T> inline bool is_nan(T x) { return magnitude(x) > magnitude(std::numeric_limits<T>::infinity()); }
+template <class T> inline bool is_finite(T x) { return magnitude(x) < magnitude(std::numeric_limits<T>::infinity()); }
+// A signed integer in the order of the floats: the bits, negated for a negative
+// float, -0 equal to +0. a < b iff order_key(a) < order_key(b) for non-NaN a, b
+// (a NaN gets some key; callers whose result is NaN anyway need not care).
+template <class T> inline std::make_signed_t<Bits<T>> order_key(T x)
+{
+    using Signed = std::make_signed_t<Bits<T>>;
+    const Signed m = Signed(magnitude(x));
+    return std::signbit(x) ? -m : m;
+}
+
+// 1 / n for a norm n >= 0, except that n = 0 gives 0/0 = NaN with the invalid
+// flag, as q / ||q|| would, not 1/0 = inf with the divide-by-zero flag: a
+// kernel that multiplies by a reciprocal reports what one that divides would.
+template <class T> inline T reciprocal_of_norm(T n) { return select(is_zero(n), T(0), T(1)) / n; }
+
+
+template <class T> constexpr T power_of_two(int e)
+{
+    T r = 1;
+    for (; e > 0; --e) r *= 2;
+    for (; e < 0; ++e) r /= 2;
+    return r;
+}
+
+// Components whose largest magnitude m lies in [2^(emin/2), 2^(emax/2 - 2))
+// (about 1e-154 to 3e153 in double, 1e-19 to 5e18 in float) can be squared and
+// summed without overflow, and without underflow that would matter to the sum.
+// Outside that range a vector is first multiplied by the power of two that
+// brings m to [1, 2) (as hypot and frexp would), which is exact: the direction
+// is unchanged and only components below 2^-1022 of m can lose digits. Zero,
+// infinite and NaN values keep the factor 1, so the IEEE arithmetic after them
+// produces the NaN and the flags NumPy reports. The factor is made from m's
+// exponent bits with integer arithmetic and selects: no branch, no call, no
+// floating-point comparison, so it raises no flag of its own and leaves the
+// loops around it free of branches.
+template <class T> struct Rescaling {
+    T factor;  // what the vector was multiplied by
+    T undo;    // 1 / factor, also a power of two
+};
+template <class T> inline T from_bits(Bits<T> b)
+{
+    T x;
+    std::memcpy(&x, &b, sizeof x);
+    return x;
+}
+template <class T> inline Rescaling<T> rescaling_for(Bits<T> m)
+{
+    constexpr int mantissa = std::numeric_limits<T>::digits - 1;                    // 52, 23
+    constexpr Bits<T> top = Bits<T>(2 * std::numeric_limits<T>::max_exponent - 2);  // 2046, 254: twice the bias
+    constexpr T low_value = power_of_two<T>(std::numeric_limits<T>::min_exponent / 2);
+    constexpr T high_value = power_of_two<T>(std::numeric_limits<T>::max_exponent / 2 - 2);
+    const Bits<T> low = magnitude(low_value), high = magnitude(high_value);
+    const Bits<T> inf = magnitude(std::numeric_limits<T>::infinity());
+    const bool outside = (m >= high && m < inf) || (m < low && m != 0);
+    // m = 2^(E - bias) * 1.f with biased exponent E; 2^(bias - E) has biased
+    // exponent top - E, kept within the normal range [1, top - 1] (E = 0 is a
+    // subnormal m, E = top the last binade below infinity), and 1 / factor has
+    // biased exponent top minus the factor's.
+    const Bits<T> exponent = m >> mantissa;
+    const Bits<T> e = exponent >= top ? Bits<T>(1) : exponent == 0 ? top - 1 : top - exponent;
+    const T factor = from_bits<T>(e << mantissa), undo = from_bits<T>((top - e) << mantissa);
+    return {select(outside, factor, T(1)), select(outside, undo, T(1))};
+}
+template <class T> inline Quat<T> rescaled(const Quat<T>& q, Rescaling<T>& r)
+{
+    r = rescaling_for<T>(max_magnitude(q));
+    return {q.w * r.factor, q.x * r.factor, q.y * r.factor, q.z * r.factor};
+}
+template <class T> inline Vec3<T> rescaled(const Vec3<T>& v, Rescaling<T>& r)
+{
+    r = rescaling_for<T>(max_magnitude(v));
+    return scale(v, r.factor);
+}
+
+// ||q||^2 of q or of a power-of-two rescaled copy, which then replaces q. Every
+// kernel that needs only the direction q / ||q|| (normalize, rotate, to_matrix,
+// ...) uses this: rescaling does not change the direction.
+template <class T> inline T direction_norm2(Quat<T>& q)
+{
+    Rescaling<T> r;
+    q = rescaled(q, r);
+    return sum_of_squares(q);
+}
+
+// The same for a 3-vector: the length of the copy that replaces v; v's own
+// length is that times r.undo.
+template <class T> inline T direction_length(Vec3<T>& v, Rescaling<T>& r)
+{
+    v = rescaled(v, r);
+    return std::sqrt(dot(v, v));
+}
+
+// The unit axis of an axis-angle pair. A zero axis is accepted only with a zero
+// angle, where every axis describes the same (identity) rotation. A zero axis
+// with a non-zero angle, or an infinite one, has no direction: NaN with the
+// invalid flag. A NaN axis or angle gives NaN quietly, as NaN arithmetic does.
+template <class T> inline Vec3<T> unit_axis(const Vec3<T>& axis, T angle)
+{
+    Vec3<T> a = axis;
+    Rescaling<T> scaling;
+    const T n = direction_length(a, scaling);
+    if (is_finite(n) && !is_zero(n)) return scale(a, T(1) / n);
+    if (is_zero(n) && is_zero(angle)) return {T(0), T(0), T(0)};
+    const T nan = is_nan(n) ? n : is_nan(angle) ? angle : undefined<T>();
+    return {nan, nan, nan};
+}
+
+// sin x and cos x in one call where the C library has one: glibc's sincos does
+// the argument reduction once, which makes the pair about a third cheaper.
+inline void sin_cos(double x, double& s, double& c)
+{
+#if defined(__GLIBC__)
+    ::sincos(x, &s, &c);
+#else
+    s = std::sin(x), c = std::cos(x);
+#endif
+}
+inline void sin_cos(float x, float& s, float& c)
+{
+#if defined(__GLIBC__)
+    ::sincosf(x, &s, &c);
+#else
+    s = std::sin(x), c = std::cos(x);
+#endif
+}
+
+}  // namespace qio

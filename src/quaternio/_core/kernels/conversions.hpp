@@ -1,0 +1,155 @@
+// Kernels of the conversions family: axis-angle, rotation vectors, 3x3 and 4x4
+// matrices, scalar-last storage (gufunc table: conversions.cpp; Python:
+// quaternio._conversions; tests: tests/test_conversions.py).
+#pragma once
+
+#include "common.hpp"
+
+namespace qio {
+
+
+// q = (cos(a/2), sin(a/2) u) with u = axis / ||axis||; all NaN when u is.
+template <class T> inline void from_axis_angle(const Vec3<T>& axis, const T& angle, Quat<T>& r)
+{
+    const Vec3<T> u = unit_axis(axis, angle);
+    const T half = angle / T(2);
+    T s, c;
+    sin_cos(half, s, c);
+    r = {select(is_nan(u.x), u.x, c), u.x * s, u.y * s, u.z * s};
+}
+
+// The inverse of from_axis_angle with the angle in [0, pi]: q and -q are the same
+// rotation, so the sign of w is folded into the axis. The angle comes from atan2,
+// not acos(w), which keeps full accuracy near 0 and pi and needs no unit q.
+// q is rescaled as a whole (so nothing overflows) and its vector part on its own
+// (so a rotation by 1e-200 keeps its angle). The identity has no axis; it gets
+// (1, 0, 0). The zero quaternion and infinite components are not a rotation: NaN
+// with the invalid flag. NaN components give NaN quietly.
+template <class T> inline void to_axis_angle(const Quat<T>& q, Vec3<T>& axis, T& angle)
+{
+    Rescaling<T> scaling, scaling_u;
+    const Quat<T> s = rescaled(q, scaling);
+    Vec3<T> u = vector_part(s);
+    const T n = direction_length(u, scaling_u);  // of u rescaled again
+    if (!(is_finite(n) && is_finite(s.w)) || (is_zero(n) && is_zero(s.w))) {
+        const T nan = (is_nan(n) || is_nan(s.w)) ? std::numeric_limits<T>::quiet_NaN() : undefined<T>();
+        axis = {nan, nan, nan};
+        angle = nan;
+        return;
+    }
+    if (is_zero(n)) {
+        axis = {T(1), T(0), T(0)};
+        angle = T(0);
+        return;
+    }
+    angle = T(2) * std::atan2(n * scaling_u.undo, std::fabs(s.w));
+    const T k = select(std::signbit(s.w), -n, n);
+    axis = scale(u, T(1) / k);
+}
+
+// The rotation vector r = angle * unit axis (SciPy's rotvec, the exponential
+// coordinates of robotics) to q = (cos(a/2), sin(a/2) r / a) with a = ||r||.
+// sin(a/2) / a is evaluated as it reads, which is accurate to rounding for every
+// a != 0 (sin is), and is 1/2 at a = 0. ||r|| is taken without overflow.
+template <class T> inline void from_rotvec(const Vec3<T>& rotvec, Quat<T>& r)
+{
+    Vec3<T> u = rotvec;
+    Rescaling<T> scaling;
+    const T angle = direction_length(u, scaling) * scaling.undo;
+    const T half = angle / T(2);
+    T s, c;
+    sin_cos(half, s, c);
+    // Both sides of a select are evaluated: divide by 1, not 0, where the
+    // result is not used, so the identity raises no flag.
+    const bool identity = is_zero(angle);
+    const T k = select(identity, T(0.5), s / select(identity, T(1), angle));
+    r = {c, rotvec.x * k, rotvec.y * k, rotvec.z * k};
+}
+
+// The inverse of from_rotvec: axis * angle of to_axis_angle, so the angle is in
+// [0, pi] and the identity gives the zero vector.
+template <class T> inline void to_rotvec(const Quat<T>& q, Vec3<T>& r)
+{
+    Vec3<T> axis;
+    T angle;
+    to_axis_angle(q, axis, angle);
+    r = scale(axis, angle);
+}
+
+// The rotation matrix of q / ||q||, in the form the lecture writes H:
+//   [w2+x2-y2-z2   2(xy-wz)      2(xz+wy)   ]
+//   [2(xy+wz)      w2-x2+y2-z2   2(yz-wx)   ]  / ||q||^2
+//   [2(xz-wy)      2(yz+wx)      w2-x2-y2+z2]
+template <class T> inline Mat3<T> rotation_block(const Quat<T>& q)
+{
+    Quat<T> s = q;
+    // 0/0 for the zero quaternion: NaN with the invalid flag alone, as normalize.
+    const T k = reciprocal_of_norm(direction_norm2(s));
+    const T ww = s.w * s.w, xx = s.x * s.x, yy = s.y * s.y, zz = s.z * s.z;
+    const T xy = s.x * s.y, xz = s.x * s.z, yz = s.y * s.z;
+    const T wx = s.w * s.x, wy = s.w * s.y, wz = s.w * s.z;
+    const T k2 = T(2) * k;
+    return {{{(ww + xx - yy - zz) * k, (xy - wz) * k2, (xz + wy) * k2},
+             {(xy + wz) * k2, (ww - xx + yy - zz) * k, (yz - wx) * k2},
+             {(xz - wy) * k2, (yz + wx) * k2, (ww - xx - yy + zz) * k}}};
+}
+
+template <class T> inline void to_matrix(const Quat<T>& q, Mat3<T>& r) { r = rotation_block(q); }
+
+// H = [R(q) t; 0 0 0 1], the homogeneous transform v' = R v + t.
+template <class T> inline void to_homogeneous(const Quat<T>& q, const Vec3<T>& t, Mat4<T>& r)
+{
+    const Mat3<T> m = rotation_block(q);
+    const T tt[3] = {t.x, t.y, t.z};
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) r.m[i][j] = m.m[i][j];
+        r.m[i][3] = tt[i];
+        r.m[3][i] = T(0);
+    }
+    r.m[3][3] = T(1);
+}
+
+// Rotation matrix -> unit quaternion with w >= 0, after Shepperd (1978) in the
+// form of Markley (2008, J. Guidance 31(2), 440): each of the four vectors below
+// is 4 q_k (w, x, y, z) for a rotation matrix, where q_k is w, x, y or z in turn.
+// Using the one with the largest diagonal term (1 + trace, or 1 + 2 m_kk - trace)
+// keeps the divisor at least 1/2 of its largest possible value, so no angle
+// (including pi, where the trace formula divides by ~0) loses accuracy.
+// For a matrix that is not orthogonal this is still a unit quaternion, close to
+// the nearest rotation when the matrix is close to one; it is not a projection.
+template <class T> inline void from_matrix(const Mat3<T>& a, Quat<T>& r)
+{
+    const auto& m = a.m;
+    const T tr = m[0][0] + m[1][1] + m[2][2];
+    // The six off-diagonal combinations and four diagonal terms, all computed,
+    // then one candidate selected, by comparing order keys: no branch and no
+    // floating-point comparison, so NaN input raises no flag here (and every
+    // candidate uses all six off-diagonal entries, so NaN anywhere gives NaN).
+    const T a0 = m[2][1] - m[1][2], a1 = m[0][2] - m[2][0], a2 = m[1][0] - m[0][1];
+    const T s0 = m[0][1] + m[1][0], s1 = m[0][2] + m[2][0], s2 = m[1][2] + m[2][1];
+    const T t0 = T(1) + tr, t1 = T(1) + m[0][0] - m[1][1] - m[2][2];
+    const T t2 = T(1) - m[0][0] + m[1][1] - m[2][2], t3 = T(1) - m[0][0] - m[1][1] + m[2][2];
+    const auto kt = order_key(tr), k0 = order_key(m[0][0]), k1 = order_key(m[1][1]), k2 = order_key(m[2][2]);
+    const bool use_trace = kt >= k0 && kt >= k1 && kt >= k2;
+    const bool use_x = k0 >= k1 && k0 >= k2;
+    const bool use_y = k1 >= k2;
+    const Quat<T> q = select(use_trace, Quat<T>{t0, a0, a1, a2},
+                             select(use_x, Quat<T>{a0, t1, s0, s1},
+                                    select(use_y, Quat<T>{a1, s0, t2, s2}, Quat<T>{a2, s1, s2, t3})));
+    Quat<T> unit = q;
+    const T len = std::sqrt(direction_norm2(unit));
+    // An infinite candidate (from infinite input) has no direction: NaN in
+    // every component, w included (1 / inf = 0 would make w zero).
+    const T k = select(is_finite(len), std::copysign(reciprocal_of_norm(len), unit.w),
+                       std::numeric_limits<T>::quiet_NaN());
+    r = {unit.w * k, unit.x * k, unit.y * k, unit.z * k};
+}
+
+
+// Scalar-last (x, y, z, w), as SciPy, ROS, Unity, three.js and Eigen's coeffs()
+// store it, to scalar-first (w, x, y, z), and back. The operand of from_xyzw is
+// read in memory order, so its fields w, x, y, z hold the stored x, y, z, w.
+template <class T> inline void from_xyzw(const Quat<T>& a, Quat<T>& r) { r = {a.z, a.w, a.x, a.y}; }
+template <class T> inline void to_xyzw(const Quat<T>& q, Quat<T>& r) { r = {q.x, q.y, q.z, q.w}; }
+
+}  // namespace qio

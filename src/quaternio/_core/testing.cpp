@@ -1,0 +1,90 @@
+// Gufuncs that exercise the loop template itself (tests/test_gufunc_template.py),
+// registered in the submodule quaternio._gufuncs._testing and nowhere public:
+// variable-length core dimensions, per-gufunc Parameters, bool and int64
+// operands, and the condition (warning) channel. Their kernels are here, not
+// in kernels/, because they are not part of the library's mathematics.
+#include <cstdint>
+
+#include "registry.hpp"
+
+namespace qio {
+
+// "(n,4),(n)->(4)": sum of w_i q_i over a variable-length core dimension.
+template <class T> inline void weighted_sum(const Rows<Quat<T>>& q, const Rows<T>& w, Quat<T>& r)
+{
+    r = {T(0), T(0), T(0), T(0)};
+    for (npy_intp i = 0; i < q.size(); ++i) {
+        const Quat<T> a = q[i];
+        const T k = w[i];
+        r = {r.w + k * a.w, r.x + k * a.x, r.y + k * a.y, r.z + k * a.z};
+    }
+}
+
+// "(n,4)->(n,4)": running sums, written through an output view.
+template <class T> inline void running_sum(const Rows<Quat<T>>& q, Rows<Quat<T>>& r)
+{
+    Quat<T> total = {T(0), T(0), T(0), T(0)};
+    for (npy_intp i = 0; i < q.size(); ++i) {
+        const Quat<T> a = q[i];
+        total = {total.w + a.w, total.x + a.x, total.y + a.y, total.z + a.z};
+        r.set(i, total);
+    }
+}
+
+// "(m),(n,3)->()": two named dimensions beside a fixed one: sum a_i times the
+// sum of all components of the vectors.
+template <class T> inline void two_lengths(const Rows<T, 'm'>& a, const Rows<Vec3<T>, 'n'>& v, T& r)
+{
+    T sa = T(0), sv = T(0);
+    for (npy_intp i = 0; i < a.size(); ++i) sa += a[i];
+    for (npy_intp i = 0; i < v.size(); ++i) sv += v[i].x + v[i].y + v[i].z;
+    r = sa * sv;
+}
+
+// "(4)->(4)": q times a factor fixed per gufunc, through the loop data.
+struct Factor : Parameters {
+    double factor;
+};
+constexpr Factor twice{{}, 2.0};
+constexpr Factor thrice{{}, 3.0};
+template <class T> inline void scaled(const Factor& p, const Quat<T>& q, Quat<T>& r)
+{
+    const T k = T(p.factor);
+    r = {q.w * k, q.x * k, q.y * k, q.z * k};
+}
+
+// "(4),()->()": component `index` of q (int64 operand); NaN outside 0..3.
+template <class T> inline void component(const Quat<T>& q, const std::int64_t& index, T& r)
+{
+    const T c[4] = {q.w, q.x, q.y, q.z};
+    const bool inside = index >= 0 && index < 4;
+    r = select(inside, c[select(inside, index, std::int64_t(0))], std::numeric_limits<T>::quiet_NaN());
+}
+
+// "(4)->()": whether any component is NaN (bool output).
+template <class T> inline void has_nan(const Quat<T>& q, bool& r)
+{
+    r = is_nan(q.w) || is_nan(q.x) || is_nan(q.y) || is_nan(q.z);
+}
+
+// "()->()": x itself, reporting condition_testing where x < 0.
+template <class T> inline void report_negative(const T& x, T& r)
+{
+    report(order_key(x) < 0, condition_testing);
+    r = x;
+}
+
+static GufuncSpec rows[] = {
+    QIO_GUFUNC(weighted_sum, "weighted_sum(q, w): sum of w_i q_i (a test of variable-length dimensions)."),
+    QIO_GUFUNC(running_sum, "running_sum(q): running sums (a test of variable-length outputs)."),
+    QIO_GUFUNC(two_lengths, "two_lengths(a, v): sum(a) * sum(v) (a test of two named dimensions)."),
+    QIO_GUFUNC_WITH("twice", scaled, twice, "twice(q): 2 q (a test of per-gufunc parameters)."),
+    QIO_GUFUNC_WITH("thrice", scaled, thrice, "thrice(q): 3 q (a test of per-gufunc parameters)."),
+    QIO_GUFUNC(component, "component(q, index): one component (a test of int64 operands)."),
+    QIO_GUFUNC(has_nan, "has_nan(q): any component NaN (a test of bool outputs)."),
+    QIO_GUFUNC(report_negative, "report_negative(x): x, reporting a condition for x < 0 (a test of conditions)."),
+};
+
+const GufuncTable testing_gufuncs = {"_testing", rows, sizeof(rows) / sizeof(rows[0])};
+
+}  // namespace qio

@@ -1,0 +1,168 @@
+// The C storage of quaternio's value objects (Quaternion now, DualQuaternion
+// over (..., 8) next): a template over the item type, so that each object
+// type adds only its fast operators (quaternion_type.cpp).
+//
+// An object holds one read-only float array of shape (..., N) (N the item's
+// component count: 4 for Quat). A single item is also held inline, as N
+// numbers, and its array is made only when first asked for (then kept), so
+// the fast operators read and write plain values. The array is set once, by
+// the Python constructor, and must own its data through a chain of read-only
+// arrays: no one else holds a writeable view of it, so the inline copy can
+// never go stale.
+#pragma once
+
+#include <Python.h>
+#include <numpy/arrayobject.h>
+
+#include <type_traits>
+
+#include "gufunc.hpp"
+
+namespace qio {
+
+template <template <class> class Item> struct ValueObject {
+    PyObject_HEAD
+    PyObject* array;  // the read-only (..., N) array; nullptr for a single one until asked for
+    int type;         // NPY_DOUBLE or NPY_FLOAT: a single item, held in `value`; 0: a batch (or unset)
+    union {
+        Item<double> d;
+        Item<float> f;
+    } value;
+
+    static constexpr npy_intp components = Layout<Item<double>>::size / npy_intp(sizeof(double));
+
+    template <class T> Item<T>& inline_value()
+    {
+        if constexpr (std::is_same_v<T, double>)
+            return value.d;
+        else
+            return value.f;
+    }
+
+    bool is_set() const { return array != nullptr || type != 0; }
+
+    // A new single object of Python type `cls` holding r.
+    template <class T> static PyObject* new_single(PyTypeObject* cls, const Item<T>& r)
+    {
+        auto* o = reinterpret_cast<ValueObject*>(cls->tp_alloc(cls, 0));
+        if (o == nullptr) return nullptr;
+        o->array = nullptr;
+        o->type = npy_type_of<T>();
+        o->template inline_value<T>() = r;
+        return reinterpret_cast<PyObject*>(o);
+    }
+
+    // ---------------------------------------------------------------- the array slot
+
+    static PyObject* get_array(PyObject* o, void* name)
+    {
+        auto* self = reinterpret_cast<ValueObject*>(o);
+        if (self->array == nullptr) {
+            if (self->type == 0) {
+                PyErr_SetString(PyExc_AttributeError, static_cast<const char*>(name));  // as an empty slot
+                return nullptr;
+            }
+            npy_intp n = components;
+            PyObject* owner = PyArray_SimpleNew(1, &n, self->type);
+            if (owner == nullptr) return nullptr;
+            auto* data = PyArray_BYTES(reinterpret_cast<PyArrayObject*>(owner));
+            if (self->type == NPY_DOUBLE)
+                Layout<Item<double>>::template store<true>(data, nullptr, self->value.d);
+            else
+                Layout<Item<float>>::template store<true>(data, nullptr, self->value.f);
+            // As _frozen() in _quaternion.py: a read-only view of a read-only array,
+            // which no one can make writeable again.
+            PyArray_CLEARFLAGS(reinterpret_cast<PyArrayObject*>(owner), NPY_ARRAY_WRITEABLE);
+            PyObject* view = PyArray_View(reinterpret_cast<PyArrayObject*>(owner), nullptr, nullptr);
+            Py_DECREF(owner);
+            if (view == nullptr) return nullptr;
+            PyArray_CLEARFLAGS(reinterpret_cast<PyArrayObject*>(view), NPY_ARRAY_WRITEABLE);
+            self->array = view;
+        }
+        return Py_NewRef(self->array);
+    }
+
+    // True if `array` and every array it views are read-only and the last of
+    // them owns its memory: nothing can write to it any more.
+    static bool owns_frozen_data(PyArrayObject* array)
+    {
+        for (;;) {
+            if (PyArray_ISWRITEABLE(array)) return false;
+            PyObject* base = PyArray_BASE(array);
+            if (base == nullptr) return PyArray_CHKFLAGS(array, NPY_ARRAY_OWNDATA);
+            if (!PyArray_Check(base)) return false;  // a buffer someone else may write
+            array = reinterpret_cast<PyArrayObject*>(base);
+        }
+    }
+
+    // Set once by the Python constructor, with a frozen float array of shape (..., N).
+    static int set_array(PyObject* o, PyObject* value, void* name)
+    {
+        auto* self = reinterpret_cast<ValueObject*>(o);
+        if (value == nullptr) {
+            PyErr_Format(PyExc_AttributeError, "cannot delete %s", static_cast<const char*>(name));
+            return -1;
+        }
+        if (self->is_set()) {
+            PyErr_Format(PyExc_AttributeError, "%s is set once, when the object is made; it is immutable",
+                         static_cast<const char*>(name));
+            return -1;
+        }
+        auto* array = reinterpret_cast<PyArrayObject*>(value);
+        const int type = PyArray_Check(value) ? PyArray_TYPE(array) : -1;
+        if ((type != NPY_DOUBLE && type != NPY_FLOAT) || PyArray_NDIM(array) < 1 ||
+            PyArray_DIMS(array)[PyArray_NDIM(array) - 1] != components || !PyArray_ISNOTSWAPPED(array) ||
+            !PyArray_ISALIGNED(array) || !owns_frozen_data(array)) {
+            PyErr_Format(PyExc_TypeError,
+                         "%s must be a native float32 or float64 array of shape (..., %d) that is read-only "
+                         "and owns its data (through read-only views only)",
+                         static_cast<const char*>(name), int(components));
+            return -1;
+        }
+        if (PyArray_NDIM(array) == 1) {
+            const char* data = PyArray_BYTES(array);
+            const npy_intp* strides = PyArray_STRIDES(array);
+            if (type == NPY_DOUBLE)
+                self->value.d = Layout<Item<double>>::template load<false>(data, strides, 0);
+            else
+                self->value.f = Layout<Item<float>>::template load<false>(data, strides, 0);
+            self->type = type;
+        }
+        self->array = Py_NewRef(value);
+        return 0;
+    }
+
+    static void dealloc(PyObject* o)
+    {
+        auto* self = reinterpret_cast<ValueObject*>(o);
+        Py_CLEAR(self->array);
+        Py_TYPE(o)->tp_free(o);
+    }
+
+    // A base class only: its operators call methods that the Python subclass defines.
+    static PyObject* new_object(PyTypeObject* cls, PyObject*, PyObject*)
+    {
+        if (cls->tp_base == &PyBaseObject_Type) {
+            PyErr_Format(PyExc_TypeError, "%s is not instantiable; use its Python subclass", cls->tp_name);
+            return nullptr;
+        }
+        return cls->tp_alloc(cls, 0);
+    }
+
+    // The type object, less what each value type adds (name, doc, numbers, methods).
+    static PyTypeObject base_type(const char* name, const char* doc, PyGetSetDef* getset)
+    {
+        PyTypeObject t{};  // the fields not set here are zero, as PyVarObject_HEAD_INIT would leave them
+        Py_SET_REFCNT(reinterpret_cast<PyObject*>(&t), 1);
+        t.tp_name = name;
+        t.tp_basicsize = sizeof(ValueObject);
+        t.tp_dealloc = dealloc;
+        t.tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_BASETYPE;
+        t.tp_doc = doc;
+        t.tp_getset = getset;
+        t.tp_new = new_object;
+        return t;
+    }
+};
+
+}  // namespace qio

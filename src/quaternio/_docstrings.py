@@ -1,0 +1,50 @@
+"""Docstring fragments for the parameters every function has, filled in once.
+
+A typed function's docstring writes ``{q}``, ``{out}`` or ``{degrees}`` alone on
+a line where the parameter's entry goes; :func:`fill` replaces each with the
+entry below, indented as the placeholder is. The shape in ``out``'s entry comes
+from the gufunc's signature, so it cannot disagree with what the call checks.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from typing import TypeVar
+
+import numpy as np
+
+from ._validation import core_shapes, core_text
+
+F = TypeVar("F", bound=Callable[..., object])
+
+_Q = """q : array_like, shape (..., 4)
+    Quaternions ``(w, x, y, z) = w + xi + yj + zk``, scalar first."""
+
+_OUT = """out : ndarray, shape {shape}, optional
+    Where to write the result: a writeable float32 or float64 array of the
+    inputs' broadcast batch shape. Returned."""
+
+_DEGREES = """degrees : bool, optional
+    Angles in degrees instead of radians (default ``False``)."""
+
+_PLACEHOLDER = re.compile(r"^([ \t]*)\{(q|out|degrees)\}[ \t]*$", re.MULTILINE)
+
+
+def _indented(text: str, indent: str) -> str:
+    return "\n".join(indent + line if line else line for line in text.splitlines())
+
+
+def fill(ufunc: np.ufunc) -> Callable[[F], F]:
+    """Decorator: fill the placeholders of a function's docstring for ``ufunc``."""
+    shape = core_text(core_shapes(ufunc.signature)[1][0]).replace("any shape", "(...)")
+    fragments = {"q": _Q, "out": _OUT.format(shape=shape), "degrees": _DEGREES}
+
+    def decorate(function: F) -> F:
+        doc = function.__doc__ or ""
+        function.__doc__ = _PLACEHOLDER.sub(
+            lambda match: _indented(fragments[match.group(2)], match.group(1)), doc
+        )
+        return function
+
+    return decorate
