@@ -18,7 +18,11 @@ from quaternio import _quaternion
 # in (one per family: _algebra, _rotation, _conversions, ...).
 MODULES = sorted(
     {quaternio, _quaternion}
-    | {sys.modules[f.__module__] for f in map(quaternio.__dict__.get, quaternio.__all__) if callable(f)},
+    | {
+        sys.modules[f.__module__]
+        for f in map(quaternio.__dict__.get, quaternio.__all__)
+        if callable(f)
+    },
     key=lambda m: m.__name__,
 )
 

@@ -274,6 +274,52 @@ def test_array_is_read_only():
     assert q.array[0, 0] == 1.0
 
 
+@pytest.mark.parametrize("batch", [(), (2,)])
+def test_the_array_slot_is_set_once(batch):
+    # It was reassignable: afterwards .array showed one quaternion while `*`
+    # computed with the inline copy of another.
+    q = Quaternion(np.zeros((*batch, 4)))
+    other = np.array([5.0, 6.0, 7.0, 8.0])
+    other.flags.writeable = False
+    with pytest.raises(AttributeError, match="set once"):
+        q._q = other
+    assert q.array.tolist() == np.zeros((*batch, 4)).tolist()
+    if not batch:
+        assert (q * Quaternion(1.0)).array.tolist() == [0.0, 0.0, 0.0, 0.0]
+
+
+def test_the_array_slot_refuses_a_read_only_view_of_a_writeable_array():
+    data = np.array([1.0, 2.0, 3.0, 4.0])
+    view = data.view()
+    view.flags.writeable = False  # read-only itself, but data can still change it
+    q = Quaternion.__new__(Quaternion)
+    with pytest.raises(TypeError, match="owns its data"):
+        q._q = view
+    buffer = np.frombuffer(bytearray(32), dtype=np.float64)  # memory NumPy does not own
+    with pytest.raises(TypeError, match="owns its data"):
+        q._q = buffer
+
+
+def test_a_quaternion_never_shares_memory_with_its_input():
+    data = np.array([[1.0, 2.0, 3.0, 4.0]])
+    q = Quaternion(data)
+    assert not np.shares_memory(q.array, data)
+    data[0, 0] = 9.0
+    assert q.array[0, 0] == 1.0
+
+
+def test_rotate_takes_its_vector_positionally_as_its_signature_says():
+    import inspect
+
+    signature = inspect.signature(Quaternion.rotate)
+    assert [p.kind for p in signature.parameters.values()] == [
+        inspect.Parameter.POSITIONAL_ONLY,
+        inspect.Parameter.POSITIONAL_ONLY,
+    ]
+    with pytest.raises(TypeError):
+        Quaternion(1.0).rotate(v=[1.0, 0.0, 0.0])
+
+
 @pytest.mark.parametrize("name", ["w", "x", "y", "z", "scalar", "vector"])
 def test_component_views_of_a_batch_are_read_only(name):
     q = Quaternion(np.arange(8.0).reshape(2, 4))

@@ -14,10 +14,15 @@ True
 True
 """
 
-from . import _functions
-from ._functions import *  # noqa: F403  (the module functions; see _functions.__all__)
+# The module functions, one private module per family (each lists its own in __all__).
+from . import _algebra, _conversions, _rotation
+from ._algebra import *  # noqa: F403
+from ._conversions import *  # noqa: F403
 from ._quaternion import Quaternion, i, j, k
+from ._rotation import *  # noqa: F403
 from ._version import __version__
 
 __all__ = ["Quaternion", "__version__", "i", "j", "k"]
-__all__ += _functions.__all__
+__all__ += _algebra.__all__
+__all__ += _rotation.__all__
+__all__ += _conversions.__all__

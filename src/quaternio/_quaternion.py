@@ -21,7 +21,7 @@ from typing import Any, SupportsIndex, overload
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike
 
-from . import _functions as f
+from . import _algebra, _conversions, _rotation
 from ._gufuncs import QuaternionBase
 from ._notation import format_quaternion, parse_quaternion
 from ._validation import (
@@ -187,7 +187,7 @@ class Quaternion(QuaternionBase):
         >>> Quaternion.from_axis_angle([0, 0, 1], 180, degrees=True).isclose(Quaternion(0, 0, 0, 1))
         True
         """
-        return cls._wrap(f.from_axis_angle(axis, angle, degrees=degrees))
+        return cls._wrap(_conversions.from_axis_angle(axis, angle, degrees=degrees))
 
     @classmethod
     def from_matrix(cls, m: ArrayLike) -> Quaternion:
@@ -196,7 +196,7 @@ class Quaternion(QuaternionBase):
         >>> Quaternion.from_matrix(np.eye(3))
         Quaternion(1 + 0i + 0j + 0k)
         """
-        return cls._wrap(f.from_matrix(m))
+        return cls._wrap(_conversions.from_matrix(m))
 
     # ---------------------------------------------------------------- views
 
@@ -340,7 +340,7 @@ class Quaternion(QuaternionBase):
     def _mul(self, other: object) -> Any:
         array = self._other(other)
         if array is not None:
-            return Quaternion._wrap(f.mul(self._q, array))
+            return Quaternion._wrap(_algebra.mul(self._q, array))
         if (real := _real(other)) is not None:
             return Quaternion._wrap(self._q * real)
         return NotImplemented
@@ -353,14 +353,14 @@ class Quaternion(QuaternionBase):
     def _truediv(self, other: object) -> Any:
         array = self._other(other)
         if array is not None:
-            return Quaternion._wrap(f.mul(self._q, f.inv(array)))
+            return Quaternion._wrap(_algebra.mul(self._q, _algebra.inv(array)))
         if (real := _real(other)) is not None:
             return Quaternion._wrap(self._q / real)
         return NotImplemented
 
     def _rtruediv(self, other: object) -> Any:
         if (real := _real(other)) is not None:
-            return Quaternion._wrap(f.inv(self._q) * real)
+            return Quaternion._wrap(_algebra.inv(self._q) * real)
         return NotImplemented
 
     def __abs__(self) -> float | FloatArray:
@@ -393,19 +393,19 @@ class Quaternion(QuaternionBase):
 
     def conj(self) -> Quaternion:
         """The conjugate ``(s, −u)``; see :func:`quaternio.conj`."""
-        return Quaternion._wrap(f.conj(self._q))
+        return Quaternion._wrap(_algebra.conj(self._q))
 
     def inverse(self) -> Quaternion:
         """``q⁻¹ = q̄ / ‖q‖²``; see :func:`quaternio.inv`."""
-        return Quaternion._wrap(f.inv(self._q))
+        return Quaternion._wrap(_algebra.inv(self._q))
 
     def norm(self) -> float | FloatArray:
         """``‖q‖``, a float for a single quaternion; see :func:`quaternio.norm`."""
-        return _scalar_or_array(np.asarray(f.norm(self._q)))
+        return _scalar_or_array(np.asarray(_algebra.norm(self._q)))
 
     def normalized(self) -> Quaternion:
         """The versor ``q / ‖q‖``; see :func:`quaternio.normalize`."""
-        return Quaternion._wrap(f.normalize(self._q))
+        return Quaternion._wrap(_algebra.normalize(self._q))
 
     def isclose(
         self,
@@ -434,19 +434,19 @@ class Quaternion(QuaternionBase):
 
     def _rotate(self, v: ArrayLike) -> FloatArray:
         # rotate(v) is QuaternionBase's; this is its general case.
-        return f.rotate(self._q, v)
+        return _rotation.rotate(self._q, v)
 
     def to_matrix(self) -> FloatArray:
         """The 3x3 rotation matrix; see :func:`quaternio.to_matrix`."""
-        return f.to_matrix(self._q)
+        return _conversions.to_matrix(self._q)
 
     def to_homogeneous(self, translation: ArrayLike | None = None) -> FloatArray:
         """The 4x4 homogeneous transform; see :func:`quaternio.to_homogeneous`."""
-        return f.to_homogeneous(self._q, translation)
+        return _conversions.to_homogeneous(self._q, translation)
 
     def to_axis_angle(self, degrees: bool = False) -> tuple[FloatArray, FloatArray]:
         """``(axis, angle)`` with the angle in [0, π]; see :func:`quaternio.to_axis_angle`."""
-        return f.to_axis_angle(self._q, degrees=degrees)
+        return _conversions.to_axis_angle(self._q, degrees=degrees)
 
 
 def _indexed_axes(key: object) -> int:

@@ -5,12 +5,11 @@ gufunc table: ``_core/rotation.cpp``; tests: ``tests/test_rotation.py``).
 
 from __future__ import annotations
 
-import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _gufuncs
-from ._docstrings import fill
 from ._conversions import from_axis_angle  # noqa: F401  (the doctests use it)
+from ._docstrings import fill
 from ._validation import FloatArray, call
 
 __all__ = [

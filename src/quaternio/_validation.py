@@ -292,7 +292,7 @@ def call(
     out: Any,
     *operands: tuple[str, object],
     degrees_at: int | None = None,
-) -> Any:
+) -> FloatArray:
     """Validate ``(name, value)`` operands and apply ``ufunc`` to them.
 
     The operands' core shapes come from ``ufunc.signature``. ``degrees_at`` is
@@ -305,7 +305,7 @@ def call(
     if degrees_at is None:
         if out is None:
             # One item of float ndarrays: one kernel call in C (None if it is not that).
-            single = _SINGLE[ufunc](values)
+            single: FloatArray | None = _SINGLE[ufunc](values)
             if single is not None:
                 return single
         # Batches of float ndarrays (or float scalars) go straight to the gufunc,
@@ -316,7 +316,7 @@ def call(
             for value in values
         ) and (out is None or _out_fits(out, ufunc, values)):
             try:
-                direct = ufunc(*values, out=out)
+                direct: FloatArray = ufunc(*values, out=out)
             except (ValueError, TypeError):
                 pass
             else:
@@ -329,7 +329,8 @@ def call(
         # Cast first: deg2rad of an int8 or float16 angle would round in float16.
         angle = prepared.arrays[degrees_at].astype(prepared.dtype, copy=False)
         prepared.arrays[degrees_at] = np.deg2rad(angle)
-    return apply(ufunc, prepared, out)
+    result: FloatArray = apply(ufunc, prepared, out)
+    return result
 
 
 def warn_conditions(stacklevel: int) -> None:

@@ -3,7 +3,6 @@ py.install_sources(
   '_algebra.py',
   '_conversions.py',
   '_docstrings.py',
-  '_functions.py',
   '_notation.py',
   '_quaternion.py',
   '_rotation.py',
