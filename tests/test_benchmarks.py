@@ -7,31 +7,19 @@ that the peers agree with quaternio, and that a missing peer is skipped cleanly.
 
 from __future__ import annotations
 
-import importlib.util
+import importlib
 import sys
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from types import ModuleType
 from typing import Any
 
+import numpy as np
 import pytest
 
 import quaternio as qn
 
-BENCH = Path(__file__).resolve().parent.parent / "benchmarks" / "bench_core.py"
-OPS = {
-    "mul", "conj", "normalize", "inv", "rotate", "rotate1", "to_matrix", "from_matrix",
-    "from_axis_angle", "from_rotvec", "slerp",
-}  # fmt: skip
-LATENCY_OPS = {"mul", "rotate", "rotate1", "to_matrix", "from_axis_angle"}
-# The ops each library has a call for; the rest of its cells are "—".
-HAS = {
-    "quaternio": OPS,
-    "Quaternion": OPS - {"from_rotvec", "slerp"},
-    "scipy": OPS - {"conj"},
-    "numpy-quaternion": OPS,
-    "quaternionic": OPS,
-    "rowan": OPS - {"from_rotvec"},
-}
+BENCHMARKS = Path(__file__).resolve().parent.parent / "benchmarks"
 # Tiny sizes, and every dtype and code path (--quick also times the slow peer calls).
 ARGV = ["--quick", "--n", "200", "--repeat", "1", "--dask-n", "4000", "--threads-n", "400"]
 # The modules that make each optional library; a run hides some of them.
@@ -46,28 +34,39 @@ MODULES = {
 HIDDEN = {name: [name] for name in MODULES} | {"all but scipy": [*MODULES][1:]}
 
 
-def _load(monkeypatch: pytest.MonkeyPatch) -> ModuleType:
-    # benchmarks/ is not a package: load the script by path. It goes into sys.modules
-    # while it runs (dataclasses look their module up there), and out again afterwards.
-    spec = importlib.util.spec_from_file_location("bench_core", BENCH)
-    assert spec is not None
-    assert spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    monkeypatch.setitem(sys.modules, spec.name, module)
-    spec.loader.exec_module(module)
-    return module
+def _forget_benchmark_modules() -> None:
+    """Take the modules loaded from benchmarks/ out of sys.modules."""
+    for name, module in list(sys.modules.items()):
+        path = getattr(module, "__file__", None)
+        if path is not None and Path(path).resolve().is_relative_to(BENCHMARKS):
+            del sys.modules[name]
+
+
+@pytest.fixture
+def load(monkeypatch: pytest.MonkeyPatch) -> Iterator[Callable[[], ModuleType]]:
+    """Loads benchmarks/bench_core.py afresh, as ``python benchmarks/bench_core.py`` does:
+    with benchmarks/ first on the path, so that it finds the modules beside it. They
+    are loaded again on each call (a test may hide peers first) and forgotten after."""
+    monkeypatch.syspath_prepend(str(BENCHMARKS))
+
+    def load() -> ModuleType:
+        _forget_benchmark_modules()
+        return importlib.import_module("bench_core")
+
+    yield load
+    _forget_benchmark_modules()
 
 
 def _check_cells(bench: ModuleType, rows: list[Any], ops: set[str], dtypes: set[str]) -> None:
     """Every (op, dtype, library) cell is there: timed where the library has the op."""
-    installed = {"quaternio"} | {p.name for p in bench.PEERS if p.available}
+    installed = {p.name: p for p in bench.PEERS if p.available}
     for op in ops:
         for dtype in dtypes:
-            for library in installed:
+            for library in {"quaternio", *installed}:
                 cell = [r for r in rows if (r.op, r.dtype, r.library) == (op, dtype, library)]
                 assert cell, f"no row for {op} {dtype} {library}"
                 timed = [r for r in cell if r.seconds is not None]
-                if op in HAS[library]:
+                if library == "quaternio" or op in installed[library].calls:
                     assert timed, f"{op} {dtype} {library} not timed: {cell}"
                 else:
                     assert [r.call for r in cell] == ["—"], cell
@@ -79,34 +78,38 @@ def _check_cells(bench: ModuleType, rows: list[Any], ops: set[str], dtypes: set[
     assert {r.op for r in rows} == ops
 
 
-def test_op_table_is_consistent(monkeypatch: pytest.MonkeyPatch) -> None:
-    bench = _load(monkeypatch)
-    assert set(bench.OP_NAMES) == OPS
-    peers = {p.name for p in bench.PEERS}
-    assert peers | {"quaternio"} == set(HAS)
+def test_declarations_are_consistent(load: Callable[[], ModuleType]) -> None:
+    bench = load()
+    inputs = importlib.import_module("ops.inputs")
+    assert len(set(bench.OP_NAMES)) == len(bench.OPS)
+    assert len({p.name for p in bench.PEERS}) == len(bench.PEERS)
     for op in bench.OPS:
         # quaternio's call is a public module function.
         name = op.function.__name__
         assert name in qn.__all__
         assert getattr(qn, name) is op.function
-        assert set(op.args) <= set(bench.Data.__dataclass_fields__)
-        # Each peer has calls or a reason it has none, never both or neither.
-        assert not set(op.peers) & set(op.lacks), op.name
-        assert set(op.peers) | set(op.lacks) == peers, op.name
-        assert {p for p in peers if op.name in HAS[p]} == set(op.peers), op.name
-        assert op.latency == (op.name in LATENCY_OPS)
+        assert set(op.args) <= set(inputs.Data.__dataclass_fields__)
+        assert set(op.tolerance) == {np.dtype(np.float64), np.dtype(np.float32)}, op.name
+    for peer in bench.PEERS:
+        # Calls and reasons for their absence are of known ops, never both for one op.
+        assert set(peer.calls) <= set(bench.OP_NAMES), peer.name
+        assert set(peer.lacks) <= set(bench.OP_NAMES), peer.name
+        assert not set(peer.calls) & set(peer.lacks), peer.name
+        assert all(peer.calls.values()), peer.name
 
 
 def test_quick_run_times_every_cell(
-    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+    capsys: pytest.CaptureFixture[str], load: Callable[[], ModuleType]
 ) -> None:
-    bench = _load(monkeypatch)
+    bench = load()
+    ops = set(bench.OP_NAMES)
+    latency_ops = {op.name for op in bench.OPS if op.latency}
     results = bench.main(ARGV)
     out = capsys.readouterr().out
     assert not results.disagreements, out
-    _check_cells(bench, results.throughput, OPS, {"float64", "float32"})
-    _check_cells(bench, results.latency, LATENCY_OPS, {"float64"})
-    assert len(results.scaling) == (2 if bench.dask is not None else 1)
+    _check_cells(bench, results.throughput, ops, {"float64", "float32"})
+    _check_cells(bench, results.latency, latency_ops, {"float64"})
+    assert len(results.scaling) == (2 if bench.sections.dask is not None else 1)
     assert all(s.one_s > 0 and s.two_s > 0 for s in results.scaling)
     for heading in ("Throughput", "Latency", "Threads", "NumPy", "thread pool"):
         assert heading in out
@@ -114,25 +117,28 @@ def test_quick_run_times_every_cell(
 
 @pytest.mark.parametrize("case", HIDDEN)
 def test_without_peers(
-    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch, case: str
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+    load: Callable[[], ModuleType],
+    case: str,
 ) -> None:
     for library in HIDDEN[case]:
         for module in MODULES[library]:  # a None in sys.modules makes its import fail
             monkeypatch.setitem(sys.modules, module, None)
-    bench = _load(monkeypatch)
+    bench = load()
     results = bench.main([*ARGV, "--ops", "mul,slerp", "--dtype", "float32"])
     out = capsys.readouterr().out
     for library in HIDDEN[case]:
         assert f"{library} not installed" in out
     assert not results.disagreements, out
     _check_cells(bench, results.throughput, {"mul", "slerp"}, {"float32"})
-    assert len(results.scaling) == (2 if bench.dask is not None else 1)
+    assert len(results.scaling) == (2 if bench.sections.dask is not None else 1)
 
 
 def test_markdown_and_op_subset(
-    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+    capsys: pytest.CaptureFixture[str], load: Callable[[], ModuleType]
 ) -> None:
-    bench = _load(monkeypatch)
+    bench = load()
     results = bench.main([*ARGV, "--ops", "conj", "--dtype", "float64", "--markdown"])
     out = capsys.readouterr().out
     assert {r.op for r in results.throughput} == {"conj"}
@@ -141,7 +147,7 @@ def test_markdown_and_op_subset(
     assert "| op | dtype | library |" in out
 
 
-def test_unknown_op_is_refused(monkeypatch: pytest.MonkeyPatch) -> None:
-    bench = _load(monkeypatch)
+def test_unknown_op_is_refused(load: Callable[[], ModuleType]) -> None:
+    bench = load()
     with pytest.raises(SystemExit):
         bench.parse_args(["--ops", "mul,frobnicate"])

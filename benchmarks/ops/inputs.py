@@ -1,0 +1,94 @@
+"""The inputs every op draws its arguments from: N random items in one dtype.
+
+An op names its arguments by the fields of :class:`Data`; the peers (``peers.py``)
+hold the same fields in their own types. Every field is drawn from one seeded
+generator, so a run sees the same numbers each time.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from types import SimpleNamespace
+from typing import Any
+
+import numpy as np
+from harness import Array
+
+import quaternio as qn
+
+SEED = 20240601
+# A binary fraction: SciPy's Slerp, evaluated at key times 2k + t (see peers.py), then
+# gets t back exactly; 0.3 would lose ~N × 1e-16 to rounding there.
+SLERP_T = 0.375
+
+QUATERNIONS = ("p", "q", "q_raw", "q_near", "q1")  # the fields that are quaternions
+
+
+@dataclass(frozen=True)
+class Data:
+    """The inputs of every operation: N items, or one (:meth:`first`), in one dtype."""
+
+    n: int  # items: 1 for the single item of first()
+    p: Array  # unit quaternions (N, 4), scalar first
+    q: Array  # unit quaternions (N, 4)
+    q_raw: Array  # quaternions of norm ~2 (N, 4): normalize's input
+    q_near: Array  # ±q nudged towards p, so p·q > 0 (N, 4): slerp's second input
+    q1: Array  # one unit quaternion (4,): rotate1 turns every vector by it
+    v: Array  # vectors (N, 3)
+    m: Array  # rotation matrices of q (N, 3, 3)
+    axis: Array  # unit axes (N, 3)
+    angle: Array  # angles in (−π, π) (N,)
+    rotvec: Array  # axis × angle (N, 3)
+    t: float  # slerp's parameter, one for all pairs
+
+    @property
+    def dtype(self) -> np.dtype[Any]:
+        return self.p.dtype
+
+    def first(self) -> Data:
+        """The first item alone: (4,), (3,) and (3, 3) arrays and a NumPy scalar angle."""
+        batched = {k: v[0] for k, v in vars(self).items() if k not in ("n", "q1", "t")}
+        return replace(self, n=1, **batched)
+
+    def held_as(self, wrap: Any, **extra: Any) -> SimpleNamespace:
+        """These inputs with the quaternions in a library's own type, and ``extra`` fields."""
+        wrapped = {k: wrap(getattr(self, k)) for k in QUATERNIONS}
+        return SimpleNamespace(**(vars(self) | wrapped | extra))
+
+
+def unit(rng: np.random.Generator, count: int, dim: int) -> Array:
+    """``count`` random unit vectors of ``dim`` components, in float64."""
+    a = rng.standard_normal((count, dim))
+    unit: Array = a / np.linalg.norm(a, axis=-1, keepdims=True)
+    return unit
+
+
+def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
+    """``n`` random items in ``dtype``: drawn in float64, then cast."""
+    rng = np.random.default_rng(seed)
+
+    def cast(a: Array) -> Array:
+        return np.ascontiguousarray(a, dtype=dtype)
+
+    p, q, axis = unit(rng, n, 4), unit(rng, n, 4), unit(rng, n, 3)
+    angle = rng.uniform(-np.pi, np.pi, n)
+    # quaternio, rowan and SciPy take the shorter arc; numpy-quaternion and quaternionic
+    # interpolate the quaternions as given. With p·q > 0 both are the same arc. The nudge
+    # towards p keeps every pair off p·q ≈ 0 (rotations 180° apart), where rounding picks
+    # the arc: in float32, libraries computing in float64 would then differ by a sign.
+    near = np.where(np.sum(p * q, axis=-1, keepdims=True) < 0, -q, q) + 1e-3 * p
+    q_near = near / np.linalg.norm(near, axis=-1, keepdims=True)
+    return Data(
+        n=n,
+        p=cast(p),
+        q=cast(q),
+        q_raw=cast(rng.standard_normal((n, 4))),
+        q_near=cast(q_near),
+        q1=cast(unit(rng, 1, 4)[0]),
+        v=cast(rng.standard_normal((n, 3))),
+        m=qn.to_matrix(cast(q)),  # the to_matrix row checks these against every peer
+        axis=cast(axis),
+        angle=cast(angle),
+        rotvec=cast(axis * angle[:, None]),
+        t=SLERP_T,
+    )

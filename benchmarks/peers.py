@@ -1,0 +1,322 @@
+"""The libraries quaternio is timed against, one declaration each, in the tables' order.
+
+Each :class:`harness.Peer` says how it holds the inputs (in its own types, built
+before timing: a SciPy user holds ``Rotation`` objects, a numpy-quaternion user
+quaternion arrays), how to read back one of its quaternion results, and its calls,
+keyed by op name (the names in ``ops/``). An op it has no call for gets a "—" row,
+with the reason in ``lacks`` where one is given. A peer whose module is not
+installed is skipped.
+
+What a timed call includes beyond the op is noted at the call.
+"""
+
+from __future__ import annotations
+
+import inspect
+from types import SimpleNamespace
+from typing import Any
+
+import numpy as np
+from harness import Array, Call, Peer, optional
+from ops.inputs import Data
+
+import quaternio as qn
+
+# The peers, under their own module names (numpy-quaternion's module is ``quaternion``).
+_transform = optional("scipy.spatial.transform")
+Rotation: Any = getattr(_transform, "Rotation", None)
+Slerp: Any = getattr(_transform, "Slerp", None)
+quaternion = optional("quaternion")
+quaternionic = optional("quaternionic")
+rowan = optional("rowan")
+
+
+def has_assume_valid() -> bool:
+    """Whether the installed SciPy's ``Rotation.from_matrix`` takes ``assume_valid``."""
+    return (
+        Rotation is not None
+        and "assume_valid" in inspect.signature(Rotation.from_matrix).parameters
+    )
+
+
+# Calls several peers write alike.
+_PRODUCT = Call("p * q", lambda h: h.p * h.q)
+_CONJ = Call("q.conj()", lambda h: h.q.conj())
+
+# quaternio's own object layer: the module functions behind an immutable object.
+QUATERNION = Peer(
+    "Quaternion",
+    "quaternio",
+    qn,
+    hold=lambda d: d.held_as(qn.Quaternion),
+    as_wxyz=lambda r: r.array,
+    calls={
+        "mul": (_PRODUCT,),
+        "conj": (_CONJ,),
+        "normalize": (Call("q.normalized()", lambda h: h.q_raw.normalized()),),
+        "inv": (Call("q.inverse()", lambda h: h.q.inverse()),),
+        "rotate": (Call("q.rotate(v)", lambda h: h.q.rotate(h.v)),),
+        "rotate1": (Call("q1.rotate(v)", lambda h: h.q1.rotate(h.v)),),
+        "to_matrix": (Call("q.to_matrix()", lambda h: h.q.to_matrix()),),
+        "from_matrix": (
+            Call("Quaternion.from_matrix(m)", lambda h: qn.Quaternion.from_matrix(h.m)),
+        ),
+        "from_axis_angle": (
+            Call(
+                "Quaternion.from_axis_angle(axis, angle)",
+                lambda h: qn.Quaternion.from_axis_angle(h.axis, h.angle),
+            ),
+        ),
+    },
+    lacks={"from_rotvec": "no rotation-vector constructor", "slerp": "no slerp method"},
+)
+
+
+def _hold_scipy(d: Data) -> SimpleNamespace:
+    def rotation(wxyz: Array) -> Any:
+        return Rotation.from_quat(qn.to_xyzw(wxyz))
+
+    # Slerp interpolates along one sequence of keys, so N independent pairs become the
+    # keys p₀ q₀ p₁ q₁ … at times 0, 1, 2, …, evaluated at 2k + t, inside pair k.
+    keys = np.stack([d.p, d.q_near], axis=-2).reshape(-1, 4)
+    pairs = len(keys) // 2
+    return SimpleNamespace(
+        **vars(d),
+        rp=rotation(d.p),
+        rq=rotation(d.q),
+        rq_near=rotation(d.q_near),
+        r1=rotation(d.q1),
+        xyzw_raw=qn.to_xyzw(d.q_raw),  # SciPy's layout of normalize's input
+        keys=rotation(keys),
+        key_times=np.arange(2 * pairs),
+        at=2 * np.arange(pairs) + d.t,
+    )
+
+
+# SciPy's from_matrix skips its orthogonalization with assume_valid=True, where it has it.
+_ASSUME_VALID = (
+    (
+        Call(
+            "Rotation.from_matrix(m, assume_valid=True)",
+            lambda s: Rotation.from_matrix(s.m, assume_valid=True),
+        ),
+    )
+    if has_assume_valid()
+    else ()
+)
+
+SCIPY = Peer(
+    "scipy",
+    "scipy",
+    Rotation,
+    hold=_hold_scipy,
+    as_wxyz=lambda r: qn.from_xyzw(r.as_quat()),
+    calls={
+        "mul": (Call("rp * rq", lambda s: s.rp * s.rq),),  # composition
+        # SciPy normalizes when it builds a Rotation: the construction is the op.
+        "normalize": (Call("Rotation.from_quat(xyzw)", lambda s: Rotation.from_quat(s.xyzw_raw)),),
+        "inv": (Call("rq.inv()", lambda s: s.rq.inv()),),
+        "rotate": (Call("rq.apply(v)", lambda s: s.rq.apply(s.v)),),
+        "rotate1": (Call("r1.apply(v)", lambda s: s.r1.apply(s.v)),),
+        "to_matrix": (Call("rq.as_matrix()", lambda s: s.rq.as_matrix()),),
+        "from_matrix": (
+            Call("Rotation.from_matrix(m)", lambda s: Rotation.from_matrix(s.m)),
+            *_ASSUME_VALID,
+        ),
+        # No axis-angle constructor: forming axis * angle is part of the timed call.
+        "from_axis_angle": (
+            Call(
+                "Rotation.from_rotvec(axis * angle[..., None])",
+                lambda s: Rotation.from_rotvec(s.axis * s.angle[..., None]),
+            ),
+        ),
+        "from_rotvec": (
+            Call("Rotation.from_rotvec(rotvec)", lambda s: Rotation.from_rotvec(s.rotvec)),
+        ),
+        "slerp": (
+            # Building the Slerp is timed: it computes the arcs (and N − 1 unwanted
+            # ones between pairs, the price of one key sequence).
+            Call("Slerp(key_times, keys)(at)", lambda s: Slerp(s.key_times, s.keys)(s.at)),
+            Call("rp * (rp.inv() * rq) ** t", lambda s: s.rp * (s.rp.inv() * s.rq_near) ** s.t),
+        ),
+    },
+    lacks={"conj": "no conjugate; a Rotation's inverse is one (see inv)"},
+)
+
+
+def _hold_npq(d: Data) -> SimpleNamespace:
+    # as_quat_array is a view of float64 data and copies float32 to float64.
+    v_pure = quaternion.from_vector_part(d.v)  # v as pure quaternions, for the sandwich
+    return d.held_as(quaternion.as_quat_array, vq=v_pure)
+
+
+NUMPY_QUATERNION = Peer(
+    "numpy-quaternion",
+    "numpy-quaternion",
+    quaternion,
+    hold=_hold_npq,
+    as_wxyz=lambda r: quaternion.as_float_array(r),
+    calls={
+        "mul": (_PRODUCT,),
+        "conj": (Call("np.conjugate(q)", lambda h: np.conjugate(h.q)),),
+        # np.normalized is a ufunc that numpy-quaternion registers on NumPy.
+        "normalize": (
+            Call(
+                "np.normalized(q)",
+                lambda h: np.normalized(h.q_raw),  # type: ignore[attr-defined]
+            ),
+        ),
+        "inv": (Call("np.reciprocal(q)", lambda h: np.reciprocal(h.q)),),
+        # rotate_vectors takes the outer product (every q on every v), so element-wise
+        # rotation is the sandwich on v held as pure quaternions; taking the vector
+        # part is timed.
+        "rotate": (
+            Call(
+                "as_vector_part(q * v * np.conjugate(q))",
+                lambda h: quaternion.as_vector_part(h.q * h.vq * np.conjugate(h.q)),
+            ),
+        ),
+        "rotate1": (
+            Call(
+                "quaternion.rotate_vectors(q1, v)", lambda h: quaternion.rotate_vectors(h.q1, h.v)
+            ),
+        ),
+        "to_matrix": (
+            Call("quaternion.as_rotation_matrix(q)", lambda h: quaternion.as_rotation_matrix(h.q)),
+        ),
+        # The default (nonorthogonal=True) solves a 4x4 eigenproblem per matrix
+        # (Bar-Itzhack); nonorthogonal=False is Markley's formula, as quaternio's.
+        "from_matrix": (
+            Call(
+                "quaternion.from_rotation_matrix(m)",
+                lambda h: quaternion.from_rotation_matrix(h.m),
+                slow=True,
+            ),
+            Call(
+                "quaternion.from_rotation_matrix(m, nonorthogonal=False)",
+                lambda h: quaternion.from_rotation_matrix(h.m, nonorthogonal=False),
+            ),
+        ),
+        # No axis-angle constructor: forming axis * angle is part of the timed call.
+        "from_axis_angle": (
+            Call(
+                "quaternion.from_rotation_vector(axis * angle[..., None])",
+                lambda h: quaternion.from_rotation_vector(h.axis * h.angle[..., None]),
+            ),
+        ),
+        "from_rotvec": (
+            Call(
+                "quaternion.from_rotation_vector(rotvec)",
+                lambda h: quaternion.from_rotation_vector(h.rotvec),
+            ),
+        ),
+        "slerp": (
+            Call(
+                "quaternion.slerp(p, q, 0, 1, t)",
+                lambda h: quaternion.slerp(h.p, h.q_near, 0.0, 1.0, h.t),
+            ),
+        ),
+    },
+)
+
+
+def _hold_quaternionic(d: Data) -> SimpleNamespace:
+    # quaternionic.array is float64 only: float32 is copied to float64.
+    v_pure = quaternionic.array.from_vector_part(d.v)
+    return d.held_as(quaternionic.array, vq=v_pure)
+
+
+QUATERNIONIC = Peer(
+    "quaternionic",
+    "quaternionic",
+    quaternionic,
+    hold=_hold_quaternionic,
+    as_wxyz=lambda r: r.ndarray,
+    calls={
+        "mul": (_PRODUCT,),
+        "conj": (_CONJ,),
+        "normalize": (Call("q.normalized", lambda h: h.q_raw.normalized),),
+        "inv": (Call("q.inverse", lambda h: h.q.inverse),),
+        # Its rotate takes the outer product (every q on every v), so element-wise
+        # rotation is the sandwich on v held as pure quaternions; taking the vector
+        # part is timed.
+        "rotate": (Call("(q * v * q.conj()).vector", lambda h: (h.q * h.vq * h.q.conj()).vector),),
+        "rotate1": (Call("q1.rotate(v)", lambda h: h.q1.rotate(h.v)),),
+        "to_matrix": (Call("q.to_rotation_matrix", lambda h: h.q.to_rotation_matrix),),
+        # The default (nonorthogonal=True) solves a 4x4 eigenproblem per matrix, as
+        # numpy-quaternion's does; nonorthogonal=False is Markley's formula.
+        "from_matrix": (
+            Call(
+                "quaternionic.array.from_rotation_matrix(m)",
+                lambda h: quaternionic.array.from_rotation_matrix(h.m),
+                slow=True,
+            ),
+            Call(
+                "quaternionic.array.from_rotation_matrix(m, nonorthogonal=False)",
+                lambda h: quaternionic.array.from_rotation_matrix(h.m, nonorthogonal=False),
+            ),
+        ),
+        # Its from_axis_angle is its from_rotation_vector: one vector θû, so forming
+        # axis * angle is part of the timed call.
+        "from_axis_angle": (
+            Call(
+                "quaternionic.array.from_axis_angle(axis * angle[..., None])",
+                lambda h: quaternionic.array.from_axis_angle(h.axis * h.angle[..., None]),
+            ),
+        ),
+        "from_rotvec": (
+            Call(
+                "quaternionic.array.from_rotation_vector(rotvec)",
+                lambda h: quaternionic.array.from_rotation_vector(h.rotvec),
+            ),
+        ),
+        "slerp": (
+            Call("quaternionic.slerp(p, q, t)", lambda h: quaternionic.slerp(h.p, h.q_near, h.t)),
+        ),
+    },
+)
+
+ROWAN = Peer(
+    "rowan",
+    "rowan",
+    rowan,
+    hold=lambda d: d,  # plain (..., 4) arrays, w first
+    as_wxyz=np.asarray,
+    calls={
+        "mul": (Call("rowan.multiply(p, q)", lambda d: rowan.multiply(d.p, d.q)),),
+        "conj": (Call("rowan.conjugate(q)", lambda d: rowan.conjugate(d.q)),),
+        "normalize": (Call("rowan.normalize(q)", lambda d: rowan.normalize(d.q_raw)),),
+        "inv": (Call("rowan.inverse(q)", lambda d: rowan.inverse(d.q)),),
+        "rotate": (Call("rowan.rotate(q, v)", lambda d: rowan.rotate(d.q, d.v)),),
+        "rotate1": (Call("rowan.rotate(q1, v)", lambda d: rowan.rotate(d.q1, d.v)),),
+        "to_matrix": (
+            Call("rowan.to_matrix(q)", lambda d: rowan.to_matrix(d.q)),  # checks ‖q‖ = 1
+            Call(
+                "rowan.to_matrix(q, require_unit=False)",
+                lambda d: rowan.to_matrix(d.q, require_unit=False),
+            ),
+        ),
+        "from_matrix": (
+            Call("rowan.from_matrix(m)", lambda d: rowan.from_matrix(d.m)),  # checks m mᵀ = 1
+            Call(
+                "rowan.from_matrix(m, require_orthogonal=False)",
+                lambda d: rowan.from_matrix(d.m, require_orthogonal=False),
+            ),
+        ),
+        "from_axis_angle": (
+            Call(
+                "rowan.from_axis_angle(axis, angle)",
+                lambda d: rowan.from_axis_angle(d.axis, d.angle),
+            ),
+        ),
+        "slerp": (
+            Call(
+                "rowan.interpolate.slerp(p, q, t)",
+                lambda d: rowan.interpolate.slerp(d.p, d.q_near, d.t),
+            ),
+        ),
+    },
+    lacks={"from_rotvec": "no rotation-vector constructor (see from_axis_angle)"},
+)
+
+PEERS: tuple[Peer, ...] = (QUATERNION, SCIPY, NUMPY_QUATERNION, QUATERNIONIC, ROWAN)
