@@ -151,3 +151,18 @@ def test_unknown_op_is_refused(load: Callable[[], ModuleType]) -> None:
     bench = load()
     with pytest.raises(SystemExit):
         bench.parse_args(["--ops", "mul,frobnicate"])
+
+
+def test_op_without_calls_gets_a_dash_row(load: Callable[[], ModuleType]) -> None:
+    # A new op needs no entry in the peers: those without a call show "—" rows.
+    bench = load()
+    harness, inputs = (importlib.import_module(name) for name in ("harness", "ops.inputs"))
+    op = harness.Op("new_op", qn.conj, ("q",), reads=4, writes=4, quaternion_result=True)
+    data = inputs.make_data(50, np.dtype(np.float64))
+    rows = harness.throughput(op, data, bench.PEERS, harness.hold_all(bench.PEERS, data), 1, False)
+    assert [r.library for r in rows[:2]] == ["floor", "quaternio"]
+    assert all(r.seconds is not None for r in rows[:2])
+    installed = [p.name for p in bench.PEERS if p.available]
+    assert [(r.library, r.call, r.seconds, r.note) for r in rows[2:]] == [
+        (name, "—", None, "no call") for name in installed
+    ]
