@@ -105,7 +105,7 @@ def test_one_kernel_serves_gufuncs_with_different_parameters(rng, dtype):
     assert_array_equal(T.twice(q), q * dtype(2))  # exact: multiplication by 2 and 3
     assert_array_equal(T.thrice(q), q * dtype(3))
     # The single-item fast path reads the same parameters.
-    assert_array_equal(_gufuncs.single[T.thrice]((q[0],)), q[0] * dtype(3))
+    assert_array_equal(_gufuncs.single[T.thrice]((("q", q[0]),)), q[0] * dtype(3))
 
 
 def test_int64_and_bool_operands():

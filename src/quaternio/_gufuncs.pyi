@@ -13,7 +13,8 @@ from typing_extensions import Self
 
 _FloatArray = npt.NDArray[np.floating[Any]]
 
-single: dict[np.ufunc, Callable[[tuple[object, ...]], Any]]
+# single[gufunc]: the one-item fast path, called with the (name, value) pairs of the inputs.
+single: dict[np.ufunc, Callable[[tuple[tuple[str, object], ...]], Any]]
 _testing: ModuleType
 
 def take_conditions() -> list[str]: ...

@@ -301,13 +301,13 @@ def call(
     Conditions the kernels report (see ``_gufuncs.take_conditions``) become
     ``UserWarning``s at the caller's line.
     """
-    values = tuple(value for _, value in operands)
     if degrees_at is None:
         if out is None:
             # One item of float ndarrays: one kernel call in C (None if it is not that).
-            single: FloatArray | None = _SINGLE[ufunc](values)
+            single: FloatArray | None = _SINGLE[ufunc](operands)
             if single is not None:
                 return single
+        values = [value for _, value in operands]
         # Batches of float ndarrays (or float scalars) go straight to the gufunc,
         # whose dtype rules are ours for these inputs; anything it refuses (a
         # wrong shape, a dtype without a loop) is diagnosed by the checks below.

@@ -245,9 +245,10 @@ template <class... Params, void (*Kernel)(Params...)> struct Single<Kernel> {
 };
 
 // The METH_O entry point for the Python layer: `operands` is the tuple of the
-// call's input values, `self` a capsule holding the gufunc's LoopData (for
-// kernels with Parameters). float32 and float64 inputs are dispatched to the
-// kernel of their type.
+// call's (name, value) pairs, as quaternio._validation.call receives them (so
+// it passes them on without building a new tuple), `self` a capsule holding
+// the gufunc's LoopData (for kernels with Parameters). float32 and float64
+// inputs are dispatched to the kernel of their type.
 template <auto KernelFloat, auto KernelDouble> PyObject* single_entry(PyObject* self, PyObject* operands)
 {
     constexpr std::size_t nin = std::size_t(Gufunc<KernelDouble>::nin);
@@ -255,7 +256,9 @@ template <auto KernelFloat, auto KernelDouble> PyObject* single_entry(PyObject* 
     PyObject* values[nin];
     int type = -1;
     for (std::size_t i = 0; i < nin; ++i) {
-        values[i] = PyTuple_GET_ITEM(operands, i);
+        PyObject* operand = PyTuple_GET_ITEM(operands, i);
+        if (!PyTuple_CheckExact(operand) || PyTuple_GET_SIZE(operand) != 2) Py_RETURN_NONE;
+        values[i] = PyTuple_GET_ITEM(operand, 1);
         const int t = fast_type_of(values[i]);
         if (t != -1) {
             if (type != -1 && t != type) Py_RETURN_NONE;  // mixed dtypes: NumPy's promotion decides
