@@ -20,7 +20,7 @@ from numpy.testing import assert_allclose, assert_array_equal
 
 import quaternio as qn
 from quaternio import _gufuncs
-from quaternio._validation import call, core_shapes, warn_conditions
+from quaternio._validation import call, core_shapes, signature_of, warn_conditions
 
 T = _gufuncs._testing
 
@@ -52,6 +52,9 @@ def test_core_shapes_parse_fixed_and_named_dimensions():
     assert core_shapes("(4),(3)->(3)") == (((4,), (3,)), ((3,),))
     assert core_shapes("(n,4),(n)->(4),()") == ((("n", 4), ("n",)), ((4,), ()))
     assert core_shapes("(m),(n,3)->()") == ((("m",), ("n", 3)), ((),))
+    # NumPy keeps no signature for scalar cores: a plain ufunc.
+    assert T.report_negative.signature is None
+    assert signature_of(T.report_negative) == "()->()"
 
 
 def test_each_loop_has_the_operand_types_of_its_kernel():
@@ -145,6 +148,15 @@ def test_conditions_belong_to_the_thread_that_raised_them():
     thread.join()
     assert seen == [["a test condition was reported"]]
     assert _gufuncs.take_conditions() == []  # this thread reported nothing
+
+
+def test_conditions_in_dask_chunks_warn_when_computed():
+    da = pytest.importorskip("dask.array")
+    x = da.from_array(np.array([1.0, -2.0, 3.0, -4.0]), chunks=2)
+    lazy = call(T.report_negative, None, ("x", x))
+    with pytest.warns(UserWarning, match="a test condition was reported"):
+        result = lazy.compute(scheduler="synchronous")
+    assert_array_equal(result, [1.0, -2.0, 3.0, -4.0])
 
 
 def test_the_python_layer_reads_named_dimensions_from_the_signature():

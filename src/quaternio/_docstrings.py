@@ -14,7 +14,7 @@ from typing import TypeVar
 
 import numpy as np
 
-from ._validation import core_shapes, core_text
+from ._validation import core_shapes, core_text, signature_of
 
 F = TypeVar("F", bound=Callable[..., object])
 
@@ -37,7 +37,7 @@ def _indented(text: str, indent: str) -> str:
 
 def fill(ufunc: np.ufunc) -> Callable[[F], F]:
     """Decorator: fill the placeholders of a function's docstring for ``ufunc``."""
-    shape = core_text(core_shapes(ufunc.signature)[1][0]).replace("any shape", "(...)")
+    shape = core_text(core_shapes(signature_of(ufunc))[1][0]).replace("any shape", "(...)")
     fragments = {"q": _Q, "out": _OUT.format(shape=shape), "degrees": _DEGREES}
 
     def decorate(function: F) -> F:

@@ -106,6 +106,17 @@ def _dimension_signature(part: str) -> tuple[Core, ...]:
     )
 
 
+def signature_of(ufunc: np.ufunc) -> str:
+    """``ufunc.signature``, or ``"(),()->()"`` for a plain element-wise ufunc.
+
+    NumPy registers a gufunc whose core shapes are all scalar as a plain ufunc,
+    without a signature.
+    """
+    if ufunc.signature is not None:
+        return str(ufunc.signature)
+    return ",".join(["()"] * ufunc.nin) + "->" + ",".join(["()"] * ufunc.nout)
+
+
 @functools.cache
 def core_shapes(signature: str) -> tuple[tuple[Core, ...], tuple[Core, ...]]:
     """The input and output core shapes of a gufunc signature.
@@ -222,13 +233,20 @@ def _lazy_signature(signature: str) -> tuple[str, dict[str, int]]:
     return re.sub(r"\d+", rename, signature), sizes
 
 
+def _chunk(ufunc: np.ufunc, *arrays: Any, **kwargs: Any) -> Any:
+    """``ufunc`` on one Dask chunk, warning of the conditions it reported there."""
+    result = ufunc(*arrays, **kwargs)
+    warn_conditions(1)
+    return result
+
+
 def _apply_lazy(ufunc: np.ufunc, prepared: Prepared) -> Any:
     import dask.array as da
 
-    signature, sizes = _lazy_signature(ufunc.signature)
+    signature, sizes = _lazy_signature(signature_of(ufunc))
     dtypes: Any = (prepared.dtype,) * ufunc.nout if ufunc.nout > 1 else prepared.dtype
     return da.apply_gufunc(  # type: ignore[no-untyped-call]
-        ufunc,
+        functools.partial(_chunk, ufunc),
         signature,
         *prepared.arrays,
         output_dtypes=dtypes,
@@ -246,7 +264,7 @@ def apply(ufunc: np.ufunc, prepared: Prepared, out: object = None) -> Any:
         return _apply_lazy(ufunc, prepared)
     if out is None:
         return ufunc(*prepared.arrays, dtype=prepared.dtype)
-    out_core = core_shapes(ufunc.signature)[1][0]
+    out_core = core_shapes(signature_of(ufunc))[1][0]
     shape = None
     if prepared.batch is not None and all(
         isinstance(d, int) or d in prepared.lengths for d in out_core
@@ -276,7 +294,7 @@ def _out_fits(out: object, ufunc: np.ufunc, values: Sequence[object]) -> bool:
     """
     if not (type(out) is np.ndarray and out.dtype in _DIRECT):
         return False
-    in_cores, out_cores = core_shapes(ufunc.signature)
+    in_cores, out_cores = core_shapes(signature_of(ufunc))
     if not all(isinstance(d, int) for core in (*in_cores, out_cores[0]) for d in core):
         return False
     batch = out.shape[: out.ndim - len(out_cores[0])]
@@ -295,7 +313,7 @@ def call(
 ) -> FloatArray:
     """Validate ``(name, value)`` operands and apply ``ufunc`` to them.
 
-    The operands' core shapes come from ``ufunc.signature``. ``degrees_at`` is
+    The operands' core shapes come from the gufunc's signature. ``degrees_at`` is
     the index of an operand given in degrees, converted to radians at the
     computation's precision. A gufunc with several results gives a tuple.
     Conditions the kernels report (see ``_gufuncs.take_conditions``) become
@@ -321,7 +339,7 @@ def call(
                 pass
             else:
                 return direct
-    in_cores = core_shapes(ufunc.signature)[0]
+    in_cores = core_shapes(signature_of(ufunc))[0]
     prepared = prepare(
         *[(name, value, core) for (name, value), core in zip(operands, in_cores, strict=True)]
     )
