@@ -14,15 +14,30 @@ True
 True
 """
 
+from typing import TYPE_CHECKING
+
 # The module functions, one private module per family (each lists its own in __all__).
 from . import _algebra, _conversions, _rotation
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
-from ._quaternion import Quaternion, i, j, k
+from ._quaternion import Quaternion as Quaternion  # `as`: re-exported, for type checkers
+from ._quaternion import i as i
+from ._quaternion import j as j
+from ._quaternion import k as k
 from ._rotation import *  # noqa: F403
-from ._version import __version__
+from ._version import __version__ as __version__
 
-__all__ = ["Quaternion", "__version__", "i", "j", "k"]
-__all__ += _algebra.__all__
-__all__ += _rotation.__all__
-__all__ += _conversions.__all__
+if not TYPE_CHECKING:
+    # The families' own __all__ lists, joined. Hidden from type checkers, which
+    # read only a literal __all__ and would then export nothing else; without
+    # one they export what the star imports above re-export, the same names.
+    __all__ = [
+        "Quaternion",
+        "__version__",
+        "i",
+        "j",
+        "k",
+        *_algebra.__all__,
+        *_rotation.__all__,
+        *_conversions.__all__,
+    ]

@@ -117,14 +117,22 @@ def signature_of(ufunc: np.ufunc) -> str:
     return ",".join(["()"] * ufunc.nin) + "->" + ",".join(["()"] * ufunc.nout)
 
 
-@functools.cache
+_CORE_SHAPES: dict[str, tuple[tuple[Core, ...], tuple[Core, ...]]] = {}
+
+
 def core_shapes(signature: str) -> tuple[tuple[Core, ...], tuple[Core, ...]]:
-    """The input and output core shapes of a gufunc signature.
+    """The input and output core shapes of a gufunc signature (parsed once).
 
     ``"(n,4),(n)->(4)"`` gives ``((("n", 4), ("n",)), ((4,),))``.
     """
-    inputs, outputs = signature.replace(" ", "").split("->")
-    return _dimension_signature(inputs), _dimension_signature(outputs)
+    shapes = _CORE_SHAPES.get(signature)
+    if shapes is None:
+        inputs, outputs = signature.replace(" ", "").split("->")
+        shapes = _CORE_SHAPES[signature] = (
+            _dimension_signature(inputs),
+            _dimension_signature(outputs),
+        )
+    return shapes
 
 
 def computation_dtype(values: Sequence[object], arrays: Sequence[Any]) -> np.dtype[Any]:
@@ -215,7 +223,9 @@ def check_out(out: object, shape: tuple[int, ...] | None) -> npt.NDArray[Any]:
     return out
 
 
-@functools.cache
+_LAZY_SIGNATURES: dict[str, tuple[str, dict[str, int]]] = {}
+
+
 def _lazy_signature(signature: str) -> tuple[str, dict[str, int]]:
     """The gufunc signature with a distinct name for every fixed core dimension.
 
@@ -230,7 +240,9 @@ def _lazy_signature(signature: str) -> tuple[str, dict[str, int]]:
         sizes[name] = int(match.group())
         return name
 
-    return re.sub(r"\d+", rename, signature), sizes
+    if signature not in _LAZY_SIGNATURES:
+        _LAZY_SIGNATURES[signature] = re.sub(r"\d+", rename, signature), sizes
+    return _LAZY_SIGNATURES[signature]
 
 
 def _chunk(ufunc: np.ufunc, *arrays: Any, **kwargs: Any) -> Any:
@@ -280,7 +292,7 @@ def apply(ufunc: np.ufunc, prepared: Prepared, out: object = None) -> Any:
 # Array dtypes that pass to a gufunc unvalidated: float32 and float64 in native order;
 # and scalars, whose dtype rules in a gufunc are ours (Python floats weak, NumPy's not).
 _DIRECT = (_FLOAT32, _FLOAT64)
-_SCALARS = (float, np.float32, np.float64)
+_SCALARS: tuple[type, ...] = (float, np.float32, np.float64)
 
 
 def _out_fits(out: object, ufunc: np.ufunc, values: Sequence[object]) -> bool:
