@@ -239,23 +239,21 @@ template <class P0, class... Ps> struct Operands<P0, Ps...> {
     using Tuple = std::conditional_t<has_parameters, std::tuple<Ps...>, std::tuple<P0, Ps...>>;
 };
 
+// The first non-void type of Ts (void if none): the kernel's floating-point type.
+template <class... Ts> struct FirstFloat {
+    using type = void;
+};
+template <class T, class... Ts> struct FirstFloat<T, Ts...> {
+    using type = std::conditional_t<std::is_void_v<T>, typename FirstFloat<Ts...>::type, T>;
+};
+
 template <class Tuple> struct ScalarOf;
 template <class... Ps> struct ScalarOf<std::tuple<Ps...>> {
-    // The first floating-point type among the operands; all must share it.
-    using Candidates = std::tuple<typename Layout<Value<Ps>>::Scalar...>;
-    template <std::size_t I = 0> static constexpr auto pick()
-    {
-        if constexpr (I == sizeof...(Ps))
-            return static_cast<void*>(nullptr);
-        else if constexpr (!std::is_void_v<std::tuple_element_t<I, Candidates>>)
-            return std::tuple_element_t<I, Candidates>{};
-        else
-            return pick<I + 1>();
-    }
-    using type = decltype(pick());
+    using type = typename FirstFloat<typename Layout<Value<Ps>>::Scalar...>::type;
+    // All floating-point operands share it (bool and int operands have none).
     static constexpr bool consistent =
-        ((std::is_void_v<typename Layout<Value<Ps>>::Scalar> ||
-          std::is_same_v<typename Layout<Value<Ps>>::Scalar, type>)&&...);
+        ((std::is_void_v<typename Layout<Value<Ps>>::Scalar> || std::is_same_v<typename Layout<Value<Ps>>::Scalar, type>) &&
+         ...);
 };
 
 template <auto Kernel> struct Gufunc;
@@ -282,9 +280,10 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
     }
     template <std::size_t... I> static constexpr bool inputs_first(std::index_sequence<I...>)
     {
-        bool seen_output = false, ok = true;
-        ((ok = ok && !(seen_output && !is_output<Arg<I>>), seen_output = seen_output || is_output<Arg<I>>), ...);
-        return ok;
+        constexpr bool output[] = {is_output<Arg<I>>...};
+        for (std::size_t i = 1; i < sizeof...(I); ++i)
+            if (output[i - 1] && !output[i]) return false;
+        return true;
     }
 
     static constexpr int nout = count_outputs(Indices{});
