@@ -16,20 +16,28 @@ import numpy.typing as npt
 Array = npt.NDArray[Any]
 
 
+# The multiplication table of the basis 1, i, j, k (row times column), as
+# (sign, index) pairs, copied from the lecture: ij = k, jk = i, ki = j,
+# ji = -k, kj = -i, ik = -j, i² = j² = k² = -1. e_m e_n = sign e_index.
+BASIS_TABLE = {
+    (0, 0): (1, 0), (0, 1): (1, 1), (0, 2): (1, 2), (0, 3): (1, 3),
+    (1, 0): (1, 1), (1, 1): (-1, 0), (1, 2): (1, 3), (1, 3): (-1, 2),
+    (2, 0): (1, 2), (2, 1): (-1, 3), (2, 2): (-1, 0), (2, 3): (1, 1),
+    (3, 0): (1, 3), (3, 1): (1, 2), (3, 2): (-1, 1), (3, 3): (-1, 0),
+}  # fmt: skip
+
+
 def hamilton(p: npt.ArrayLike, q: npt.ArrayLike) -> Array:
-    """The product expanded term by term from i² = j² = k² = −1, ij = k, jk = i, ki = j."""
-    p, q = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
-    s1, x1, y1, z1 = np.moveaxis(p, -1, 0)
-    s2, x2, y2, z2 = np.moveaxis(q, -1, 0)
-    return np.stack(
-        [
-            s1 * s2 - x1 * x2 - y1 * y2 - z1 * z2,
-            s1 * x2 + s2 * x1 + (y1 * z2 - z1 * y2),
-            s1 * y2 + s2 * y1 + (z1 * x2 - x1 * z2),
-            s1 * z2 + s2 * z1 + (x1 * y2 - y1 * x2),
-        ],
-        axis=-1,
-    )
+    """p q = Σ p_m q_n (e_m e_n), summed over the sixteen products of the basis table.
+
+    Written from the table rather than from the expanded formula, so that it
+    shares no grouping of terms with the kernel.
+    """
+    p, q = np.broadcast_arrays(np.asarray(p, dtype=float), np.asarray(q, dtype=float))
+    r = np.zeros(p.shape)
+    for (m, n), (sign, index) in BASIS_TABLE.items():
+        r[..., index] += sign * (p[..., m] * q[..., n])
+    return r
 
 
 def conjugate(q: npt.ArrayLike) -> Array:
@@ -95,14 +103,3 @@ def same_rotation_distance(p: npt.ArrayLike, q: npt.ArrayLike) -> Array:
     """min(‖p − q‖, ‖p + q‖) of unit quaternions: 0 when they are the same rotation."""
     p, q = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
     return np.minimum(np.linalg.norm(p - q, axis=-1), np.linalg.norm(p + q, axis=-1))
-
-
-# The multiplication table of the basis 1, i, j, k (row times column), as
-# (sign, index) pairs, copied from the lecture: ij = k, jk = i, ki = j,
-# ji = -k, kj = -i, ik = -j, i² = j² = k² = -1.
-BASIS_TABLE = {
-    (0, 0): (1, 0), (0, 1): (1, 1), (0, 2): (1, 2), (0, 3): (1, 3),
-    (1, 0): (1, 1), (1, 1): (-1, 0), (1, 2): (1, 3), (1, 3): (-1, 2),
-    (2, 0): (1, 2), (2, 1): (-1, 3), (2, 2): (-1, 0), (2, 3): (1, 1),
-    (3, 0): (1, 3), (3, 1): (1, 2), (3, 2): (-1, 1), (3, 3): (-1, 0),
-}  # fmt: skip
