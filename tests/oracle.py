@@ -1,0 +1,327 @@
+"""An mpmath oracle: every public function of quaternio from its definition, at 60 digits.
+
+Nothing here calls quaternio, and nothing follows a kernel's order of
+operations: each function is the mathematics the documentation states,
+evaluated in mpmath at ``DPS`` significant digits, far beyond the 16 of float64,
+so that its own error is negligible against a ULP of the result.
+
+* the Hamilton product is the sum of ``a_m b_n (e_m e_n)`` over the sixteen
+  products of basis elements in the lecture's table (``reference.BASIS_TABLE``);
+* the norm is ``√(q q̄)``, the inverse ``q̄ / (q q̄)``;
+* a rotation is the sandwich ``q v q⁻¹`` of two Hamilton products, and the
+  rotation matrix is the one whose columns are the rotated basis vectors;
+* Rodrigues' formula is the lecture's vector form;
+* slerp is the geodesic ``p̂ (p̂⁻¹ q̂)ᵗ``, the power taken through the polar form
+  of the unit quaternion (not the sine-weighted sum the kernel evaluates);
+* the quaternion of a matrix is the eigenvector of the largest eigenvalue of
+  Bar-Itzhack's symmetric 4x4 matrix (J. Guidance 23(6), 2000), which is the
+  quaternion of the rotation nearest to the matrix in the Frobenius norm, so a
+  float matrix that is orthogonal only to rounding has a well-defined answer.
+
+Every function takes the float values of one item (sequences, NumPy arrays or
+scalars; they are converted exactly) and returns ``mpf`` values, nested as the
+public function's result is. :func:`rounded` rounds them to a dtype, and
+:func:`ulp_error` measures a float result against them in ULPs.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable, Sequence
+from typing import Any, TypeVar
+
+import mpmath
+import numpy as np
+from reference import BASIS_TABLE
+
+DPS = 60
+
+F = TypeVar("F", bound=Callable[..., Any])
+Mp = Any  # an mpmath.mpf, or nested lists of them
+
+
+def at_high_precision(function: F) -> F:
+    @functools.wraps(function)
+    def wrapper(*args: Any) -> Any:
+        with mpmath.workdps(DPS):
+            return function(*args)
+
+    return wrapper  # type: ignore[return-value]
+
+
+def exact(x: Any) -> Mp:
+    """Float values (any float dtype, nested) as mpf, exactly: every binary float is an mpf.
+
+    mpf values (an oracle result passed on to another oracle function) are kept
+    as they are, not rounded.
+    """
+    if isinstance(x, mpmath.mpf):
+        return x
+    if isinstance(x, list | tuple):
+        return [exact(item) for item in x]
+    a = np.asarray(x)
+    if a.ndim == 0:
+        return mpmath.mpf(float(a))  # float32 -> float is exact
+    return [exact(item) for item in a]
+
+
+# ---------------------------------------------------------------- the algebra
+
+
+def _product(p: Sequence[Mp], q: Sequence[Mp]) -> list[Mp]:
+    """p q = Σ p_m q_n (e_m e_n) over the basis table: e_m e_n = sign e_index."""
+    r = [mpmath.mpf(0)] * 4
+    for (m, n), (sign, index) in BASIS_TABLE.items():
+        r[index] += sign * p[m] * q[n]
+    return r
+
+
+def _conj(q: Sequence[Mp]) -> list[Mp]:
+    return [q[0], -q[1], -q[2], -q[3]]
+
+
+def _norm2(q: Sequence[Mp]) -> Mp:
+    """‖q‖² = q q̄, which is real."""
+    return _product(q, _conj(q))[0]
+
+
+def _length(v: Sequence[Mp]) -> Mp:
+    return mpmath.sqrt(mpmath.fsum(c * c for c in v))
+
+
+def _scaled(v: Sequence[Mp], k: Mp) -> list[Mp]:
+    return [c * k for c in v]
+
+
+def dot(a: Sequence[Mp], b: Sequence[Mp]) -> Mp:
+    return mpmath.fsum(x * y for x, y in zip(a, b, strict=True))
+
+
+def cross(a: Sequence[Mp], b: Sequence[Mp]) -> list[Mp]:
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _inverse(q: Sequence[Mp]) -> list[Mp]:
+    return _scaled(_conj(q), 1 / _norm2(q))
+
+
+def _sandwich(q: Sequence[Mp], v: Sequence[Mp]) -> list[Mp]:
+    """q v q⁻¹ with v the pure quaternion (0, v): two Hamilton products."""
+    return _product(_product(q, [mpmath.mpf(0), *v]), _inverse(q))[1:]
+
+
+@at_high_precision
+def mul(p: Any, q: Any) -> Mp:
+    return _product(exact(p), exact(q))
+
+
+@at_high_precision
+def conj(q: Any) -> Mp:
+    return _conj(exact(q))
+
+
+@at_high_precision
+def norm(q: Any) -> Mp:
+    return mpmath.sqrt(_norm2(exact(q)))
+
+
+@at_high_precision
+def normalize(q: Any) -> Mp:
+    q = exact(q)
+    return _scaled(q, 1 / mpmath.sqrt(_norm2(q)))
+
+
+@at_high_precision
+def inv(q: Any) -> Mp:
+    return _inverse(exact(q))
+
+
+# ---------------------------------------------------------------- rotation
+
+
+@at_high_precision
+def rotate(q: Any, v: Any) -> Mp:
+    return _sandwich(exact(q), exact(v))
+
+
+@at_high_precision
+def rodrigues(v: Any, axis: Any, angle: Any) -> Mp:
+    """v' = cos θ v + (1 − cos θ)(v·û)û + sin θ (û × v); a zero axis with θ = 0 keeps v."""
+    v, axis, theta = exact(v), exact(axis), exact(angle)
+    if _length(axis) == 0 and theta == 0:
+        return v
+    u = _scaled(axis, 1 / _length(axis))
+    c, s = mpmath.cos(theta), mpmath.sin(theta)
+    vu = dot(v, u)
+    w = cross(u, v)
+    return [c * v[i] + (1 - c) * vu * u[i] + s * w[i] for i in range(3)]
+
+
+@at_high_precision
+def slerp(p: Any, q: Any, t: Any) -> Mp:
+    """p̂ (p̂⁻¹ q̂)ᵗ on the shorter arc: q̂ → −q̂ when p̂ · q̂ < 0.
+
+    d = p̂⁻¹ q̂ = (cos φ, sin φ n̂) is the rotation from p̂ to q̂, with φ in
+    [0, π/2] on the shorter arc, and dᵗ = (cos tφ, sin tφ n̂).
+    """
+    a, b, t = normalize(p), normalize(q), exact(t)
+    if dot(a, b) < 0:
+        b = [-c for c in b]
+    d = _product(_conj(a), b)
+    n = _length(d[1:])
+    if n == 0:
+        return a
+    phi = mpmath.atan2(n, d[0])
+    power = [mpmath.cos(t * phi), *_scaled(d[1:], mpmath.sin(t * phi) / n)]
+    return _product(a, power)
+
+
+# ---------------------------------------------------------------- conversions
+
+
+@at_high_precision
+def from_axis_angle(axis: Any, angle: Any) -> Mp:
+    """(cos θ/2, sin θ/2 û); a zero axis with θ = 0 is the identity."""
+    axis, theta = exact(axis), exact(angle)
+    length = _length(axis)
+    if length == 0 and theta == 0:
+        return [mpmath.mpf(1), mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)]
+    return [mpmath.cos(theta / 2), *_scaled(axis, mpmath.sin(theta / 2) / length)]
+
+
+@at_high_precision
+def to_axis_angle(q: Any) -> tuple[Mp, Mp]:
+    """The unit axis û and the angle θ in [0, π] with (cos θ/2, sin θ/2 û) = ±q / ‖q‖.
+
+    cos θ/2 = |w| / ‖q‖ and sin θ/2 = ‖u‖ / ‖q‖ with θ/2 in [0, π/2], so θ/2 is
+    the polar angle of the point (|w|, ‖u‖); the axis takes the sign of w. The
+    identity has no axis: (1, 0, 0) by the documented convention.
+    """
+    q = exact(q)
+    w, u = q[0], q[1:]
+    n = _length(u)
+    if n == 0:
+        return [mpmath.mpf(1), mpmath.mpf(0), mpmath.mpf(0)], mpmath.mpf(0)
+    angle = 2 * mpmath.atan2(n, abs(w))
+    return _scaled(u, (-1 if w < 0 else 1) / n), angle
+
+
+@at_high_precision
+def from_rotvec(rotvec: Any) -> Mp:
+    """exp(r / 2) = (cos θ/2, sin θ/2 r / θ) with θ = ‖r‖; r = 0 is the identity."""
+    r = exact(rotvec)
+    theta = _length(r)
+    if theta == 0:
+        return [mpmath.mpf(1), mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)]
+    return [mpmath.cos(theta / 2), *_scaled(r, mpmath.sin(theta / 2) / theta)]
+
+
+@at_high_precision
+def to_rotvec(q: Any) -> Mp:
+    axis, angle = to_axis_angle(q)
+    return _scaled(axis, angle)
+
+
+@at_high_precision
+def to_matrix(q: Any) -> Mp:
+    """The matrix whose column j is q e_j q⁻¹."""
+    q = exact(q)
+    columns = [_sandwich(q, [mpmath.mpf(int(i == j)) for i in range(3)]) for j in range(3)]
+    return [[columns[j][i] for j in range(3)] for i in range(3)]
+
+
+@at_high_precision
+def to_homogeneous(q: Any, translation: Any) -> Mp:
+    """[R t; 0 0 0 1]."""
+    r, t = to_matrix(q), exact(translation)
+    zero, one = mpmath.mpf(0), mpmath.mpf(1)
+    return [[*r[i], t[i]] for i in range(3)] + [[zero, zero, zero, one]]
+
+
+@at_high_precision
+def from_matrix(m: Any) -> Mp:
+    """The unit quaternion, w ≥ 0, of the rotation nearest to m (upper-left 3x3 block).
+
+    Bar-Itzhack's K is symmetric; for a rotation matrix R(q) it equals
+    (4 q qᵀ − I) / 3, whose eigenvalues are 1 (eigenvector q) and −1/3, and for
+    any m its top eigenvector maximizes trace(mᵀ R(q)), i.e. minimizes ‖m − R(q)‖.
+    """
+    a = exact(m)
+    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = (row[:3] for row in a[:3])
+    k = mpmath.matrix(
+        [
+            [m00 + m11 + m22, m21 - m12, m02 - m20, m10 - m01],
+            [m21 - m12, m00 - m11 - m22, m01 + m10, m02 + m20],
+            [m02 - m20, m01 + m10, m11 - m00 - m22, m12 + m21],
+            [m10 - m01, m02 + m20, m12 + m21, m22 - m00 - m11],
+        ]
+    )
+    values, vectors = mpmath.eigsy(k / 3)
+    top = max(range(4), key=lambda i: values[i])
+    q = [vectors[i, top] for i in range(4)]
+    q = _scaled(q, 1 / _length(q))
+    return [-c for c in q] if q[0] < 0 else q
+
+
+@at_high_precision
+def from_xyzw(a: Any) -> Mp:
+    x, y, z, w = exact(a)
+    return [w, x, y, z]
+
+
+@at_high_precision
+def to_xyzw(q: Any) -> Mp:
+    w, x, y, z = exact(q)
+    return [x, y, z, w]
+
+
+# ---------------------------------------------------------------- rounding and ULPs
+
+_BITS = {np.dtype(np.float32): 24, np.dtype(np.float64): 53}
+
+
+def rounded(values: Mp, dtype: Any) -> np.ndarray[Any, Any]:
+    """mpf values rounded once, to nearest, to a float dtype (normal range)."""
+    dtype = np.dtype(dtype)
+
+    def one(x: Mp) -> float:
+        with mpmath.workprec(_BITS[dtype]):
+            return float(+x)  # + rounds to the working precision; exact in a float
+
+    def walk(v: Mp) -> Any:
+        return [walk(c) for c in v] if isinstance(v, list | tuple) else one(v)
+
+    return np.array(walk(values), dtype=dtype)
+
+
+def flat(values: Mp) -> list[Mp]:
+    if isinstance(values, list | tuple):
+        return [c for v in values for c in flat(v)]
+    return [values]
+
+
+def ulp(x: Mp, dtype: Any) -> Mp:
+    """The spacing of the dtype's floats at |x| (the smallest subnormal at 0)."""
+    return mpmath.mpf(float(np.spacing(np.abs(rounded(x, dtype)))))
+
+
+def ulp_error(got: Any, exact_values: Mp, dtype: Any, *, each: bool = False) -> float:
+    """max |got − exact| in ULPs: of the largest |exact| component, or with ``each``,
+    of every component's own |exact|.
+
+    ULPs of the largest component measure errors that are small against the
+    result as a whole (what a rotation or a product can promise when components
+    cancel); ``each`` measures relative accuracy component by component (what a
+    product of accurately computed factors can promise).
+    """
+    flat_exact = flat(exact_values)
+    flat_got = [mpmath.mpf(float(g)) for g in np.asarray(got).ravel()]
+    if len(flat_got) != len(flat_exact):
+        raise ValueError(f"{len(flat_got)} values against {len(flat_exact)}")
+    with mpmath.workdps(DPS):
+        if each:
+            errors = [abs(g - e) / ulp(e, dtype) for g, e in zip(flat_got, flat_exact, strict=True)]
+        else:
+            unit = ulp(max(abs(e) for e in flat_exact), dtype)
+            errors = [abs(g - e) / unit for g, e in zip(flat_got, flat_exact, strict=True)]
+    return float(max(errors))

@@ -1,0 +1,551 @@
+"""Accuracy in ULPs against the mpmath oracle, for every public function, float64 and float32.
+
+Each case draws seeded random input (several magnitudes, down to 1e±300 in
+float64 and 1e±30 in float32 where the function promises no overflow there,
+small angles where trigonometry is involved), evaluates the public function on
+the batch and the oracle (tests/oracle.py) on every item, and bounds the worst
+error in ULPs. The oracle is the mathematics, not the kernels' order of
+operations, so a correct rewrite of a kernel (FMA, SIMD, another grouping of
+terms) keeps these tests passing as long as it stays within the bounds.
+
+Two ways of counting ULPs (see oracle.ulp_error):
+
+* ``largest``: ULPs of the result's largest component. For results whose
+  components cancel (a product, a rotation, a matrix entry such as
+  w² + x² − y² − z²) a small error relative to the whole result is all that can
+  be promised.
+* ``each``: ULPs of every component's own magnitude, for results that are
+  products of accurately computed factors (q_i / ‖q‖, sin(θ/2) û_i, θ û_i):
+  every component, however small, keeps its relative accuracy.
+
+The bounds were set from the worst error measured on these samples and on
+100 times as many (``python tests/test_accuracy.py 16000`` prints both), with
+modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release build):
+
+    function                  float64 160 / 16000   float32 160 / 16000   bound
+    mul                         1.61 /  2.34          1.58 /  2.37        3
+    conj, from_xyzw, to_xyzw    0                     0                   0
+    norm                        1.22 /  1.53          1.00 /  1.49        2
+    normalize                   2.56 /  2.81          2.54 /  2.51        3.5
+    inv                         2.59 /  3.91          2.13 /  3.47        5
+    rotate                      7.53 / 12.13          7.73 / 11.05        15
+    rodrigues                   6.64 / 11.43          5.84 / 10.95        14
+    slerp, t in [0, 1]          2.61 /  4.37          3.22 /  4.99        6
+    slerp, extrapolating        5.37 /  7.32          6.38 /  5.50        9
+    from_axis_angle             2.17 /  3.01          2.27 /  3.09        4
+    to_axis_angle               2.06 /  2.46          1.83 /  2.73        3.5
+    from_rotvec                 2.19 /  2.69          1.89 /  2.44        3.5
+    from_rotvec, vector part    2.02 /  2.28          1.61 /  2.45        3.5
+    to_rotvec                   2.48 /  3.06          2.13 /  2.90        4
+    to_matrix                   3.20 /  4.56          3.05 /  4.32        6
+    to_homogeneous (block)      3.22 /  4.30          3.28 /  4.49        6
+    from_matrix                 1.73 /  2.41          1.87 /  2.24        3.5
+"""
+
+from __future__ import annotations
+
+import sys
+import zlib
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import mpmath
+import numpy as np
+import oracle
+import pytest
+from reference import hamilton
+
+import quaternio as qn
+
+F64, F32 = np.dtype(np.float64), np.dtype(np.float32)
+SAMPLES = 160  # per function and dtype: mpmath is slow
+
+# The decimal exponent range a function promises to handle without overflow.
+WIDE = {F64: 300, F32: 30}
+
+
+# ---------------------------------------------------------------- random input
+
+
+def scales(rng: np.random.Generator, n: int, dtype: np.dtype[Any], wide: bool) -> np.ndarray:
+    """One scale per item: 1 for half of them and, if ``wide``, 10^e with e spread
+    evenly over the whole promised range (its ends included) for the other half."""
+    s = np.ones(n)
+    if wide:
+        e = WIDE[dtype]
+        s[n // 2 :] = 10.0 ** np.linspace(-e, e, n - n // 2)
+    rng.shuffle(s)
+    return s
+
+
+def components(rng: np.random.Generator, shape: tuple[int, ...], scale: np.ndarray) -> np.ndarray:
+    """Random signs and magnitudes spread over 10^-4 .. 10 (components of very
+    different sizes within one item), times the item's scale."""
+    magnitude = 10.0 ** rng.uniform(-4, 1, size=shape)
+    sign = rng.choice([-1.0, 1.0], size=shape)
+    return sign * magnitude * scale.reshape(scale.shape + (1,) * (len(shape) - 1))
+
+
+def quaternions(rng, n, dtype, wide=True):
+    return components(rng, (n, 4), scales(rng, n, dtype, wide)).astype(dtype)
+
+
+def vectors(rng, n, dtype, wide=True):
+    return components(rng, (n, 3), scales(rng, n, dtype, wide)).astype(dtype)
+
+
+def rotation_quaternions(rng, n, dtype):
+    """A third as quaternions(); a third near the identity, ‖u‖ / |w| from 10^-1
+    down to 10^-290 (float32 10^-25), and a third near half-turns, |w| / ‖u‖ as small."""
+    q = quaternions(rng, n, dtype).astype(F64)
+    third = n // 3
+    e = {F64: 290, F32: 25}[np.dtype(dtype)]
+    ratio = 10.0 ** -rng.uniform(1, e, (2 * third, 1))
+    scale = 10.0 ** rng.uniform(-5, 5, (2 * third, 1))
+    q[: 2 * third] = components(rng, (2 * third, 4), scale[:, 0])
+    q[:third, 1:] *= ratio[:third]
+    q[third : 2 * third, :1] *= ratio[third:]
+    return q.astype(dtype)
+
+
+def angles(rng, n, dtype):
+    """A third ordinary angles in (−4π, 4π), a third tiny ones (10^-300 .. 10^-1 in
+    float64, 10^-30 .. 10^-1 in float32, either sign), a third within 10^-3 of ±π."""
+    a = rng.uniform(-4 * np.pi, 4 * np.pi, n)
+    third = n // 3
+    e = WIDE[np.dtype(dtype)]
+    a[:third] = rng.choice([-1, 1], third) * 10.0 ** rng.uniform(-e, -1, third)
+    a[third : 2 * third] = rng.choice([-np.pi, np.pi], third) + rng.uniform(-1e-3, 1e-3, third)
+    return a.astype(dtype)
+
+
+def rotations(rng, n, dtype):
+    """Unit quaternions: uniformly random, near the identity and near half-turns."""
+    q = rng.normal(size=(n, 4))
+    third = n // 3
+    q[:third, 0] = 10.0 ** rng.uniform(1, 8, third)  # small angles
+    q[third : 2 * third, 0] *= 10.0 ** rng.uniform(-8, -1, third)  # angles near π
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def sample_mul(rng, n, dtype):
+    # A product is not rescaled: the scales 10^a of p and 10^b of q are drawn
+    # with |a|, |b| and |a + b| within the range, so every product of components
+    # is a normal number.
+    e = {F64: 290, F32: 28}[dtype]
+    a = rng.uniform(-e, e, n)
+    b = rng.uniform(np.maximum(-e, -e - a), np.minimum(e, e - a))
+    return (
+        components(rng, (n, 4), 10.0**a).astype(dtype),
+        components(rng, (n, 4), 10.0**b).astype(dtype),
+    )
+
+
+def sample_rodrigues(rng, n, dtype):
+    return vectors(rng, n, dtype), vectors(rng, n, dtype), angles(rng, n, dtype)
+
+
+def directions(q):
+    """q / ‖q‖ in float64 NumPy, scaled by the largest component first (no underflow)."""
+    q = q.astype(F64)
+    q = q / np.abs(q).max(axis=-1, keepdims=True)
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def sample_slerp(rng, n, dtype, extrapolate=False):
+    """t in [0, 1], or with ``extrapolate`` in [−1/2, 0) and (1, 3/2]; a quarter of
+    the q nearly equal to p (a rotation of 10^-7 .. 10^-2 after it, float32 10^-3 ..)."""
+    p = quaternions(rng, n, dtype)
+    q = quaternions(rng, n, dtype)
+    near = n // 4
+    small = 10.0 ** rng.uniform(-7 if dtype == F64 else -3, -2, near)
+    d = versors(rng.normal(size=(near, 3)), small)
+    q[:near] = (hamilton(p[:near], d) * rng.uniform(0.5, 2, (near, 1))).astype(dtype)
+    t = rng.uniform(0, 1, n)
+    if extrapolate:
+        t = np.where(t < 0.5, -t, 0.5 + t)
+    # Where p̂ · q̂ is within rounding of 0 (a half-turn apart) the input does
+    # not determine the shorter arc; keep away from it.
+    keep = np.abs(np.sum(directions(p) * directions(q), axis=-1)) > 1e-3
+    return p[keep], q[keep], t[keep].astype(dtype)
+
+
+def versors(axis, angle):
+    """(cos θ/2, sin θ/2 û) in float64 NumPy, only to build input."""
+    u = axis / np.linalg.norm(axis, axis=-1, keepdims=True)
+    return np.concatenate([np.cos(angle / 2)[:, None], np.sin(angle / 2)[:, None] * u], -1)
+
+
+def sample_from_rotvec(rng, n, dtype):
+    """Rotation vectors of length in (0, π] (a third tiny: from 10^-300, float32 10^-30).
+
+    Beyond π the rounding of θ = ‖r‖ alone, up to θ/2 ULPs of θ in cos θ/2 and
+    sin θ/2, grows with θ; the principal range is what a bound can speak for.
+    """
+    axis = vectors(rng, n, dtype, wide=False).astype(F64)
+    length = rng.uniform(0, np.pi, n)
+    third = n // 3
+    length[:third] = 10.0 ** rng.uniform(-WIDE[dtype], -1, third)
+    return ((axis / np.linalg.norm(axis, axis=-1, keepdims=True)) * length[:, None]).astype(dtype)
+
+
+def sample_matrices(rng, n, dtype):
+    """Rotation matrices correctly rounded from the oracle's matrix of a float64
+    unit quaternion: orthogonal to rounding, at every angle (near 0 and π too)."""
+    q = rotations(rng, n, dtype)
+    return np.stack([oracle.rounded(oracle.to_matrix(item), dtype) for item in q])
+
+
+# ---------------------------------------------------------------- the cases
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    sample: Callable[[np.random.Generator, int, np.dtype[Any]], tuple[np.ndarray, ...]]
+    call: Callable[..., np.ndarray]  # the public function on the batch
+    exact: Callable[..., Any]  # the oracle on one item
+    each: bool  # ULPs of every component (else of the largest one)
+    bound: dict[np.dtype[Any], float]
+    why: str
+
+
+def _axis_angle(q):
+    axis, angle = qn.to_axis_angle(q)
+    return np.concatenate([axis, angle[..., None]], axis=-1)
+
+
+def _exact_axis_angle(q):
+    axis, angle = oracle.to_axis_angle(q)
+    return [*axis, angle]
+
+
+def _homogeneous_block(q, t):
+    return qn.to_homogeneous(q, t)[..., :3, :3]
+
+
+def _exact_homogeneous_block(q, t):
+    return [row[:3] for row in oracle.to_homogeneous(q, t)[:3]]
+
+
+CASES = [
+    Case(
+        "mul",
+        sample_mul,
+        qn.mul,
+        oracle.mul,
+        False,
+        {F64: 3, F32: 3},
+        "four products summed per component; each term is at most ‖p‖‖q‖ and the "
+        "largest component at least ‖pq‖/2 = ‖p‖‖q‖/2, so a few roundings of that size",
+    ),
+    Case(
+        "conj",
+        lambda rng, n, d: (quaternions(rng, n, d),),
+        qn.conj,
+        oracle.conj,
+        True,
+        {F64: 0, F32: 0},
+        "negation is exact",
+    ),
+    Case(
+        "norm",
+        lambda rng, n, d: (quaternions(rng, n, d),),
+        qn.norm,
+        oracle.norm,
+        True,
+        {F64: 2, F32: 2},
+        "a sum of four squares (positive terms, no cancellation: a relative error "
+        "of a few ε, halved by the square root), the root's rounding, and an exact "
+        "power-of-two rescaling",
+    ),
+    Case(
+        "normalize",
+        lambda rng, n, d: (quaternions(rng, n, d),),
+        qn.normalize,
+        oracle.normalize,
+        True,
+        {F64: 3.5, F32: 3.5},
+        "the norm's error plus one reciprocal and one product per component",
+    ),
+    Case(
+        "inv",
+        lambda rng, n, d: (quaternions(rng, n, d),),
+        qn.inv,
+        oracle.inv,
+        True,
+        {F64: 5, F32: 5},
+        "a sum of four squares (up to ~2 ULPs), one reciprocal and one product "
+        "per component; the rescaling is by an exact power of two",
+    ),
+    Case(
+        "rotate",
+        lambda rng, n, d: (quaternions(rng, n, d), vectors(rng, n, d)),
+        qn.rotate,
+        oracle.rotate,
+        False,
+        {F64: 15, F32: 15},
+        "q̂ = q/‖q‖ is rounded, so |q̂|² = 1 + δ with δ a few ε, and the unit "
+        "formula v + 2(w t + û × t) then gives (1 + δ)Rv − δv: up to ~2δ‖v‖ (about "
+        "7 ULPs measured with the rest exact), plus the cross products' roundings "
+        "(terms up to 2‖v‖); the largest component is at least ‖v‖/√3",
+    ),
+    Case(
+        "rodrigues",
+        sample_rodrigues,
+        qn.rodrigues,
+        oracle.rodrigues,
+        False,
+        {F64: 14, F32: 14},
+        "as rotate: the rounded unit axis (|û|² = 1 + δ) enters quadratically, "
+        "plus sin θ and cos θ and three terms up to ‖v‖ each",
+    ),
+    Case(
+        "slerp",
+        sample_slerp,
+        qn.slerp,
+        oracle.slerp,
+        False,
+        {F64: 6, F32: 6},
+        "two normalizations, the angle Ω from atan2, two sine ratios (1 − t rounded "
+        "once) and a sum of two unit vectors with weights in [0, 1]",
+    ),
+    Case(
+        "slerp extrapolating",
+        lambda rng, n, d: sample_slerp(rng, n, d, extrapolate=True),
+        qn.slerp,
+        oracle.slerp,
+        False,
+        {F64: 9, F32: 9},
+        "as slerp, but for t in [−1/2, 0) or (1, 3/2] the weights reach 3/2 and −1/2 "
+        "and amplify the normalizations' rounding",
+    ),
+    Case(
+        "from_axis_angle",
+        lambda rng, n, d: (vectors(rng, n, d), angles(rng, n, d)),
+        qn.from_axis_angle,
+        oracle.from_axis_angle,
+        True,
+        {F64: 4, F32: 4},
+        "cos θ/2 and sin θ/2 of an exact θ/2 (correctly rounded or nearly, even "
+        "near zeros of cos and sin) times the unit axis: every component keeps its "
+        "relative accuracy, tiny angles included",
+    ),
+    Case(
+        "to_axis_angle",
+        lambda rng, n, d: (rotation_quaternions(rng, n, d),),
+        _axis_angle,
+        _exact_axis_angle,
+        True,
+        {F64: 3.5, F32: 3.5},
+        "axis u / ‖u‖ per component; angle 2 atan2(‖u‖, |w|), whose relative "
+        "condition number is at most 1, so near 0 and π alike (results: 3 axis "
+        "components, then the angle)",
+    ),
+    Case(
+        "from_rotvec",
+        lambda rng, n, d: (sample_from_rotvec(rng, n, d),),
+        qn.from_rotvec,
+        oracle.from_rotvec,
+        False,
+        {F64: 3.5, F32: 3.5},
+        "θ = ‖r‖ (rounded, up to ~1.5 ULPs of θ) moves cos θ/2 and sin θ/2 by up "
+        "to θ/2 ULPs of θ: a few ULPs of 1 for θ ≤ π",
+    ),
+    Case(
+        "from_rotvec vector part",
+        lambda rng, n, d: (sample_from_rotvec(rng, n, d),),
+        lambda r: qn.from_rotvec(r)[..., 1:],
+        lambda r: oracle.from_rotvec(r)[1:],
+        True,
+        {F64: 3.5, F32: 3.5},
+        "sin(θ/2) r / θ per component: for θ ≤ π the rounding of θ changes "
+        "sin(θ/2)/θ by at most its own relative size, so every component, tiny "
+        "rotations included, keeps a few ULPs",
+    ),
+    Case(
+        "to_rotvec",
+        lambda rng, n, d: (rotation_quaternions(rng, n, d),),
+        qn.to_rotvec,
+        oracle.to_rotvec,
+        True,
+        {F64: 4, F32: 4},
+        "the axis and angle of to_axis_angle multiplied: their errors add, plus one rounding",
+    ),
+    Case(
+        "to_matrix",
+        lambda rng, n, d: (quaternions(rng, n, d),),
+        qn.to_matrix,
+        oracle.to_matrix,
+        False,
+        {F64: 6, F32: 6},
+        "sums of up to four rounded products (the diagonal w² + x² − y² − z² "
+        "cancels), times a rounded 1/‖q‖²; entries are at most 1 and the "
+        "largest at least 1/√3",
+    ),
+    Case(
+        "to_homogeneous",
+        lambda rng, n, d: (quaternions(rng, n, d), vectors(rng, n, d)),
+        _homogeneous_block,
+        _exact_homogeneous_block,
+        False,
+        {F64: 6, F32: 6},
+        "the rotation block, as to_matrix (the translation and the last row are "
+        "copied, checked exactly in test_conversions.py)",
+    ),
+    Case(
+        "from_matrix",
+        lambda rng, n, d: (sample_matrices(rng, n, d),),
+        qn.from_matrix,
+        oracle.from_matrix,
+        False,
+        {F64: 3.5, F32: 3.5},
+        "Shepperd's largest divisor is at least 1/2 of its largest possible value, "
+        "so the matrix's own rounding (it is orthogonal only to rounding) is not "
+        "amplified; against the quaternion of the nearest rotation",
+    ),
+    Case(
+        "from_xyzw",
+        lambda rng, n, d: (quaternions(rng, n, d),),
+        qn.from_xyzw,
+        oracle.from_xyzw,
+        True,
+        {F64: 0, F32: 0},
+        "a permutation is exact",
+    ),
+    Case(
+        "to_xyzw",
+        lambda rng, n, d: (quaternions(rng, n, d),),
+        qn.to_xyzw,
+        oracle.to_xyzw,
+        True,
+        {F64: 0, F32: 0},
+        "a permutation is exact",
+    ),
+]
+BY_NAME = {case.name: case for case in CASES}
+
+
+def measure(case: Case, dtype: np.dtype[Any], n: int, seed: int = 0) -> tuple[float, int, tuple]:
+    """The worst error in ULPs over n samples, with the index and input where it occurs."""
+    rng = np.random.default_rng([zlib.crc32(case.name.encode()), dtype.itemsize, seed])
+    inputs = case.sample(rng, n, dtype)
+    with np.errstate(under="ignore"):  # a tiny component squared may underflow harmlessly
+        got = case.call(*inputs)
+    assert got.dtype == dtype
+    worst, where = -1.0, 0
+    for index in range(len(got)):
+        item = tuple(x[index] for x in inputs)
+        exact = case.exact(*item)
+        if case.name == "from_matrix":
+            # Near a half-turn w is within rounding of 0 and the matrix does not
+            # determine the sign: compare with whichever of ±q is nearer (w ≥ 0 is
+            # checked on its own below).
+            flipped = [-c for c in exact]
+            error = min(
+                oracle.ulp_error(got[index], exact, dtype),
+                oracle.ulp_error(got[index], flipped, dtype),
+            )
+        else:
+            error = oracle.ulp_error(got[index], exact, dtype, each=case.each)
+        if error > worst:
+            worst, where = error, index
+    return worst, where, tuple(x[where] for x in inputs)
+
+
+# ---------------------------------------------------------------- the oracle itself
+# Its definitions agree with the lecture's closed forms and with each other to
+# far below a float64 ULP, so an error found above is the kernel's.
+
+
+def agree(a, b, scale=1):
+    assert max(abs(x - y) for x, y in zip(oracle.flat(a), oracle.flat(b), strict=True)) < (
+        mpmath.mpf(10) ** (20 - oracle.DPS) * scale
+    )
+
+
+ORACLE_INPUT = np.random.default_rng(3).normal(size=(20, 3, 4))
+
+
+@pytest.mark.parametrize(("p", "q", "r"), ORACLE_INPUT)
+def test_the_oracle_agrees_with_the_lectures_closed_forms(p, q, r):
+    with mpmath.workdps(oracle.DPS):
+        # p q = [s1 s2 − u1·u2] + [s1 u2 + s2 u1 + u1 × u2]
+        (s1, *u1), (s2, *u2) = oracle.exact(p), oracle.exact(q)
+        cross = oracle.cross(u1, u2)
+        product = [s1 * s2 - oracle.dot(u1, u2)]
+        product += [s1 * u2[i] + s2 * u1[i] + cross[i] for i in range(3)]
+        agree(oracle.mul(p, q), product, 10)
+        # the lecture's H for the unit quaternion q / ‖q‖
+        q0, q1, q2, q3 = oracle.normalize(q)
+        h = [
+            [q0**2 + q1**2 - q2**2 - q3**2, 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)],
+            [2 * (q1 * q2 + q0 * q3), q0**2 - q1**2 + q2**2 - q3**2, 2 * (q2 * q3 - q0 * q1)],
+            [2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), q0**2 - q1**2 - q2**2 + q3**2],
+        ]
+        agree(oracle.to_matrix(q), h)
+        # Rodrigues' formula is the sandwich with the versor (the lecture's lemma)
+        v, axis, angle = r[:3], q[1:], p[0]
+        agree(
+            oracle.rodrigues(v, axis, angle),
+            oracle.rotate(oracle.from_axis_angle(axis, angle), v),
+            10,
+        )
+        # slerp is [sin((1 − t)Ω) a + sin(tΩ) b] / sin Ω, Ω = acos(a·b) ≥ 0 on the shorter arc
+        t = mpmath.mpf(float(r[3]))
+        a, b = oracle.normalize(p), oracle.normalize(q)
+        if oracle.dot(a, b) < 0:
+            b = [-c for c in b]
+        omega = mpmath.acos(oracle.dot(a, b))
+        weights = mpmath.sin((1 - t) * omega), mpmath.sin(t * omega)
+        sines = [
+            (weights[0] * x + weights[1] * y) / mpmath.sin(omega) for x, y in zip(a, b, strict=True)
+        ]
+        agree(oracle.slerp(p, q, r[3]), sines, 10)
+
+
+@pytest.mark.parametrize(("p", "q", "r"), ORACLE_INPUT)
+def test_the_oracle_inverts_itself(p, q, r):
+    with mpmath.workdps(oracle.DPS):
+        unit = oracle.normalize(q)
+        w_positive = [-c for c in unit] if unit[0] < 0 else unit
+        agree(oracle.from_matrix(oracle.to_matrix(q)), w_positive)
+        agree(oracle.from_rotvec(oracle.to_rotvec(q)), w_positive)
+        axis, angle = oracle.to_axis_angle(q)
+        agree(oracle.from_axis_angle(axis, angle), w_positive)
+        agree(oracle.mul(q, oracle.inv(q)), [1, 0, 0, 0])
+        agree(oracle.rotate(q, r[:3]), oracle.rotate(oracle.normalize(q), r[:3]), 10)
+        agree(oracle.from_xyzw(oracle.to_xyzw(q)), oracle.exact(q))
+
+
+# ---------------------------------------------------------------- the kernels
+
+
+@pytest.mark.parametrize("dtype", [F64, F32], ids=["float64", "float32"])
+@pytest.mark.parametrize("name", list(BY_NAME))
+def test_accuracy_in_ulps(name, dtype):
+    case = BY_NAME[name]
+    worst, _, item = measure(case, dtype, SAMPLES)
+    assert worst <= case.bound[dtype], (
+        f"{name} ({dtype}): {worst:.3g} ULPs > {case.bound[dtype]} at input {item!r}"
+    )
+
+
+def test_from_matrix_gives_w_at_least_zero():
+    for dtype in (F64, F32):
+        m = sample_matrices(np.random.default_rng(7), SAMPLES, dtype)
+        assert (qn.from_matrix(m)[:, 0] >= 0).all()
+
+
+if __name__ == "__main__":  # re-measure: python tests/test_accuracy.py [samples]
+    many = int(sys.argv[1]) if len(sys.argv) > 1 else 100 * SAMPLES
+    np.set_printoptions(precision=17, linewidth=200)
+    for case in CASES:
+        for dtype in (F64, F32):
+            small = measure(case, dtype, SAMPLES)[0]
+            large, _, item = measure(case, dtype, many, seed=1)
+            print(
+                f"{case.name:24} {dtype.name:8} {small:6.2f} {large:6.2f}  bound {case.bound[dtype]}"
+            )
+            print("    worst at", *(repr(np.asarray(x).tolist()) for x in item))
