@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import itertools
 
-import mpmath
 import numpy as np
+import oracle
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from numpy.testing import assert_allclose, assert_array_equal
 from reference import BASIS_TABLE, conjugate, hamilton, inverse, norm
 from strategies import nonzero_quaternions, quaternions
@@ -16,6 +16,10 @@ import quaternio as qn
 
 EPS = np.finfo(np.float64).eps
 BASIS = np.eye(4)
+
+# Identities on one item per example: a few hundred examples say what they can;
+# a larger CI budget belongs to the batched fuzzing of the kernels (test_fuzz.py).
+identity = settings(max_examples=min(settings().max_examples, 200))
 
 
 def close(a, b, scale, ulps=16):
@@ -29,6 +33,34 @@ def size(q):
     return float(np.abs(q).sum())
 
 
+def basis_product(m, n):
+    """e_m e_n from the table, as (sign, index)."""
+    return BASIS_TABLE[m, n]
+
+
+def test_the_basis_table_is_the_lectures():
+    # 1 is the unit; i² = j² = k² = −1; ij = k, jk = i, ki = j and the reverse
+    # orders give the negatives.
+    for n in range(4):
+        assert basis_product(0, n) == basis_product(n, 0) == (1, n)
+    for n in (1, 2, 3):
+        assert basis_product(n, n) == (-1, 0)
+    for a, b, c in [(1, 2, 3), (2, 3, 1), (3, 1, 2)]:
+        assert basis_product(a, b) == (1, c)
+        assert basis_product(b, a) == (-1, c)
+
+
+def test_the_basis_table_is_associative():
+    # (e_a e_b) e_c = e_a (e_b e_c) for all 64 triples: the table defines an
+    # associative algebra, so the products built from it can be trusted.
+    for a, b, c in itertools.product(range(4), repeat=3):
+        s1, ab = basis_product(a, b)
+        s2, left = basis_product(ab, c)
+        s3, bc = basis_product(b, c)
+        s4, right = basis_product(a, bc)
+        assert (s1 * s2, left) == (s3 * s4, right)
+
+
 @pytest.mark.parametrize(("row", "col"), list(itertools.product(range(4), repeat=2)))
 def test_basis_multiplication_table(row, col):
     sign, index = BASIS_TABLE[row, col]
@@ -40,58 +72,76 @@ def test_ijk_is_minus_one():
     assert_array_equal(qn.mul(ij, BASIS[3]), [-1, 0, 0, 0])
 
 
+@identity
 @given(quaternions(), quaternions())
-def test_mul_matches_the_lectures_product(p, q):
+def test_mul_matches_the_product_from_the_basis_table(p, q):
     close(qn.mul(p, q), hamilton(p, q), size(p) * size(q))
+
+
+def test_mul_matches_the_basis_table_on_exact_products(rng):
+    # Small integers: every product and sum is exact in any order, so the kernel
+    # must equal the table's product bit for bit.
+    p, q = rng.integers(-256, 257, size=(2, 500, 4)).astype(float)
+    assert_array_equal(qn.mul(p, q), hamilton(p, q))
+    assert_array_equal(qn.mul(p.astype(np.float32), q.astype(np.float32)), hamilton(p, q))
 
 
 def test_mul_is_not_commutative():
     assert_array_equal(qn.mul(BASIS[2], BASIS[1]), -BASIS[3])
 
 
+@identity
 @given(quaternions(), quaternions(), quaternions())
 def test_mul_is_associative(p, q, r):
     scale = size(p) * size(q) * size(r)
     close(qn.mul(qn.mul(p, q), r), qn.mul(p, qn.mul(q, r)), scale, ulps=32)
 
 
+@identity
 @given(quaternions())
 def test_q_times_conjugate_is_squared_norm(q):
     n2 = float(np.sum(q * q))
     close(qn.mul(q, qn.conj(q)), [n2, 0, 0, 0], size(q) ** 2)
 
 
+@identity
 @given(quaternions(), quaternions())
 def test_conjugate_of_product_reverses_the_order(p, q):
     close(qn.conj(qn.mul(p, q)), qn.mul(qn.conj(q), qn.conj(p)), size(p) * size(q))
 
 
+@identity
 @given(quaternions(), quaternions())
 def test_norm_is_multiplicative(p, q):
     close(qn.norm(qn.mul(p, q)), qn.norm(p) * qn.norm(q), size(p) * size(q))
 
 
+@identity
 @given(nonzero_quaternions())
 def test_q_times_inverse_is_one(q):
     close(qn.mul(q, qn.inv(q)), [1, 0, 0, 0], 1)
     close(qn.mul(qn.inv(q), q), [1, 0, 0, 0], 1)
 
 
+@identity
 @given(nonzero_quaternions())
 def test_inverse_matches_formula(q):
     assert_allclose(qn.inv(q), inverse(q), rtol=4 * EPS, atol=4 * EPS / norm(q))
 
 
+@identity
 @given(quaternions())
 def test_conj_flips_the_vector_part(q):
     assert_array_equal(qn.conj(q), conjugate(q))
 
 
+@identity
 @given(quaternions())
 def test_norm_matches_formula(q):
     assert_allclose(qn.norm(q), norm(q), rtol=2 * EPS)
 
 
+@identity
 @given(nonzero_quaternions())
 def test_normalize_gives_a_versor_in_the_same_direction(q):
     u = qn.normalize(q)
@@ -110,13 +160,11 @@ def test_inverse_of_a_unit_quaternion_is_its_conjugate(rng):
 
 @pytest.mark.parametrize("exponent", [-320, -310, -300, -200, -160, 150, 160, 200, 300, 307])
 def test_norm_has_no_overflow_or_underflow(exponent):
-    # Exact value from mpmath at high precision, components 1, 2, 2, 4 (norm 5).
-    scale = 10.0**exponent
-    q = np.array([1.0, 2.0, 2.0, 4.0]) * scale
-    with mpmath.workdps(50):
-        exact = float(mpmath.sqrt(sum(mpmath.mpf(float(c)) ** 2 for c in q)))
-    with np.errstate(under="ignore"):  # scale itself may be subnormal
+    # Components 1, 2, 2, 4 (norm 5) times 10^exponent, against the oracle.
+    with np.errstate(under="ignore"):  # the scale itself may be subnormal
+        q = np.array([1.0, 2.0, 2.0, 4.0]) * 10.0**exponent
         got = float(qn.norm(q))
+    exact = oracle.norm(q)
     # rounding of the result, plus one subnormal step where the result is subnormal
     assert abs(got - exact) <= 2 * EPS * exact + np.finfo(np.float64).smallest_subnormal
 
@@ -124,9 +172,10 @@ def test_norm_has_no_overflow_or_underflow(exponent):
 @pytest.mark.parametrize("exponent", [-300, -200, 200, 300])
 def test_normalize_and_inverse_of_extreme_quaternions(exponent):
     q = np.array([1.0, 2.0, 2.0, 4.0]) * 10.0**exponent
-    assert_allclose(qn.normalize(q), [0.2, 0.4, 0.4, 0.8], rtol=4 * EPS)
-    expected = np.array([1.0, -2.0, -2.0, -4.0]) / 25.0 * 10.0**-exponent
-    assert_allclose(qn.inv(q), expected, rtol=4 * EPS)
+    with np.errstate(all="raise"):
+        unit, inverse_q = qn.normalize(q), qn.inv(q)
+    assert oracle.ulp_error(unit, oracle.normalize(q), np.float64, each=True) <= 2
+    assert oracle.ulp_error(inverse_q, oracle.inv(q), np.float64, each=True) <= 3
 
 
 def test_extreme_rescaling_raises_no_spurious_flag():
