@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import mpmath
 import numpy as np
+import oracle
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from numpy.testing import assert_allclose, assert_array_equal
 from reference import homogeneous, rodrigues, same_rotation_distance, sandwich, versor
 from strategies import (
@@ -20,6 +21,10 @@ from strategies import (
 import quaternio as qn
 
 X, Y, Z = np.eye(3)
+
+# Identities on one item per example: a few hundred examples say what they can;
+# a larger CI budget belongs to the batched fuzzing of the kernels (test_fuzz.py).
+identity = settings(max_examples=min(settings().max_examples, 200))
 
 
 # ---------------------------------------------------------------- the worked example
@@ -73,12 +78,14 @@ def test_three_methods_agree_on_random_rotations(rng, dtype, tol):
     assert_allclose(np.abs(by_sandwich - sandwich(versor(axis, angle), v)) / size, 0, atol=tol)
 
 
+@identity
 @given(nonzero_quaternions(), vectors)
 def test_rotate_is_the_sandwich_product_for_any_nonzero_q(q, v):
     scale = max(float(np.linalg.norm(v)), 1.0)
     assert_allclose(qn.rotate(q, v), sandwich(q, v), rtol=0, atol=64 * np.finfo(float).eps * scale)
 
 
+@identity
 @given(nonzero_quaternions(), vectors)
 def test_rotate_equals_the_matrix(q, v):
     scale = max(float(np.linalg.norm(v)), 1.0)
@@ -90,6 +97,7 @@ def test_rotate_equals_the_matrix(q, v):
     )
 
 
+@identity
 @given(unit_axes, angles, vectors)
 def test_rodrigues_equals_rotation_by_the_versor(axis, angle, v):
     scale = max(float(np.linalg.norm(v)), 1.0)
@@ -226,15 +234,24 @@ def test_slerp_normalizes_its_inputs(rng):
     assert_allclose(scaled, qn.slerp(p, q, t), atol=1e-15)
 
 
-@pytest.mark.parametrize("angle", [0.0, 1e-300, 1e-12, 1e-6])
-def test_slerp_of_nearly_equal_rotations_is_accurate(angle):
-    # The exact interpolant of two nearby versors about one axis is the versor at t·angle.
-    axis = np.array([0.6, 0.0, 0.8])
-    p, q = versor(axis, 0.3), versor(axis, 0.3 + angle)
-    with mpmath.workdps(50):
-        half = (mpmath.mpf(0.3) + mpmath.mpf(angle) * mpmath.mpf(0.25)) / 2
-        exact = [float(mpmath.cos(half))] + [float(mpmath.sin(half) * c) for c in (0.6, 0.0, 0.8)]
-    assert_allclose(qn.slerp(p, q, 0.25), exact, rtol=0, atol=4e-16)
+@pytest.mark.parametrize("ulps", [0, 1, 4, 1000, 10**6])
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_slerp_of_nearly_equal_rotations_is_accurate(ulps, dtype):
+    # q is p with its z component moved by `ulps` steps of its own spacing: the
+    # same quaternion (0), the nearest distinct one (1), and on to rotations
+    # about 1e-11 (float64) or 1e-2 (float32) apart. For the nearest, p·q rounds
+    # to 1 and Ω is at the limit of resolution. The oracle interpolates the float
+    # inputs exactly.
+    p = versor([0.6, 0.0, 0.8], 0.3).astype(dtype)
+    q = p.copy()
+    q[3] = p[3] + ulps * np.spacing(p[3])
+    if ulps:  # distinct rotations, even after correctly rounded normalization
+        assert not np.array_equal(
+            oracle.rounded(oracle.normalize(p), dtype), oracle.rounded(oracle.normalize(q), dtype)
+        )
+    for t in (0.25, 0.5, 1.5):
+        got = qn.slerp(p, q, dtype(t))
+        assert oracle.ulp_error(got, oracle.slerp(p, q, t), dtype) <= 4
 
 
 def test_slerp_of_the_zero_quaternion_is_nan_with_a_warning():
