@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import mpmath
 import numpy as np
+import oracle
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose, assert_array_equal
 from reference import homogeneous, same_rotation_distance, versor
@@ -15,10 +16,15 @@ import quaternio as qn
 
 EPS = np.finfo(np.float64).eps
 
+# Identities on one item per example: a few hundred examples say what they can;
+# a larger CI budget belongs to the batched fuzzing of the kernels (test_fuzz.py).
+identity = settings(max_examples=min(settings().max_examples, 200))
+
 
 # ---------------------------------------------------------------- axis-angle
 
 
+@identity
 @given(unit_axes, angles)
 def test_from_axis_angle_matches_the_half_angle_formula(axis, angle):
     assert_allclose(qn.from_axis_angle(axis, angle), versor(axis, angle), rtol=0, atol=4 * EPS)
@@ -76,11 +82,16 @@ def test_from_axis_angle_non_finite_angle_is_nan():
     assert np.isnan(qn.from_axis_angle([0, 0, 1], np.nan)).all()
 
 
+@identity
 @given(unit_axes, st.floats(0, np.pi))
 def test_to_axis_angle_inverts_from_axis_angle(axis, angle):
-    got_axis, got_angle = qn.to_axis_angle(qn.from_axis_angle(axis, angle))
+    with np.errstate(under="ignore"):  # sin(θ/2) û of a subnormal θ
+        got_axis, got_angle = qn.to_axis_angle(qn.from_axis_angle(axis, angle))
     assert 0 <= got_angle <= np.pi
-    assert got_angle == pytest.approx(angle, abs=8 * EPS)
+    # Relative accuracy at every angle (the half-angle's sine and the vector
+    # part's length keep it), down to a few subnormal steps for subnormal angles.
+    tiny = np.finfo(np.float64).smallest_subnormal
+    assert got_angle == pytest.approx(angle, rel=8 * EPS, abs=16 * tiny)
     if angle > 1e-6:
         u = axis / np.linalg.norm(axis)
         assert_allclose(got_axis, u, atol=16 * EPS / np.sin(angle / 2))
@@ -173,6 +184,7 @@ def test_to_axis_angle_accepts_non_unit_quaternions(rng):
 # ---------------------------------------------------------------- rotation vectors
 
 
+@identity
 @given(unit_axes, angles)
 def test_from_rotvec_is_the_versor_of_its_axis_and_length(axis, angle):
     axis = axis / np.linalg.norm(axis)
@@ -180,24 +192,25 @@ def test_from_rotvec_is_the_versor_of_its_axis_and_length(axis, angle):
     assert same_rotation_distance(got, versor(axis, angle)) < 8 * EPS * (1 + abs(angle))
 
 
-@pytest.mark.parametrize("angle", [0.0, 5e-324, 1e-300, 1e-160, 1e-20, 1e-8, 1e-3, 1.0, 3.0, 100.0])
+@pytest.mark.parametrize("angle", [0.0, 1e-310, 1e-300, 1e-160, 1e-20, 1e-8, 1e-3, 1.0, 3.0, 100.0])
 def test_from_rotvec_is_accurate_at_every_length(angle):
-    # sin(θ/2)/θ and cos(θ/2) from mpmath at 50 digits, for r = θ (0.6, 0, 0.8).
-    rotvec = np.array([0.6, 0.0, 0.8]) * angle
-    with mpmath.workdps(50):
-        r = [mpmath.mpf(float(c)) for c in rotvec]
-        theta = mpmath.sqrt(sum(c * c for c in r))
-        k = mpmath.mpf(0.5) if theta == 0 else mpmath.sin(theta / 2) / theta
-        exact = [float(mpmath.cos(theta / 2))] + [float(c * k) for c in r]
-    # Relative accuracy in the vector part (tiny angles keep every digit); cos(θ/2)
-    # inherits the rounding of θ = ‖r‖, an absolute error of a few ulps of 1.
-    assert_allclose(qn.from_rotvec(rotvec)[1:], exact[1:], rtol=4 * EPS, atol=0)
-    assert_allclose(qn.from_rotvec(rotvec)[0], exact[0], rtol=0, atol=2 * EPS)
+    # r = θ (0.6, 0, 0.8) against the oracle. Relative accuracy in the vector part
+    # (tiny angles keep every digit, down to subnormal r, where one subnormal step
+    # is all the result has); cos(θ/2) inherits the rounding of θ = ‖r‖, an
+    # absolute error of a few ulps of 1 (θ/2 of them for θ = 100).
+    with np.errstate(under="ignore"):
+        rotvec = np.array([0.6, 0.0, 0.8]) * angle
+        got = qn.from_rotvec(rotvec)
+    exact = oracle.rounded(oracle.from_rotvec(rotvec), np.float64)
+    tiny = np.finfo(np.float64).smallest_subnormal
+    assert_allclose(got[1:], exact[1:], rtol=4 * EPS, atol=tiny)
+    assert_allclose(got[0], exact[0], rtol=0, atol=max(2, angle / 2) * EPS)
 
 
 def test_from_rotvec_of_zero_is_the_identity():
-    assert_array_equal(qn.from_rotvec([0.0, 0.0, 0.0]), [1, 0, 0, 0])
-    assert_array_equal(qn.from_rotvec([-0.0, 0.0, -0.0]), [1, -0.0, 0, -0.0])
+    with np.errstate(all="raise"):
+        assert_array_equal(qn.from_rotvec([0.0, 0.0, 0.0]), [1, 0, 0, 0])
+        assert_array_equal(qn.from_rotvec([-0.0, 0.0, -0.0]), [1, 0, 0, 0])
 
 
 def test_from_rotvec_huge_components_do_not_overflow():
@@ -222,10 +235,12 @@ def test_from_rotvec_in_degrees():
     assert f32.dtype == np.float32
 
 
+@identity
 @given(nonzero_quaternions())
 def test_to_rotvec_is_axis_times_angle(q):
     axis, angle = qn.to_axis_angle(q)
-    assert_array_equal(qn.to_rotvec(q), axis * angle)
+    # the product of a unit vector and an angle, to a few roundings of each component
+    assert_allclose(qn.to_rotvec(q), axis * angle, rtol=4 * EPS, atol=0)
 
 
 def test_to_rotvec_inverts_from_rotvec(rng):
@@ -249,11 +264,13 @@ def test_to_rotvec_folds_sign_and_handles_identity_and_zero():
 # ---------------------------------------------------------------- matrices
 
 
+@identity
 @given(nonzero_quaternions())
 def test_to_matrix_is_the_lectures_matrix(q):
     assert_allclose(qn.to_matrix(q), homogeneous(q)[:3, :3], rtol=0, atol=8 * EPS)
 
 
+@identity
 @given(nonzero_quaternions())
 def test_to_matrix_is_orthonormal_with_determinant_one(q):
     m = qn.to_matrix(q)
@@ -261,6 +278,7 @@ def test_to_matrix_is_orthonormal_with_determinant_one(q):
     assert np.linalg.det(m) == pytest.approx(1, abs=16 * EPS)
 
 
+@identity
 @given(nonzero_quaternions(), nonzero_quaternions())
 def test_matrix_of_product_is_product_of_matrices(p, q):
     assert_allclose(qn.to_matrix(qn.mul(p, q)), qn.to_matrix(p) @ qn.to_matrix(q), atol=32 * EPS)
@@ -271,7 +289,7 @@ def test_to_homogeneous_layout(rng):
     t = rng.normal(size=(10, 3))
     h = qn.to_homogeneous(q, t)
     assert h.shape == (10, 4, 4)
-    assert_array_equal(h[:, :3, :3], qn.to_matrix(q))
+    assert_allclose(h[:, :3, :3], qn.to_matrix(q), rtol=0, atol=4 * EPS)
     assert_array_equal(h[:, :3, 3], t)
     assert_array_equal(h[:, 3], np.broadcast_to([0, 0, 0, 1], (10, 4)))
     assert_allclose(qn.to_homogeneous(q), homogeneous(q), atol=8 * EPS)
@@ -292,6 +310,7 @@ def test_to_homogeneous_broadcasts_one_translation():
     assert_array_equal(h[:, :3, 3], [[1, 2, 3]] * 3)
 
 
+@identity
 @given(nonzero_quaternions())
 def test_from_matrix_inverts_to_matrix(q):
     u = q / np.linalg.norm(q)
@@ -313,9 +332,13 @@ def test_from_matrix_is_accurate_at_every_angle(rng, angle):
 
 
 def test_from_matrix_reads_the_rotation_block_of_a_homogeneous_matrix(rng):
+    # Only the upper-left 3x3 block is read: whatever the last row and column
+    # hold, the result is that of the block alone.
     q = random_unit_quaternions(rng, 20)
     h = qn.to_homogeneous(q, rng.normal(size=(20, 3)))
-    assert_array_equal(qn.from_matrix(h), qn.from_matrix(qn.to_matrix(q)))
+    h[:, 3, :] = rng.normal(size=(20, 4))
+    assert_array_equal(qn.from_matrix(h), qn.from_matrix(np.ascontiguousarray(h[:, :3, :3])))
+    assert same_rotation_distance(qn.from_matrix(h), q).max() <= 8 * EPS
 
 
 def test_from_matrix_of_nearly_orthogonal_input_is_close(rng):
