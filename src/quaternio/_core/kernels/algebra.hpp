@@ -23,7 +23,8 @@ template <class T> inline void conj(const Quat<T>& q, Quat<T>& r)
     r = {q.w, -q.x, -q.y, -q.z};
 }
 
-// ||q|| = sqrt(w^2 + x^2 + y^2 + z^2), exact to rounding for any finite q.
+// ||q|| = sqrt(w^2 + x^2 + y^2 + z^2) within 2 ulps for any finite q (the sum of
+// squares rounds four times, the square root once), without overflow.
 template <class T> inline void norm(const Quat<T>& q, T& r)
 {
     Rescaling<T> scaling;
