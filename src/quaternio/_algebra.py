@@ -81,7 +81,7 @@ def norm(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray | np.floa
     This is the length, not its square (which some libraries call "norm").
     Components near the overflow or underflow limit (1e±300 in float64) are
     rescaled by a power of two before squaring, so the result is within 2 ulps
-    for every finite ``q`` (``tests/test_accuracy.py`` measures it).
+    for every finite ``q`` (measured against mpmath in the test suite).
 
     Parameters
     ----------
