@@ -26,7 +26,15 @@ def test_bit_level_helpers(tmp_path: Path) -> None:
     if shutil.which(compiler[0]) is None:
         pytest.skip(f"no C++ compiler {compiler[0]!r} to build the helpers' tests")
     binary = tmp_path / "test_bits"
-    flags = ["-std=c++17", "-O2", "-Wall", "-Wextra", "-Werror", "-fno-math-errno", "-ffp-contract=off"]
+    flags = [
+        "-std=c++17",
+        "-O2",
+        "-Wall",
+        "-Wextra",
+        "-Werror",
+        "-fno-math-errno",
+        "-ffp-contract=off",
+    ]
     build = subprocess.run(
         [*compiler, *flags, f"-I{CORE}", str(SOURCE), "-o", str(binary)],
         capture_output=True,

@@ -34,10 +34,6 @@ Not checked, because the project's style differs on purpose:
   conventions say what an operand is; a description is written where they do not.
 * EX01 on methods and properties: each refers to its module function, whose
   examples cover it, and ``tests/test_docs.py`` runs the examples there are.
-
-``DOCSTRING_FAILURES_TO_FIX`` lists the checked failures the docstrings have
-today; it is to be emptied, not extended. The test fails when a listed failure
-is fixed without being removed from the list, as well as on any new failure.
 """
 
 from __future__ import annotations
@@ -48,7 +44,7 @@ import pytest
 from numpydoc.validate import validate
 
 import quaternio
-from quaternio import _functions
+from quaternio import _algebra, _conversions, _rotation
 
 CHECKED = frozenset(
     {f"GL{n:02}" for n in (1, 2, 3, 5, 6, 7, 8, 9, 10)}
@@ -57,23 +53,6 @@ CHECKED = frozenset(
     | {"RT01", "RT02", "RT04", "RT05", "YD01"}
 )
 CHECKED_IN_ALL = CHECKED | {"EX01"}  # for the callables in quaternio.__all__
-
-# Failures of the checks above in today's docstrings, by object: to be emptied.
-DOCSTRING_FAILURES_TO_FIX: dict[str, frozenset[str]] = {
-    "quaternio.Quaternion": frozenset({"PR01", "EX01"}),
-    "quaternio.Quaternion.conj": frozenset({"RT01"}),
-    "quaternio.Quaternion.from_axis_angle": frozenset({"PR01"}),
-    "quaternio.Quaternion.from_matrix": frozenset({"PR01"}),
-    "quaternio.Quaternion.identity": frozenset({"PR01"}),
-    "quaternio.Quaternion.inverse": frozenset({"RT01"}),
-    "quaternio.Quaternion.isclose": frozenset({"PR01", "RT01"}),
-    "quaternio.Quaternion.norm": frozenset({"RT01"}),
-    "quaternio.Quaternion.normalized": frozenset({"RT01"}),
-    "quaternio.Quaternion.rotate": frozenset({"PR01"}),
-    "quaternio.Quaternion.to_axis_angle": frozenset({"PR01", "RT01"}),
-    "quaternio.Quaternion.to_homogeneous": frozenset({"PR01", "RT01"}),
-    "quaternio.Quaternion.to_matrix": frozenset({"RT01"}),
-}
 
 
 def _public_objects() -> dict[str, frozenset[str]]:
@@ -99,18 +78,14 @@ PUBLIC = _public_objects()
 
 
 def test_every_public_callable_is_validated() -> None:
-    assert {f"quaternio.{name}" for name in _functions.__all__} <= PUBLIC.keys()
+    families = [*_algebra.__all__, *_rotation.__all__, *_conversions.__all__]
+    assert {f"quaternio.{name}" for name in families} <= PUBLIC.keys()
     assert {"quaternio.Quaternion", "quaternio.Quaternion.rotate"} <= PUBLIC.keys()
     assert "quaternio.Quaternion.w" in PUBLIC  # properties too
-    assert DOCSTRING_FAILURES_TO_FIX.keys() <= PUBLIC.keys()
 
 
 @pytest.mark.parametrize("path", sorted(PUBLIC))
 def test_docstring_meets_numpydoc(path: str) -> None:
     report = validate(path)
     failures = {code: message for code, message in report["errors"] if code in PUBLIC[path]}
-    expected = DOCSTRING_FAILURES_TO_FIX.get(path, frozenset())
-    fixed = expected - failures.keys()
-    assert not fixed, f"fixed, so remove them from DOCSTRING_FAILURES_TO_FIX: {sorted(fixed)}"
-    new = {code: message for code, message in failures.items() if code not in expected}
-    assert not new, f"{path}: {new}"
+    assert not failures, f"{path}: {failures}"

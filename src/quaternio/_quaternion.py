@@ -81,21 +81,33 @@ class Quaternion(QuaternionBase):
 
     Construct from four components (scalars or broadcastable arrays), from one
     array of shape ``(..., 4)``, from text in the notation ``repr`` prints, from a
-    real number, or from another ``Quaternion``:
+    real number, or from another ``Quaternion``.
 
-    >>> Quaternion(1, 2, -3, 0.5)
-    Quaternion(1 + 2i - 3j + 0.5k)
-    >>> Quaternion("1 + 2i - 3j + 0.5k") == Quaternion([1, 2, -3, 0.5])
-    True
+    Parameters
+    ----------
+    *components : Quaternion, array_like, str, or four array_like
+        One value (a ``Quaternion``, an array of shape ``(..., 4)``, text such as
+        ``"1 + 2i - 3j + 0.5k"``, or a real number), or the four components
+        ``w, x, y, z`` (scalars or arrays that broadcast together).
+    dtype : {float32, float64}, optional
+        Overrides the dtype taken from the input, which follows the module
+        functions: float32 stays float32, everything else is float64.
 
-    ``dtype`` (float32 or float64) overrides the dtype taken from the input, which
-    follows the module functions: float32 stays float32, everything else is float64.
+    Notes
+    -----
     ``str(q)`` is the notation alone, with the shortest digits that read back to the
     same numbers, so ``Quaternion(str(q)) == q``; text parses as float64, so a
     float32 quaternion reads back with ``Quaternion(str(q), dtype=np.float32)``.
     Products with ``*`` and ``/`` (``p / q`` is ``p * q⁻¹``), sums, differences and
     negation work between quaternions and with real scalars; ``abs(q)`` is the
     norm; ``==`` is exact and element-wise.
+
+    Examples
+    --------
+    >>> Quaternion(1, 2, -3, 0.5)
+    Quaternion(1 + 2i - 3j + 0.5k)
+    >>> Quaternion("1 + 2i - 3j + 0.5k") == Quaternion([1, 2, -3, 0.5])
+    True
     """
 
     # The array lives in QuaternionBase (C), which also holds a single quaternion
@@ -170,6 +182,17 @@ class Quaternion(QuaternionBase):
     def identity(cls, shape: SupportsIndex | tuple[SupportsIndex, ...] = ()) -> Quaternion:
         """The identity rotation ``1 + 0i + 0j + 0k``, or a batch of them of ``shape``.
 
+        Parameters
+        ----------
+        shape : int or tuple of int, optional
+            The batch shape; ``()`` (the default) for a single quaternion.
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
         >>> Quaternion.identity()
         Quaternion(1 + 0i + 0j + 0k)
         """
@@ -184,6 +207,21 @@ class Quaternion(QuaternionBase):
     ) -> Quaternion:
         """The rotation by ``angle`` about ``axis``; see :func:`quaternio.from_axis_angle`.
 
+        Parameters
+        ----------
+        axis : array_like, shape (..., 3)
+            Need not be unit length.
+        angle : array_like, shape (...)
+            Right-handed about ``axis``; radians unless ``degrees=True``.
+        degrees : bool, optional
+            Angles in degrees instead of radians (default ``False``).
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
         >>> Quaternion.from_axis_angle([0, 0, 1], 180, degrees=True).isclose(Quaternion(0, 0, 0, 1))
         True
         """
@@ -193,6 +231,16 @@ class Quaternion(QuaternionBase):
     def from_matrix(cls, m: ArrayLike) -> Quaternion:
         """The unit quaternion of a rotation matrix; see :func:`quaternio.from_matrix`.
 
+        Parameters
+        ----------
+        m : array_like, shape (..., 3, 3) or (..., 4, 4)
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
         >>> Quaternion.from_matrix(np.eye(3))
         Quaternion(1 + 0i + 0j + 0k)
         """
@@ -392,19 +440,39 @@ class Quaternion(QuaternionBase):
         return bool(np.any(self._q != 0))
 
     def conj(self) -> Quaternion:
-        """The conjugate ``(s, −u)``; see :func:`quaternio.conj`."""
+        """The conjugate ``(s, −u)``; see :func:`quaternio.conj`.
+
+        Returns
+        -------
+        Quaternion
+        """
         return Quaternion._wrap(_algebra.conj(self._q))
 
     def inverse(self) -> Quaternion:
-        """``q⁻¹ = q̄ / ‖q‖²``; see :func:`quaternio.inv`."""
+        """``q⁻¹ = q̄ / ‖q‖²``; see :func:`quaternio.inv`.
+
+        Returns
+        -------
+        Quaternion
+        """
         return Quaternion._wrap(_algebra.inv(self._q))
 
     def norm(self) -> float | FloatArray:
-        """``‖q‖``, a float for a single quaternion; see :func:`quaternio.norm`."""
+        """``‖q‖``, a float for a single quaternion; see :func:`quaternio.norm`.
+
+        Returns
+        -------
+        float or ndarray, shape (...)
+        """
         return _scalar_or_array(np.asarray(_algebra.norm(self._q)))
 
     def normalized(self) -> Quaternion:
-        """The versor ``q / ‖q‖``; see :func:`quaternio.normalize`."""
+        """The versor ``q / ‖q‖``; see :func:`quaternio.normalize`.
+
+        Returns
+        -------
+        Quaternion
+        """
         return Quaternion._wrap(_algebra.normalize(self._q))
 
     def isclose(
@@ -418,8 +486,24 @@ class Quaternion(QuaternionBase):
         """Component-wise closeness as ``numpy.isclose``, for all four components.
 
         With ``rotation=True``, ``q`` and ``−q`` count as the same (they are the
-        same rotation). A bool for single quaternions, a bool array for batches.
+        same rotation).
 
+        Parameters
+        ----------
+        other : Quaternion or array_like
+            Broadcasts against this batch.
+        rtol, atol : float, optional
+            As in ``numpy.isclose``.
+        rotation : bool, optional
+            Compare as rotations, up to sign.
+
+        Returns
+        -------
+        bool or ndarray of bool, shape (...)
+            A bool for single quaternions, a bool array for batches.
+
+        Examples
+        --------
         >>> q = Quaternion.from_axis_angle([1, 0, 0], 0.5)
         >>> q.isclose(-q), q.isclose(-q, rotation=True)
         (False, True)
@@ -437,15 +521,41 @@ class Quaternion(QuaternionBase):
         return _rotation.rotate(self._q, v)
 
     def to_matrix(self) -> FloatArray:
-        """The 3x3 rotation matrix; see :func:`quaternio.to_matrix`."""
+        """The 3x3 rotation matrix; see :func:`quaternio.to_matrix`.
+
+        Returns
+        -------
+        ndarray, shape (..., 3, 3)
+        """
         return _conversions.to_matrix(self._q)
 
     def to_homogeneous(self, translation: ArrayLike | None = None) -> FloatArray:
-        """The 4x4 homogeneous transform; see :func:`quaternio.to_homogeneous`."""
+        """The 4x4 homogeneous transform; see :func:`quaternio.to_homogeneous`.
+
+        Parameters
+        ----------
+        translation : array_like, shape (..., 3), optional
+            The translation column; zero by default.
+
+        Returns
+        -------
+        ndarray, shape (..., 4, 4)
+        """
         return _conversions.to_homogeneous(self._q, translation)
 
     def to_axis_angle(self, degrees: bool = False) -> tuple[FloatArray, FloatArray]:
-        """``(axis, angle)`` with the angle in [0, π]; see :func:`quaternio.to_axis_angle`."""
+        """``(axis, angle)`` with the angle in [0, π]; see :func:`quaternio.to_axis_angle`.
+
+        Parameters
+        ----------
+        degrees : bool, optional
+            Return the angle in degrees.
+
+        Returns
+        -------
+        axis : ndarray, shape (..., 3)
+        angle : ndarray, shape (...)
+        """
         return _conversions.to_axis_angle(self._q, degrees=degrees)
 
 

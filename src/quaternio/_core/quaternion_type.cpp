@@ -136,7 +136,10 @@ PyObject* method_rotate(PyObject* o, PyObject* v)
 PyMethodDef methods[] = {
     {"rotate", method_rotate, METH_O,
      "rotate($self, v, /)\n--\n\n"
-     "``q v q⁻¹`` for vectors ``v`` of shape ``(..., 3)``; see :func:`quaternio.rotate`."},
+     "Rotate vectors: ``q v q⁻¹``; see :func:`quaternio.rotate`.\n\n"
+     "Parameters\n----------\nv : array_like, shape (..., 3)\n"
+     "    Broadcasts against the batch of quaternions.\n\n"
+     "Returns\n-------\nndarray, shape (..., 3)\n"},
     {nullptr, nullptr, 0, nullptr},
 };
 
