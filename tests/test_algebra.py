@@ -24,7 +24,10 @@ identity = settings(max_examples=min(settings().max_examples, 200))
 
 def close(a, b, scale, ulps=16):
     """a == b to a few ULPs of the size of the terms involved (and of the subnormals)."""
-    floor = 4 * np.finfo(np.float64).smallest_subnormal
+    # Below the normal range each rounding may cost a whole subnormal step, not
+    # a relative ulp: a product of three quaternions of 1e-159 rounds a few
+    # times there (p = 4, q = r = 4.758e-159 differed by 8 steps).
+    floor = ulps * np.finfo(np.float64).smallest_subnormal
     assert_allclose(a, b, rtol=0, atol=max(ulps * EPS * scale, floor))
 
 
