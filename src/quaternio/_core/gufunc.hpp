@@ -249,11 +249,11 @@ template <class T, class... Ts> struct FirstFloat<T, Ts...> {
 
 template <class Tuple> struct ScalarOf;
 template <class... Ps> struct ScalarOf<std::tuple<Ps...>> {
-    using type = typename FirstFloat<typename Layout<Value<Ps>>::Scalar...>::type;
+    template <class P> using ScalarOfOne = typename Layout<Value<P>>::Scalar;
+    using type = typename FirstFloat<ScalarOfOne<Ps>...>::type;
     // All floating-point operands share it (bool and int operands have none).
     static constexpr bool consistent =
-        ((std::is_void_v<typename Layout<Value<Ps>>::Scalar> || std::is_same_v<typename Layout<Value<Ps>>::Scalar, type>) &&
-         ...);
+        ((std::is_void_v<ScalarOfOne<Ps>> || std::is_same_v<ScalarOfOne<Ps>, type>) && ...);
 };
 
 template <auto Kernel> struct Gufunc;

@@ -152,8 +152,8 @@ PyNumberMethods number_methods = [] {
 
 PyTypeObject quaternion_base_type = [] {
     PyTypeObject t = QuaternionObject::base_type(
-        "quaternio._gufuncs.QuaternionBase", "The C storage and fast operators of quaternio.Quaternion; use Quaternion.",
-        getset);
+        "quaternio._gufuncs.QuaternionBase",
+        "The C storage and fast operators of quaternio.Quaternion; use Quaternion.", getset);
     t.tp_as_number = &number_methods;
     t.tp_methods = methods;
     return t;
