@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 from numpy.testing import assert_array_equal
-from test_layout import NAMES, SPECS, as_tuple, make_input
+from registry import NAMES, ROWS, as_tuple
 
 import quaternio as qn
 
@@ -17,26 +19,57 @@ def refuse_to_compute(*args, **kwargs):
     raise AssertionError("a quaternio call computed a Dask array; it must stay lazy")
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_lazy_and_equal_to_numpy(rng, name):
-    spec = SPECS[name]
-    arrays = [make_input(rng, core, (40,)) for core in spec.cores]
-    lazy_inputs = [da.from_array(a, chunks=(10, *a.shape[1:])) for a in arrays]
+def lazy(a: np.ndarray) -> object:
+    return da.from_array(a, chunks=(10, *a.shape[1:]))
+
+
+def check_lazy_call(function, operands, kwargs, expected) -> None:
     with dask.config.set(scheduler=refuse_to_compute):
-        lazy = spec.function(*lazy_inputs)
-    results = lazy if isinstance(lazy, tuple) else (lazy,)
+        results = as_tuple(function(*operands, **kwargs))
     assert all(isinstance(r, da.Array) for r in results)
     computed = dask.compute(*results)
-    expected = as_tuple(spec.function(*arrays))
+    assert len(computed) == len(expected)
     for got, want in zip(computed, expected, strict=True):
         assert got.dtype == want.dtype
         assert_array_equal(got, want)
 
 
-def test_mixed_dask_and_numpy_operands_broadcast(rng):
-    q = da.from_array(rng.normal(size=(30, 4)), chunks=(7, 4))
-    v = rng.normal(size=3)
-    assert_array_equal(qn.rotate(q, v).compute(), qn.rotate(q.compute(), v))
+@pytest.mark.parametrize("name", NAMES)
+def test_lazy_and_equal_to_numpy(rng, name):
+    row = ROWS[name]
+    options = [{}, {"degrees": True}] if row.takes_degrees else [{}]
+    for form in row.forms:
+        arrays = row.sample(rng, (40,), form=form)
+        for kwargs in options:
+            expected = as_tuple(row.function(*arrays, **kwargs))
+            check_lazy_call(row.function, [lazy(a) for a in arrays], kwargs, expected)
+    # Dask in any one slot, NumPy single items in the others, broadcast against it
+    if len(row.form) > 1:
+        for k in range(len(row.form)):
+            arrays = row.sample(rng, [(40,) if i == k else () for i in range(len(row.form))])
+            operands = [lazy(a) if i == k else a for i, a in enumerate(arrays)]
+            check_lazy_call(row.function, operands, {}, as_tuple(row.function(*arrays)))
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_bad_shapes_and_out_are_caught_before_dask_runs(rng, name):
+    row = ROWS[name]
+    with dask.config.set(scheduler=refuse_to_compute):
+        for k, (operand, core) in enumerate(row.form):
+            if not core or not isinstance(core[-1], int):
+                continue
+            arrays = [lazy(a) for a in row.sample(rng, (10,))]
+            arrays[k] = da.zeros((10, *core[:-1], core[-1] + 1), chunks=5)
+            shapes = re.escape(row.accepted_shapes(operand))
+            with pytest.raises(
+                ValueError, match=rf"^{operand} must have shape {shapes}; got shape"
+            ):
+                row.function(*arrays)
+    if row.takes_out:
+        arrays = row.sample(rng, (10,))
+        out = np.empty_like(row.function(*arrays))
+        with pytest.raises(TypeError, match="out= is not supported with Dask"):
+            row.function(*[lazy(a) for a in arrays], out=out)
 
 
 def test_float32_stays_float32(rng):
@@ -56,13 +89,3 @@ def test_degrees_on_dask(rng):
     angle = da.from_array(rng.uniform(0, 360, size=10), chunks=5)
     expected = qn.from_axis_angle(axis.compute(), np.deg2rad(angle.compute()))
     np.testing.assert_allclose(qn.from_axis_angle(axis, angle, degrees=True).compute(), expected)
-
-
-def test_bad_shape_is_caught_before_dask_runs():
-    with pytest.raises(ValueError, match=r"q must have shape \(\.\.\., 4\); got shape \(10, 3\)"):
-        qn.norm(da.zeros((10, 3), chunks=5))
-
-
-def test_out_is_refused_for_dask():
-    with pytest.raises(TypeError, match="out= is not supported with Dask"):
-        qn.conj(da.zeros((4, 4), chunks=2), out=np.empty((4, 4)))

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from test_layout import NAMES, SPECS, make_input
+from registry import NAMES, ROWS, SCALARS, Sub, single_path
 
 import quaternio as qn
 from quaternio import Quaternion, _gufuncs
@@ -67,56 +67,58 @@ def assert_identical(got: Any, expected: Any) -> None:
 @pytest.mark.parametrize("dtype", [np.float32, np.float64])
 @pytest.mark.parametrize("name", NAMES)
 def test_module_functions_on_one_item_match_the_gufunc(rng, name, dtype):
-    spec = SPECS[name]
-    ufunc = getattr(_gufuncs, name)
+    row = ROWS[name]
     with np.errstate(all="ignore"):
         for trial in range(TRIALS):
-            args = [make_input(rng, core, ()) for core in spec.cores]
+            args = row.sample(rng, ())
             if trial % 2:
                 args = [sprinkle(rng, a, dtype) for a in args]
             args = [np.asarray(a, dtype=dtype) for a in args]
             # The gufunc on a batch of one, then the batch axis dropped, is the reference.
             batch = [a[np.newaxis] for a in args]
-            expected = ufunc(*batch)
-            expected = tuple(e[0] for e in expected) if isinstance(expected, tuple) else expected[0]
+            expected = ufunc_item(row.gufunc, batch)
             with np.errstate(all="warn"):
-                got, got_warnings = outcome(lambda args=args: spec.function(*args))
-                _, expected_warnings = outcome(lambda batch=batch: ufunc(*batch))
+                got, got_warnings = outcome(lambda args=args: row.function(*args))
+                _, expected_warnings = outcome(lambda batch=batch: row.gufunc(*batch))
             assert_identical(got, expected)
             assert got_warnings == expected_warnings
 
 
+def ufunc_item(ufunc: np.ufunc, batch: list[Any]) -> Any:
+    """The gufunc on a batch of one, the batch axis dropped from each result."""
+    result = ufunc(*batch)
+    return tuple(r[0] for r in result) if isinstance(result, tuple) else result[0]
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_module_functions_raise_under_errstate_as_the_gufunc_does(name):
-    spec = SPECS[name]
-    args = [np.full(core, np.inf) for core in spec.cores]
+    row = ROWS[name]
+    args = [np.full(core, np.inf) for _, core in row.form]
     with np.errstate(all="raise"):
         try:
-            getattr(_gufuncs, name)(*[a[np.newaxis] for a in args])
+            row.gufunc(*[a[np.newaxis] for a in args])
         except FloatingPointError:
             with pytest.raises(FloatingPointError):
-                spec.function(*args)
+                row.function(*args)
         else:
-            spec.function(*args)  # must not raise either
+            row.function(*args)  # must not raise either
 
 
 @pytest.mark.parametrize("scalar", [float, np.float64, np.float32])
 @pytest.mark.parametrize("dtype", [np.float32, np.float64])
-@pytest.mark.parametrize("name", [n for n in NAMES if () in SPECS[n].cores])
+@pytest.mark.parametrize("name", [n for n in NAMES if () in ROWS[n].cores])
 def test_scalar_operands_keep_numpys_promotion(rng, name, dtype, scalar):
     # A Python float is weak (it takes the arrays' dtype), a NumPy scalar is not.
-    spec = SPECS[name]
+    row = ROWS[name]
     args = [
-        scalar(0.375) if core == () else np.asarray(make_input(rng, core, ()), dtype=dtype)
-        for core in spec.cores
+        scalar(0.375) if core == () else np.asarray(a, dtype=dtype)
+        for a, (_, core) in zip(row.sample(rng, ()), row.form, strict=True)
     ]
     batch = [a[np.newaxis] if isinstance(a, np.ndarray) else a for a in args]
-    expected = getattr(_gufuncs, name)(*batch)[0]
-    assert_identical(spec.function(*args), expected)
+    expected = ufunc_item(row.gufunc, batch)
+    assert_identical(row.function(*args), expected)
     # ... whose dtype is the one the validating path picks for the same inputs.
-    operands = [
-        (f"a{i}", a, core) for i, (a, core) in enumerate(zip(args, spec.cores, strict=True))
-    ]
+    operands = [(n, a, core) for a, (n, core) in zip(args, row.form, strict=True)]
     assert expected.dtype == prepare(*operands).dtype
 
 
@@ -126,19 +128,34 @@ def test_module_function_single_path_declines_what_it_does_not_cover():
     q64 = np.array([1.0, 2.0, 3.0, 4.0])
     q32 = q64.astype(np.float32)
     unaligned = np.frombuffer(b"\0" + q64.tobytes(), dtype=np.float64, offset=1)
-    single = _gufuncs.single[_gufuncs.mul]
-    assert single((("p", q64, (4,)), ("q", q32, (4,)))) is None
-    assert single((("p", [1.0, 2.0, 3.0, 4.0], (4,)), ("q", q64, (4,)))) is None
-    assert single((("p", q64.astype(">f8"), (4,)), ("q", q64, (4,)))) is None
-    assert single((("p", unaligned, (4,)), ("q", q64, (4,)))) is None
-    assert single((("p", q64[np.newaxis], (4,)), ("q", q64, (4,)))) is None
-    assert single((("p", q64, (4,)),)) is None  # wrong operand count
-    assert single("not a tuple") is None
-    np.testing.assert_array_equal(single((("p", q64, (4,)), ("q", q64, (4,)))), qn.mul(q64, q64))
+    mul = _gufuncs.mul
+    assert single_path(mul, (q64, q32)) is None
+    assert single_path(mul, ([1.0, 2.0, 3.0, 4.0], q64)) is None
+    assert single_path(mul, (q64.astype(">f8"), q64)) is None
+    assert single_path(mul, (unaligned, q64)) is None
+    assert single_path(mul, (q64[np.newaxis], q64)) is None
+    assert single_path(mul, (q64,)) is None  # wrong operand count
+    assert single_path(mul, "not a tuple") is None
+    np.testing.assert_array_equal(single_path(mul, (q64, q64)), qn.mul(q64, q64))
     # ... and the module function still gives NumPy's promotion for them.
     assert qn.mul(q64, q32).dtype == np.float64
     assert qn.mul(q32, q32).dtype == np.float32
     np.testing.assert_array_equal(qn.mul(q64.astype(">f8"), unaligned), qn.mul(q64, q64))
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_single_path_declines_scalars_and_subclasses_in_any_slot(rng, name):
+    # Scalars (NumPy, Python, 0-d arrays) where the core shape is not (), and ndarray
+    # subclasses anywhere: the path must not read them as items, only say None.
+    row = ROWS[name]
+    for dtype in (np.float64, np.float32):
+        args = [a.astype(dtype) for a in row.sample(rng, ())]
+        for k, (_, core) in enumerate(row.form):
+            others = [*args[:k], None, *args[k + 1 :]]
+            wrong = [*(SCALARS.values() if core else []), args[k].view(Sub)]
+            for value in wrong:
+                others[k] = value
+                assert single_path(row.gufunc, tuple(others)) is None, (row.name, k, value)
 
 
 # ---------------------------------------------------------------- Quaternion objects

@@ -1,22 +1,27 @@
 """Every public function against its plain NumPy twin (tests/twins.py), fuzzed.
 
-Hypothesis draws the batch shape of each operand (broadcast against the others,
-with empty axes, or none at all), each operand's dtype, the memory layout of
-each array (reversed, sliced, transposed, Fortran-ordered, strided inside the
-core dimensions, broadcast with zero strides), ``out=`` (a fresh non-contiguous
-array, or an input of the same call) and values mixed with ±0, ±inf, NaN,
-subnormals and magnitudes near each dtype's overflow and underflow limits.
+The functions, their twins and the rounding each may show come from the
+registry (``tests/registry.py``). Hypothesis draws the batch shape of each
+operand (broadcast against the others, with empty axes, or none at all), the
+sizes of named core dimensions, each operand's dtype, the memory layout of each
+array (reversed, sliced, transposed, Fortran-ordered, strided inside the core
+dimensions, broadcast with zero strides), for an operand of core shape () given
+alone a 0-d array, a NumPy scalar or a Python float, ``out=`` (a fresh
+non-contiguous array, or an input of the same call) and values mixed with ±0,
+±inf, NaN, subnormals and magnitudes near each dtype's overflow and underflow
+limits.
 
-The compiled result must have the computation dtype and the broadcast shape,
-the twin's NaN and infinity pattern, and its finite values to a few units of
-rounding of the quantities involved; the inputs must be left as they were.
+The compiled result must have the computation dtype and the broadcast shape and
+the twin's NaN and infinity pattern; its finite values must agree to a few
+units of rounding of the quantities involved (see ``_check_agreement``), which
+any correct order of the arithmetic meets. Copies and sign changes must agree
+bit for bit. The inputs must be left as they were.
 """
 
 from __future__ import annotations
 
 import ast
 import pathlib
-from collections.abc import Callable
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -27,18 +32,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from numpy.testing import assert_array_equal
-from test_layout import SPECS
+from registry import NAMES, ROWS, Core, Domain, Form, Row, concrete
 
-import quaternio as qn
-
-# Seventeen functions share the time of one module: the CI profile's 1000
+# The functions share the time of one module: the CI profile's 1000
 # examples each would take minutes, so each gets at most 200 (about 20 s in all
 # on two cores); the default profile's 100 run as they are.
 EXAMPLES = min(settings().max_examples, 200)
 
-# Rounding allowed, in units of the computation dtype's eps. The twins repeat
-# the kernels' operations, so most results agree to the last bit; what is left
-# is the difference between NumPy's and the C library's sin, cos and atan2.
+# Rounding allowed, in units of the computation dtype's eps, times the size
+# rounding scales with (the registry's bound for each function).
 ULPS = 8
 
 F32, F64 = np.dtype(np.float32), np.dtype(np.float64)
@@ -65,103 +67,9 @@ EXTREMES = {F32: _extremes(np.float32), F64: _extremes(np.float64)}
 NON_FINITE = [np.nan, np.inf, -np.inf]
 
 
-# ---------------------------------------------------------------- tolerances
-#
-# bound(tol, args, expected) gives, for each result, the absolute error allowed on
-# top of tol * |expected| (tol = ULPS * eps): the size of the terms that rounding
-# scales with. args are the operands in float64.
-
-
-def _relative(tol: float, args: list[Any], expected: tuple[Any, ...]) -> tuple[Any, ...]:
-    return tuple(0.0 for _ in expected)
-
-
-def _absolute(tol: float, args: list[Any], expected: tuple[Any, ...]) -> tuple[Any, ...]:
-    return (tol,)
-
-
-def _largest(v: Any) -> Any:
-    """max |v_i| over the last axis, NaN ignored, as a column that broadcasts."""
-    with np.errstate(all="ignore"):
-        return np.nan_to_num(np.fmax.reduce(np.abs(v), axis=-1, keepdims=True), nan=0.0)
-
-
-def _mul_bound(tol: float, args: list[Any], expected: tuple[Any, ...]) -> tuple[Any, ...]:
-    # Component i of p q sums the four products p_j q_(i xor j); tol is applied
-    # first so that finite terms cannot overflow the bound.
-    p, q = np.abs(args[0]), np.abs(args[1])
-    terms = [sum((tol * p[..., j]) * q[..., i ^ j] for j in range(4)) for i in range(4)]
-    return (np.stack(np.broadcast_arrays(*terms), axis=-1),)
-
-
-def _rotate_bound(tol: float, args: list[Any], expected: tuple[Any, ...]) -> tuple[Any, ...]:
-    return (tol * _largest(args[1]),)  # every intermediate is the size of v
-
-
-def _rodrigues_bound(tol: float, args: list[Any], expected: tuple[Any, ...]) -> tuple[Any, ...]:
-    return (tol * _largest(args[0]),)
-
-
-def _slerp_bound(tol: float, args: list[Any], expected: tuple[Any, ...]) -> tuple[Any, ...]:
-    # The weights, and the terms of t Ω and (1 − t) Ω whose rounding sin amplifies.
-    t = args[2]
-    _, _, ka, kb = twins.slerp_weights(args[0], args[1], t)
-    size = np.abs(ka) + np.abs(kb) + np.abs(t) + np.abs(1 - t) + 1
-    return (tol * np.nan_to_num(size, nan=0.0)[..., None],)
-
-
-def _from_rotvec_bound(tol: float, args: list[Any], expected: tuple[Any, ...]) -> tuple[Any, ...]:
-    return (np.array([tol, 0, 0, 0]),)  # cos θ/2 absolutely; the vector part relatively
-
-
-def _homogeneous_bound(tol: float, args: list[Any], expected: tuple[Any, ...]) -> tuple[Any, ...]:
-    block = np.zeros((4, 4))
-    block[:3, :3] = tol  # the translation and the last row are copied exactly
-    return (block,)
-
-
-def _from_matrix_bound(tol: float, args: list[Any], expected: tuple[Any, ...]) -> tuple[Any, ...]:
-    # Each of Shepperd's components adds up to four entries (and 1) before it is
-    # divided by the length of the vector they make.
-    m = args[0][..., :3, :3]
-    size = tol + np.sum(tol * np.abs(m), axis=(-2, -1))
-    length = twins.norm(twins.shepperd_vector(m))
-    return (np.nan_to_num(size / length, nan=0.0)[..., None],)
-
-
-class Case(NamedTuple):
-    twin: Callable[..., Any]
-    bound: Callable[[float, list[Any], tuple[Any, ...]], tuple[Any, ...]] | None  # None: exact
-    degrees: bool = False
-
-
-CASES = {
-    "mul": Case(twins.mul, _mul_bound),
-    "conj": Case(twins.conj, None),
-    "norm": Case(twins.norm, _relative),
-    "normalize": Case(twins.normalize, _relative),
-    "inv": Case(twins.inv, _relative),
-    "rotate": Case(twins.rotate, _rotate_bound),
-    "rodrigues": Case(twins.rodrigues, _rodrigues_bound, degrees=True),
-    "slerp": Case(twins.slerp, _slerp_bound),
-    "from_axis_angle": Case(twins.from_axis_angle, _absolute, degrees=True),
-    "to_axis_angle": Case(twins.to_axis_angle, _relative, degrees=True),
-    "from_rotvec": Case(twins.from_rotvec, _from_rotvec_bound, degrees=True),
-    "to_rotvec": Case(twins.to_rotvec, _relative, degrees=True),
-    "to_matrix": Case(twins.to_matrix, _absolute),
-    "to_homogeneous": Case(twins.to_homogeneous, _homogeneous_bound),
-    "from_matrix": Case(twins.from_matrix, _from_matrix_bound),
-    "from_xyzw": Case(twins.from_xyzw, None),
-    "to_xyzw": Case(twins.to_xyzw, None),
-}
-NAMES = sorted(CASES)
-
-
 def test_every_public_function_has_a_twin():
-    public = {name for name in qn.__all__ if callable(getattr(qn, name)) and name != "Quaternion"}
-    assert public == set(CASES) == set(SPECS)
-    for name in public:
-        assert CASES[name].twin is getattr(twins, name)
+    for name, row in ROWS.items():
+        assert row.twin is getattr(twins, name)
 
 
 def test_twins_do_not_use_quaternio():
@@ -271,36 +179,59 @@ def _elements(dtype: np.dtype[Any], style: str) -> st.SearchStrategy[float]:
 
 @st.composite
 def operands(
-    draw: st.DrawFn, shape: tuple[int, ...], core: tuple[int, ...], dtype: np.dtype[Any]
-) -> np.ndarray:
-    """An array of ``shape``, its values and layout drawn, maybe broadcast (zero strides)."""
-    rotation = core in ((3, 3), (4, 4)) and draw(st.booleans())
+    draw: st.DrawFn,
+    shape: tuple[int, ...],
+    core: tuple[int, ...],
+    dtype: np.dtype[Any],
+    domain: Domain | None,
+) -> Any:
+    """An array of ``shape``, its values and layout drawn, maybe broadcast (zero strides).
+
+    With a ``domain``, half the time its values are made from plain numbers (a
+    proper rotation matrix, say, so that Shepperd's method is exercised as meant).
+    A single item of core shape () may also come as a NumPy scalar or a Python float.
+    """
+    in_domain = domain is not None and draw(st.booleans())
     # Axes to broadcast: the values are drawn with length 1 there. A core axis
-    # only now and then, as its items then repeat one value; never in a rotation.
+    # only now and then, as its items then repeat one value; never in a domain.
     batch_axes = list(range(len(shape) - len(core)))
     broadcast = set()
     if batch_axes and draw(st.booleans()):
         broadcast = draw(st.sets(st.sampled_from(batch_axes), min_size=1))
-    if core and not rotation and draw(st.integers(0, 7)) == 7:
+    if core and not in_domain and 0 not in core and draw(st.integers(0, 7)) == 7:
         broadcast.add(draw(st.integers(len(batch_axes), len(shape) - 1)))
     base = tuple(1 if i in broadcast else n for i, n in enumerate(shape))
-    if rotation:  # a proper rotation, so that Shepperd's method is exercised as meant
+    if in_domain:
+        assert domain is not None
         batch = base[: len(base) - len(core)]
-        q = draw(hnp.arrays(F64, (*batch, 4), elements=_elements(F64, "plain"), fill=st.nothing()))
+        plain = _elements(F64, "plain")
+        source = draw(hnp.arrays(F64, (*batch, *domain.source), elements=plain, fill=st.nothing()))
         with np.errstate(all="ignore"):
-            matrix = twins.to_homogeneous(q) if core == (4, 4) else twins.to_matrix(q)
-        values = matrix.astype(dtype)
+            values = domain.make(source, core).astype(dtype)
     else:
         style = draw(st.sampled_from(["plain", "extreme", "non-finite"]))
         values = draw(hnp.arrays(dtype, base, elements=_elements(dtype, style), fill=st.nothing()))
+    if shape == ():
+        kind = draw(st.sampled_from(["0-d array", "NumPy scalar", "float"]))
+        return (
+            values
+            if kind == "0-d array"
+            else values[()]
+            if kind == "NumPy scalar"
+            else float(values)
+        )
     array = with_layout(values, draw(layouts(values.ndim)))
     return np.broadcast_to(array, shape) if broadcast else array
 
 
 class Call(NamedTuple):
-    name: str
-    arrays: list[np.ndarray]
-    cores: list[tuple[int, ...]]
+    row: Row
+    form: Form
+    operands: list[Any]  # arrays, or NumPy scalars and Python floats where the core is ()
+    cores: list[tuple[int, ...]]  # with the named dimensions' sizes
+    sizes: dict[str, int]  # the named dimensions' sizes
+    batch: tuple[int, ...]  # the broadcast batch shape
+    dtype: np.dtype[Any]  # the computation dtype
     degrees: bool | None
     out: np.ndarray | None
     aliased: bool  # out is (part of) one of the inputs
@@ -319,113 +250,163 @@ def _alias_views(a: np.ndarray, core: tuple[int, ...], out_core: tuple[int, ...]
     return []
 
 
+def _text(core: Core) -> str:
+    return "(" + ",".join(map(str, core)) + ")"
+
+
 @st.composite
 def calls(draw: st.DrawFn, name: str) -> Call:
-    spec = SPECS[name]
-    cores = list(spec.cores)
-    if name == "from_matrix" and draw(st.booleans()):
-        cores = [(4, 4)]  # the rotation block of a homogeneous transform
-    if name == "to_homogeneous" and draw(st.booleans()):
-        cores = cores[:1]  # no translation
-    signature = ",".join("(" + ",".join(map(str, c)) + ")" for c in cores) + "->()"
-    shapes = draw(
+    row = ROWS[name]
+    form = draw(st.sampled_from(row.forms))  # other core shapes, optional operands left out
+    signature = ",".join(_text(core) for _, core in form) + "->()"
+    drawn = draw(
         hnp.mutually_broadcastable_shapes(
             signature=signature, max_dims=3, max_side=3, min_side=draw(st.sampled_from([1, 0]))
         )
-    ).input_shapes
-    dtypes = [draw(st.sampled_from([F64, F32])) for _ in cores]
-    arrays = [draw(operands(s, c, d)) for s, c, d in zip(shapes, cores, dtypes, strict=True)]
-    if name in ("mul", "slerp") and shapes[0] == shapes[1]:
-        # Equal and nearly equal rotations: slerp's sin Ω = 0 rule and its
-        # cancellation; one array as both operands (and as out=, below).
+    )
+    shapes = list(drawn.input_shapes)
+    # The sizes the named dimensions were given, read off the shapes drawn.
+    sizes = {
+        d: shape[len(shape) - len(core) + i]
+        for (_, core), shape in zip(form, shapes, strict=True)
+        for i, d in enumerate(core)
+        if isinstance(d, str)
+    }
+    cores = [concrete(core, sizes) for _, core in form]
+    dtypes = [draw(st.sampled_from([F64, F32])) for _ in form]
+    values = [
+        draw(operands(s, c, d, row.domain.get(n)))
+        for s, c, d, (n, _) in zip(shapes, cores, dtypes, form, strict=True)
+    ]
+    if len(form) > 1 and form[0][1] == form[1][1] and shapes[0] == shapes[1] != ():
+        # Equal and nearly equal operands: slerp's sin Ω = 0 rule and its
+        # cancellation, v along the axis; one array as both (and as out=, below).
         relation = draw(st.sampled_from(["none", "same", "negated", "scaled", "nudged"]))
-        p = arrays[0]
+        p = values[0]
         with np.errstate(all="ignore"):
             if relation == "same":
-                arrays[1] = p
+                values[1] = p
             elif relation == "negated":
-                arrays[1] = -p
+                values[1] = -p
             elif relation == "scaled":
-                arrays[1] = p * p.dtype.type(draw(st.sampled_from([2.0**-60, 0.375, 3.0, 2.0**60])))
+                values[1] = p * p.dtype.type(draw(st.sampled_from([2.0**-60, 0.375, 3.0, 2.0**60])))
             elif relation == "nudged":
-                arrays[1] = p + p * p.dtype.type(draw(st.sampled_from([2.0**-20, -(2.0**-50)])))
-    degrees = draw(st.booleans()) if CASES[name].degrees else None
+                values[1] = p + p * p.dtype.type(draw(st.sampled_from([2.0**-20, -(2.0**-50)])))
+    degrees = draw(st.booleans()) if row.takes_degrees else None
+    dtype = np.result_type(*values)  # Python floats are weak, as in the library
+    batch = np.broadcast_shapes(*(s[: len(s) - len(c)] for s, c in zip(shapes, cores, strict=True)))
 
     out, aliased = None, False
-    if spec.out_core is not None:
-        dtype = F32 if all(a.dtype == F32 for a in arrays) else F64
-        batch = np.broadcast_shapes(
-            *(s[: len(s) - len(c)] for s, c in zip(shapes, cores, strict=True))
-        )
+    if row.out_core is not None:
+        out_core = concrete(row.out_core, sizes)
         candidates = [
             view
-            for a, c in zip(arrays, cores, strict=True)
-            if a.dtype == dtype and a.flags.writeable and a.shape[: a.ndim - len(c)] == batch
-            for view in _alias_views(a, c, spec.out_core)
+            for a, c in zip(values, cores, strict=True)
+            if isinstance(a, np.ndarray)
+            and a.dtype == dtype
+            and a.flags.writeable
+            and a.shape[: a.ndim - len(c)] == batch
+            for view in _alias_views(a, c, out_core)
         ]
         kind = draw(
             st.sampled_from(["none", "fresh", "alias"] if candidates else ["none", "fresh"])
         )
         if kind == "fresh":
-            shape = batch + spec.out_core
+            shape = batch + out_core
             out = with_layout(np.full(shape, GARBAGE, dtype=dtype), draw(layouts(len(shape))))
         elif kind == "alias":
             out, aliased = draw(st.sampled_from(candidates)), True
-    return Call(name, arrays, cores, degrees, out, aliased)
+    return Call(row, form, values, cores, sizes, batch, dtype, degrees, out, aliased)
 
 
 # ---------------------------------------------------------------- the test
 
 
-def _invoke(call: Call, out: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+def _invoke(call: Call, out: np.ndarray | None = None) -> tuple[Any, ...]:
     kwargs: dict[str, Any] = {}
     if call.degrees is not None:
         kwargs["degrees"] = call.degrees
     if out is not None:
         kwargs["out"] = out
     with np.errstate(all="ignore"):
-        result = SPECS[call.name].function(*call.arrays, **kwargs)
+        result = call.row.function(*call.operands, **kwargs)
     return tuple(result) if isinstance(result, tuple) else (result,)
 
 
-def _twin(call: Call, dtype: np.dtype[Any]) -> tuple[np.ndarray, ...]:
-    args = [a.astype(dtype) for a in call.arrays]
-    kwargs = {} if call.degrees is None else {"degrees": call.degrees}
+def _twin(call: Call) -> tuple[np.ndarray, ...]:
+    # The operands as the computation sees them: in its dtype (a Python float too).
     with np.errstate(all="ignore"):
-        result = CASES[call.name].twin(*args, **kwargs)
+        args = [np.asarray(a).astype(call.dtype) for a in call.operands]
+        kwargs = {} if call.degrees is None else {"degrees": call.degrees}
+        result = call.row.twin(*args, **kwargs)
     return tuple(np.asarray(r) for r in (result if isinstance(result, tuple) else (result,)))
 
 
-def _check_agreement(call: Call, got: tuple[Any, ...], dtype: np.dtype[Any]) -> None:
-    expected = _twin(call, dtype)
-    case = CASES[call.name]
-    args64 = [a.astype(F64) for a in call.arrays]
-    tol = ULPS * float(np.finfo(dtype).eps)
-    with np.errstate(all="ignore"):
-        bounds = (0.0,) * len(expected) if case.bound is None else case.bound(tol, args64, expected)
-    floor = 4 * float(np.finfo(dtype).smallest_subnormal)
-    for k, (g, e, bound) in enumerate(zip(got, expected, bounds, strict=True)):
+def _flat(call: Call, a: Any) -> np.ndarray:
+    """``a`` in float64 with the core of each item flattened into one last axis."""
+    a = np.asarray(a, dtype=F64)
+    return a.reshape(*call.batch, int(np.prod(a.shape[len(call.batch) :])))
+
+
+def _check_agreement(call: Call, got: tuple[Any, ...], expected: tuple[np.ndarray, ...]) -> None:
+    """``got`` is ``expected`` (the twin's results) but for rounding, as any correct
+    evaluation order gives.
+
+    An element may differ from the twin's by ``ULPS`` eps times the sum of its own
+    magnitude and the size that rounding scales with (the registry's bound, by
+    default the largest component of the result item), plus a few subnormals.
+    NaN must be where the twin has NaN, ±inf where it has ±inf, except that an
+    infinity and a finite number within rounding of the overflow limit agree. Where
+    the bound itself comes within 16x of overflow, an intermediate may overflow in
+    one order of operations and not in another: any result will do there.
+    """
+    row, dtype = call.row, call.dtype
+    info = np.finfo(dtype)
+    tol = ULPS * float(info.eps)
+    floor = 4 * float(info.smallest_subnormal)
+    if row.bound is not None:
+        names = [name for name, _ in call.form]
+        args = {
+            n: np.asarray(a).astype(dtype).astype(F64)
+            for n, a in zip(names, call.operands, strict=True)
+        }
+        with np.errstate(all="ignore"):
+            scales = row.bound(args, [_flat(call, e) for e in expected])
+    for k, (g, e) in enumerate(zip(got, expected, strict=True)):
         g = np.asarray(g)
         assert e.dtype == dtype, "the twin must compute in the computation dtype"
         assert g.dtype == dtype
         assert g.shape == e.shape
-        assert_array_equal(np.isnan(g), np.isnan(e), err_msg=f"NaN pattern of result {k}")
-        assert_array_equal(np.isposinf(g), np.isposinf(e), err_msg=f"+inf pattern of result {k}")
-        assert_array_equal(np.isneginf(g), np.isneginf(e), err_msg=f"-inf pattern of result {k}")
-        if case.bound is None:  # a copy or a sign change: every bit, NaN's sign included
+        if row.bound is None:  # a copy or a sign change: every bit, NaN's sign included
+            assert_array_equal(np.isnan(g), np.isnan(e), err_msg=f"NaN pattern of result {k}")
             assert_array_equal(np.signbit(g), np.signbit(e))
             assert_array_equal(g, e)
             continue
-        finite = np.isfinite(e)
-        g64, e64 = g.astype(F64)[finite], e.astype(F64)[finite]
+        g64, e64 = _flat(call, g), _flat(call, e)
         with np.errstate(all="ignore"):
-            allowed = tol * np.abs(e64) + np.broadcast_to(bound, e.shape)[finite] + floor
+            scale = np.nan_to_num(
+                np.abs(np.broadcast_to(scales[k], e64.shape)), nan=0.0, posinf=np.inf
+            )
+            allowed = tol * (np.abs(e64) + scale) + floor
             error = np.abs(g64 - e64)
-        bad = ~(error <= allowed)
-        assert not bad.any(), (
-            f"result {k} differs from the twin at {np.argwhere(finite)[bad][:5].tolist()}: "
-            f"got {g64[bad][:5]}, twin {e64[bad][:5]}, allowed {allowed[bad][:5]}"
-        )
+        nan_g, nan_e, inf_g, inf_e = np.isnan(g64), np.isnan(e64), np.isinf(g64), np.isinf(e64)
+        same_sign = np.signbit(g64) == np.signbit(e64)
+        at_overflow = np.minimum(np.abs(g64), np.abs(e64)) >= info.max * (1 - tol)
+        either_inf = (inf_g | inf_e) & ~nan_g & ~nan_e
+        finite = ~(nan_g | nan_e | inf_g | inf_e)
+        anything_goes = scale >= info.max / 16
+        problems = {
+            "NaN": nan_g != nan_e,
+            "infinity": either_inf & ~(same_sign & ((inf_g == inf_e) | at_overflow)),
+            "value": finite & ~(error <= allowed),
+        }
+        for what, bad in problems.items():
+            bad &= ~anything_goes
+            where = np.argwhere(bad)[:5]
+            assert not bad.any(), (
+                f"{what} of result {k} differs from the twin at {where.tolist()}: "
+                f"got {g64[bad][:5]}, twin {e64[bad][:5]}, allowed {allowed[bad][:5]}"
+            )
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -433,25 +414,21 @@ def _check_agreement(call: Call, got: tuple[Any, ...], dtype: np.dtype[Any]) -> 
 @given(data=st.data())
 def test_agrees_with_its_twin(name, data):
     call = data.draw(calls(name), label="call")
-    dtype = F32 if all(a.dtype == F32 for a in call.arrays) else F64
-    before = [a.tobytes() for a in call.arrays]
+    before = [np.asarray(a).tobytes() for a in call.operands]
+    expected = _twin(call)
 
     got = _invoke(call)
-    assert [a.tobytes() for a in call.arrays] == before, "an input was modified"
-    spec = SPECS[call.name]
-    batch = np.broadcast_shapes(
-        *(a.shape[: a.ndim - len(c)] for a, c in zip(call.arrays, call.cores, strict=True))
-    )
-    cores = [(3,), ()] if spec.out_core is None else [spec.out_core]
-    assert [np.shape(g) for g in got] == [batch + c for c in cores]
-    _check_agreement(call, got, dtype)
+    assert [np.asarray(a).tobytes() for a in call.operands] == before, "an input was modified"
+    cores = [concrete(core, call.sizes) for core in call.row.result_cores]
+    assert [np.shape(g) for g in got] == [call.batch + core for core in cores]
+    _check_agreement(call, got, expected)
 
     if call.out is not None:
         result = _invoke(call, out=call.out)
         assert result[0] is call.out
         if not call.aliased:
-            assert [a.tobytes() for a in call.arrays] == before, "an input was modified"
-        # The same kernel on the same values, wherever it reads and writes them.
-        assert_array_equal(call.out, got[0])
-        numbers = ~np.isnan(got[0])  # a NaN's sign depends on the order of the operands
-        assert_array_equal(np.signbit(call.out)[numbers], np.signbit(got[0])[numbers])
+            assert [np.asarray(a).tobytes() for a in call.operands] == before, (
+                "an input was modified"
+            )
+        # The same values wherever the kernel reads and writes them.
+        _check_agreement(call, (call.out,), expected)

@@ -1,101 +1,123 @@
-"""Every public function over every memory layout and dtype.
+"""Every public function over every memory layout, dtype and kind of operand.
 
 Broadcasting, ``out=``, strided / transposed / reversed / broadcast (zero-stride)
-views, zero-length batches and dtype rules. The result of each layout is compared
-with the same function applied to plain contiguous single items, whose
-mathematics the other test modules check against independent references.
+views, zero-length batches, dtype rules, and operands that are lists, tuples,
+scalars or ndarray subclasses. The result of each is compared with the same
+function applied to plain contiguous arrays (single items where the layout is
+the point), whose mathematics the other test modules check against independent
+references. The functions come from the registry (``tests/registry.py``), which
+these tests also check.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from typing import Any, NamedTuple
+import types
+from typing import Any
 
 import numpy as np
 import pytest
 from numpy.testing import assert_array_equal
+from registry import (
+    NAMES,
+    ROWS,
+    SCALARS,
+    Form,
+    Row,
+    Sub,
+    as_tuple,
+    concrete,
+    parse_signature,
+    public_functions,
+)
 
 import quaternio as qn
 
-
-class Spec(NamedTuple):
-    function: Callable[..., Any]
-    cores: tuple[tuple[int, ...], ...]  # the core shape of each input
-    out_core: tuple[int, ...] | None  # None: no out= (several results)
+# ---------------------------------------------------------------- the registry
 
 
-SPECS = {
-    "mul": Spec(qn.mul, ((4,), (4,)), (4,)),
-    "conj": Spec(qn.conj, ((4,),), (4,)),
-    "norm": Spec(qn.norm, ((4,),), ()),
-    "normalize": Spec(qn.normalize, ((4,),), (4,)),
-    "inv": Spec(qn.inv, ((4,),), (4,)),
-    "rotate": Spec(qn.rotate, ((4,), (3,)), (3,)),
-    "rodrigues": Spec(qn.rodrigues, ((3,), (3,), ()), (3,)),
-    "slerp": Spec(qn.slerp, ((4,), (4,), ()), (4,)),
-    "from_axis_angle": Spec(qn.from_axis_angle, ((3,), ()), (4,)),
-    "to_axis_angle": Spec(qn.to_axis_angle, ((4,),), None),
-    "from_rotvec": Spec(qn.from_rotvec, ((3,),), (4,)),
-    "to_rotvec": Spec(qn.to_rotvec, ((4,),), (3,)),
-    "to_matrix": Spec(qn.to_matrix, ((4,),), (3, 3)),
-    "to_homogeneous": Spec(qn.to_homogeneous, ((4,), (3,)), (4, 4)),
-    "from_matrix": Spec(qn.from_matrix, ((3, 3),), (4,)),
-    "from_xyzw": Spec(qn.from_xyzw, ((4,),), (4,)),
-    "to_xyzw": Spec(qn.to_xyzw, ((4,),), (4,)),
-}
-NAMES = sorted(SPECS)
+def test_every_public_function_has_a_row():
+    assert public_functions() == set(ROWS)
+    for name, row in ROWS.items():
+        assert row.function is getattr(qn, name)
+        assert row.gufunc.nin == len(row.operands)
+        assert row.gufunc.nout == len(row.result_cores)
+        assert row.takes_out == (row.gufunc.nout == 1)
 
 
-def test_every_public_function_is_covered():
-    public = {name for name in qn.__all__ if callable(getattr(qn, name)) and name != "Quaternion"}
-    assert public == set(SPECS)
+def test_signatures_with_named_dimensions_are_parsed():
+    assert parse_signature("(4),(3)->(3)") == (((4,), (3,)), ((3,),))
+    assert parse_signature("(4)->(3),()") == (((4,),), ((3,), ()))
+    assert parse_signature("(n,4),(n)->(4)") == ((("n", 4), ("n",)), ((4,),))
+    assert parse_signature("(m, m),(m,n) -> (m,n)") == ((("m", "m"), ("m", "n")), (("m", "n"),))
+    with pytest.raises(ValueError, match=r"unsupported core dimension 'n\?'"):
+        parse_signature("(n?,4)->(4)")
 
 
-def make_input(rng: np.random.Generator, core: tuple[int, ...], batch: tuple[int, ...]) -> Any:
-    if core == (3, 3):  # from_matrix wants rotation matrices
-        return qn.to_matrix(rng.normal(size=(*batch, 4)))
-    return rng.normal(size=(*batch, *core))
+def test_rows_sample_named_dimensions():
+    # A row for a function of the kind still to come: a weighted mean of n quaternions.
+    def mean(q, weights=None, *, out=None):
+        raise NotImplementedError
+
+    stand_in: Any = types.SimpleNamespace(signature="(n,4),(n)->(4)", nin=2, nout=1)
+    row = Row(mean, stand_in, twin=mean)
+    assert row.operands == ("q", "weights")
+    assert row.optional == {"weights"}
+    assert (row.takes_out, row.takes_degrees, row.out_core) == (True, False, (4,))
+    assert row.dimension_names == ("n",)
+    assert row.size_choices() == [{"n": 3}, {"n": 1}, {"n": 0}]
+    assert row.forms == ((("q", ("n", 4)), ("weights", ("n",))), (("q", ("n", 4)),))
+    rng = np.random.default_rng(0)
+    for sizes in row.size_choices():
+        shapes = [a.shape for a in row.sample(rng, [(5, 1), (3,)], sizes=sizes)]
+        assert shapes == [(5, 1, sizes["n"], 4), (3, sizes["n"])]
+    assert concrete(row.out_core, {"n": 0}) == (4,)
 
 
-def as_tuple(result: Any) -> tuple[np.ndarray, ...]:
-    return (
-        tuple(np.asarray(r) for r in result) if isinstance(result, tuple) else (np.asarray(result),)
-    )
+# ---------------------------------------------------------------- helpers
 
 
 def item_by_item(
-    spec: Spec, args: list[np.ndarray], batch: tuple[int, ...]
-) -> tuple[np.ndarray, ...]:
+    row: Row, form: Form, args: list[np.ndarray], batch: tuple[int, ...]
+) -> tuple[Any, ...]:
     """The function applied to each broadcast item separately, stacked."""
-    batches = [a.shape[: a.ndim - len(core)] for a, core in zip(args, spec.cores, strict=True)]
+    batches = [a.shape[: a.ndim - len(core)] for a, (_, core) in zip(args, form, strict=True)]
     items = []
     for index in np.ndindex(*batch):
         single = []
         for a, b in zip(args, batches, strict=True):
             view = np.broadcast_to(a, batch + a.shape[len(b) :])
             single.append(np.array(view[index]))  # a contiguous copy; 0-d stays 0-d
-        items.append(as_tuple(spec.function(*single)))
+        items.append([np.asarray(r) for r in as_tuple(row.function(*single))])
     return tuple(
         np.array([item[k] for item in items]).reshape(batch + items[0][k].shape)
         for k in range(len(items[0]))
     )
 
 
-def check_same(result: Any, expected: tuple[np.ndarray, ...]) -> None:
+def check_same(result: Any, expected: tuple[Any, ...]) -> None:
     got = as_tuple(result)
     assert len(got) == len(expected)
     for g, e in zip(got, expected, strict=True):
-        assert g.shape == e.shape
+        assert np.shape(g) == np.shape(e)
         assert_array_equal(g, e)
+
+
+def result_shapes(row: Row, batch: tuple[int, ...], sizes: dict[str, int]) -> list[tuple[int, ...]]:
+    return [(*batch, *concrete(core, sizes)) for core in row.result_cores]
+
+
+# ---------------------------------------------------------------- layouts
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_broadcasting(rng, name):
-    spec = SPECS[name]
-    batches = [(5, 1), (3,), (1, 3)][: len(spec.cores)]
-    args = [make_input(rng, c, b) for c, b in zip(spec.cores, batches, strict=False)]
-    batch = np.broadcast_shapes(*batches)
-    check_same(spec.function(*args), item_by_item(spec, args, batch))
+    row = ROWS[name]
+    for form in row.forms:
+        for sizes in row.size_choices():
+            batches = [(5, 1), (3,), (1, 3)][: len(form)]
+            args = row.sample(rng, batches, form=form, sizes=sizes)
+            batch = np.broadcast_shapes(*batches)
+            check_same(row.function(*args), item_by_item(row, form, args, batch))
 
 
 def test_mul_broadcasts_5_1_with_3():
@@ -106,11 +128,11 @@ def test_mul_broadcasts_5_1_with_3():
 
 @pytest.mark.parametrize("name", NAMES)
 def test_single_items_have_no_batch_axes(rng, name):
-    spec = SPECS[name]
-    args = [make_input(rng, c, ()) for c in spec.cores]
-    shapes = [r.shape for r in as_tuple(spec.function(*args))]
-    expected = [spec.out_core] if spec.out_core is not None else [(3,), ()]
-    assert shapes == expected
+    row = ROWS[name]
+    for form in row.forms:
+        for sizes in row.size_choices():
+            results = as_tuple(row.function(*row.sample(rng, (), form=form, sizes=sizes)))
+            assert [np.shape(r) for r in results] == result_shapes(row, (), sizes)
 
 
 def strided_views(a: np.ndarray) -> dict[str, np.ndarray]:
@@ -136,80 +158,139 @@ def strided_views(a: np.ndarray) -> dict[str, np.ndarray]:
 )
 @pytest.mark.parametrize("name", NAMES)
 def test_non_contiguous_inputs(rng, name, layout):
-    spec = SPECS[name]
-    args = [make_input(rng, c, (6,)) for c in spec.cores]
-    expected = as_tuple(spec.function(*args))
+    row = ROWS[name]
+    args = row.sample(rng, (6,))
+    expected = as_tuple(row.function(*args))
     views = [strided_views(a)[layout] for a in args]
     for v, a in zip(views, args, strict=True):
         assert_array_equal(v, a)
-    check_same(spec.function(*views), expected)
+    check_same(row.function(*views), expected)
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_zero_stride_broadcast_inputs(rng, name):
-    spec = SPECS[name]
-    singles = [make_input(rng, c, ()) for c in spec.cores]
+    row = ROWS[name]
+    singles = row.sample(rng, ())
     wide = [np.broadcast_to(a, (7, *a.shape)) for a in singles]
-    one = as_tuple(spec.function(*singles))
-    check_same(spec.function(*wide), tuple(np.broadcast_to(r, (7, *r.shape)) for r in one))
+    one = as_tuple(row.function(*singles))
+    check_same(row.function(*wide), tuple(np.broadcast_to(r, (7, *np.shape(r))) for r in one))
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_zero_length_batches(rng, name):
-    spec = SPECS[name]
-    args = [make_input(rng, c, (0,)) for c in spec.cores]
-    expected = [(0, *spec.out_core)] if spec.out_core is not None else [(0, 3), (0,)]
-    assert [r.shape for r in as_tuple(spec.function(*args))] == expected
-    args = [make_input(rng, c, (2, 0)) for c in spec.cores]
-    assert all(r.shape[:2] == (2, 0) for r in as_tuple(spec.function(*args)))
+    row = ROWS[name]
+    for form in row.forms:
+        sizes = row.size_choices()[0]
+        results = as_tuple(row.function(*row.sample(rng, (0,), form=form, sizes=sizes)))
+        assert [r.shape for r in results] == result_shapes(row, (0,), sizes)
+        results = as_tuple(row.function(*row.sample(rng, (2, 0), form=form, sizes=sizes)))
+        assert all(r.shape[:2] == (2, 0) for r in results)
 
 
-@pytest.mark.parametrize("name", [n for n in NAMES if SPECS[n].out_core is not None])
+WITH_OUT = [name for name in NAMES if ROWS[name].takes_out]
+
+
+@pytest.mark.parametrize("name", WITH_OUT)
 def test_out_is_written_and_returned(rng, name):
-    spec = SPECS[name]
-    args = [make_input(rng, c, (4, 3)) for c in spec.cores]
-    expected = as_tuple(spec.function(*args))
-    out = np.full((4, 3, *spec.out_core), np.nan)
-    result = spec.function(*args, out=out)
-    assert result is out
-    assert_array_equal(out, expected[0])
+    row = ROWS[name]
+    for form in row.forms:
+        args = row.sample(rng, (4, 3), form=form)
+        expected = as_tuple(row.function(*args))
+        out = np.full(result_shapes(row, (4, 3), {})[0], np.nan)
+        result = row.function(*args, out=out)
+        assert result is out
+        assert_array_equal(out, expected[0])
 
 
-@pytest.mark.parametrize("name", [n for n in NAMES if SPECS[n].out_core is not None])
+@pytest.mark.parametrize("name", WITH_OUT)
 def test_out_may_be_a_non_contiguous_view(rng, name):
-    spec = SPECS[name]
-    args = [make_input(rng, c, (5,)) for c in spec.cores]
-    expected = as_tuple(spec.function(*args))[0]
-    storage = np.zeros((10, *spec.out_core))
-    spec.function(*args, out=storage[::2])
+    row = ROWS[name]
+    args = row.sample(rng, (5,))
+    expected = as_tuple(row.function(*args))[0]
+    storage = np.zeros((10, *expected.shape[1:]))
+    row.function(*args, out=storage[::2])
     assert_array_equal(storage[::2], expected)
     assert_array_equal(storage[1::2], 0)
 
 
-@pytest.mark.parametrize("name", ["conj", "normalize", "inv", "from_xyzw", "to_xyzw"])
-def test_out_may_alias_the_input(rng, name):
-    spec = SPECS[name]
-    q = rng.normal(size=(8, 4))
-    expected = spec.function(q)
-    spec.function(q, out=q)
-    assert_array_equal(q, expected)
-
-
-def test_mul_out_may_alias_either_input(rng):
-    p, q = rng.normal(size=(2, 8, 4))
-    expected = qn.mul(p, q)
-    qn.mul(p, q, out=p)
-    assert_array_equal(p, expected)
+@pytest.mark.parametrize(
+    "name", [n for n in WITH_OUT if ROWS[n].out_core in dict(ROWS[n].form).values()]
+)
+def test_out_may_alias_an_input(rng, name):
+    # Each item is read whole before its result is written, so out= may be an input.
+    row = ROWS[name]
+    for k, (_, core) in enumerate(row.form):
+        if core != row.out_core:
+            continue
+        args = row.sample(rng, (8,))
+        expected = row.function(*args)
+        row.function(*args, out=args[k])
+        assert_array_equal(args[k], expected)
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_inputs_are_never_modified(rng, name):
-    spec = SPECS[name]
-    args = [make_input(rng, c, (9,)) for c in spec.cores]
+    row = ROWS[name]
+    args = row.sample(rng, (9,))
     copies = [a.copy() for a in args]
-    spec.function(*args)
+    row.function(*args)
     for a, c in zip(args, copies, strict=True):
         assert_array_equal(a, c)
+
+
+# ---------------------------------------------------------------- kinds of operands
+
+
+def kinds(value: np.ndarray, core: tuple[Any, ...], kind: str) -> list[tuple[Any, np.ndarray]]:
+    """``(operand of this kind, the plain ndarray it stands for)`` pairs for one slot.
+
+    ``value`` is a valid single item for the slot; lists and tuples stand for
+    arrays, an ndarray subclass for its plain view, a scalar for its 0-d array.
+    """
+    if kind == "list":
+        batch = np.stack([value, value[::-1] if value.ndim else -value])
+        return [(batch.tolist(), batch)]
+    if kind == "tuple":
+        return [(tuple(value.tolist()), value)] if value.ndim else []
+    if kind == "np.matrix":
+        two_d = np.broadcast_to(value, (2,) * (2 - value.ndim) + value.shape).copy()
+        two_d.flat[0] += 1  # not every row the same
+        return [(np.asmatrix(two_d), two_d)]
+    if kind == "subclass":
+        batch = np.stack([value, value])
+        return [(value.view(Sub), value), (batch.view(Sub), batch)]
+    assert kind == "scalar"
+    return [(s, np.asarray(s)) for s in SCALARS.values()] if not core else []
+
+
+def difference(got: Any, expected: Any) -> str | None:
+    """How ``got`` differs from ``expected`` in type, shape, dtype or values, or None."""
+    if type(got) is not type(expected):
+        return f"a {type(got).__name__}, not a {type(expected).__name__}"
+    if (np.shape(got), got.dtype) != (np.shape(expected), expected.dtype):
+        return f"{got.dtype} {np.shape(got)}, not {expected.dtype} {np.shape(expected)}"
+    if not np.array_equal(got, expected, equal_nan=True):
+        return "other values"
+    return None
+
+
+@pytest.mark.parametrize("kind", ["list", "tuple", "np.matrix", "subclass", "scalar"])
+def test_operands_of_every_kind_in_every_slot(rng, kind):
+    # The result is what the plain ndarrays give: the same values and dtype, and
+    # plain ndarrays (or NumPy scalars), never a subclass of the input.
+    failures = []
+    for name in NAMES:
+        row = ROWS[name]
+        args = row.sample(rng, ())
+        for k, (operand, core) in enumerate(row.form):
+            for value, plain in kinds(args[k], core, kind):
+                expected = as_tuple(row.function(*args[:k], plain, *args[k + 1 :]))
+                got = as_tuple(row.function(*args[:k], value, *args[k + 1 :]))
+                for i, (g, e) in enumerate(zip(got, expected, strict=True)):
+                    if (problem := difference(g, e)) is not None:
+                        what = f"{type(value).__name__} {np.shape(plain)}"
+                        failures.append(f"{name}({operand}={what}) result {i}: {problem}")
+    assert not failures, "\n".join(failures)
 
 
 # ---------------------------------------------------------------- dtypes
@@ -218,32 +299,29 @@ def test_inputs_are_never_modified(rng, name):
 @pytest.mark.parametrize("name", NAMES)
 @pytest.mark.parametrize("dtype", [np.float32, np.float64])
 def test_dtype_is_kept(rng, name, dtype):
-    spec = SPECS[name]
-    args = [make_input(rng, c, (3,)).astype(dtype) for c in spec.cores]
-    for r in as_tuple(spec.function(*args)):
+    row = ROWS[name]
+    args = [a.astype(dtype) for a in row.sample(rng, (3,))]
+    for r in as_tuple(row.function(*args)):
         assert r.dtype == dtype
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_float32_results_are_float32_accurate(rng, name):
-    spec = SPECS[name]
-    args = [make_input(rng, c, (50,)) for c in spec.cores]
-    f64 = as_tuple(spec.function(*args))
-    f32 = as_tuple(spec.function(*[a.astype(np.float32) for a in args]))
+    row = ROWS[name]
+    args = row.sample(rng, (50,))
+    f64 = as_tuple(row.function(*args))
+    f32 = as_tuple(row.function(*[a.astype(np.float32) for a in args]))
     for a, b in zip(f32, f64, strict=True):
         scale = max(float(np.abs(b).max()), 1.0)
         np.testing.assert_allclose(a, b, rtol=0, atol=5e-6 * scale)
 
 
 @pytest.mark.parametrize("dtype", [np.int8, np.int16, np.int64, np.uint8, np.bool_])
-def test_integers_and_bools_compute_in_float64(dtype):
-    q = np.array([1, 0, 1, 0], dtype=dtype)
-    assert qn.mul(q, q).dtype == np.float64
-    assert qn.norm(q).dtype == np.float64
-    assert (
-        qn.from_axis_angle(np.array([0, 0, 1], dtype=dtype), np.array(1, dtype=dtype)).dtype
-        == np.float64
-    )
+def test_integers_and_bools_compute_in_float64(rng, dtype):
+    for row in ROWS.values():
+        args = [np.abs(np.round(a)).astype(dtype) for a in row.sample(rng, (2,))]
+        with np.errstate(invalid="ignore", divide="ignore"):  # zeros are degenerate input
+            assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float64)}
 
 
 def test_lists_and_python_numbers_compute_in_float64():
@@ -251,19 +329,32 @@ def test_lists_and_python_numbers_compute_in_float64():
     assert qn.from_axis_angle([0, 0, 1], 1).dtype == np.float64
 
 
-def test_float16_computes_in_float32():
-    assert qn.conj(np.ones(4, dtype=np.float16)).dtype == np.float32
+def test_float16_computes_in_float32(rng):
+    for row in ROWS.values():
+        args = [a.astype(np.float16) for a in row.sample(rng, (2,))]
+        assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float32)}
 
 
-def test_mixed_float32_and_float64_compute_in_float64():
-    assert qn.mul(np.ones(4, np.float32), np.ones(4, np.float64)).dtype == np.float64
+def test_mixed_float32_and_float64_compute_in_float64(rng):
+    for row in ROWS.values():
+        for k in range(len(row.form)):
+            args = [a.astype(np.float32) for a in row.sample(rng, (2,))]
+            args[k] = args[k].astype(np.float64)
+            assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float64)}
 
 
-def test_python_scalars_do_not_promote_float32():
-    axis = np.array([0, 0, 1], dtype=np.float32)
-    assert qn.from_axis_angle(axis, 0.5).dtype == np.float32
-    assert qn.from_axis_angle(axis, 90, degrees=True).dtype == np.float32
-    assert qn.rodrigues(axis, axis, 0.5).dtype == np.float32
+def test_python_scalars_do_not_promote_float32(rng):
+    for row in ROWS.values():
+        for k, (_, core) in enumerate(row.form):
+            if core:
+                continue
+            args: list[Any] = [a.astype(np.float32) for a in row.sample(rng, ())]
+            for scalar in (0.5, 2):
+                args[k] = scalar
+                assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float32)}
+                if row.takes_degrees:
+                    results = as_tuple(row.function(*args, degrees=True))
+                    assert {r.dtype for r in results} == {np.dtype(np.float32)}
 
 
 def test_float64_result_into_float32_out():
