@@ -85,9 +85,9 @@ def test_twins_do_not_use_quaternio():
 
 
 def test_twins_agree_with_the_textbook_formulas(rng):
-    # The twins follow the kernels' evaluation order; reference.py writes the
-    # textbook forms. Agreement on ordinary input ties the twins to the
-    # mathematics, not only to the kernels.
+    # The twins state the documented rules (rescaling, conventions, degenerate
+    # cases); reference.py writes the textbook forms. Agreement on ordinary input
+    # ties the twins to the mathematics, not only to the rules.
     p, q = rng.normal(size=(2, 50, 4))
     v, axis = rng.normal(size=(2, 50, 3))
     angle = rng.uniform(-7, 7, size=50)

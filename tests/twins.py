@@ -1,13 +1,19 @@
-"""Plain NumPy twins of the public functions, for fuzzing the compiled gufuncs.
+"""Plain NumPy twins of the public functions: their specification, for fuzzing the gufuncs.
 
-Each twin evaluates the formula its function documents, in the same order of
-operations and in the same floating-point type as the kernel, so that it
-overflows, underflows and turns into NaN where the kernel should. Where the
-documentation fixes a rule for input with no natural answer (the axis of the
-identity, a zero axis with a zero angle, which of Shepperd's four formulas to
-use, when to rescale by a power of two), the twin follows that rule too, so the
-fuzzer can demand the same NaN and infinity pattern instead of skipping such
-input.
+Each twin evaluates the formula its function documents, in the computation's
+floating-point type, and follows the rules the documentation fixes: the dtype,
+broadcasting, the conventions (scalar first, w ≥ 0 from a matrix, the angle in
+[0, π], the shorter arc), which input gives NaN (the zero quaternion where a
+rotation is needed, a zero axis with a non-zero angle), the axis of the
+identity, which of Shepperd's four formulas applies, and the rescaling by a
+power of two that keeps squares from overflowing or underflowing. So the fuzzer
+can demand the same NaN and infinity pattern instead of skipping such input.
+
+A twin does not repeat a kernel's order of operations: ``tests/test_fuzz.py``
+compares values to within a few units of rounding of the quantities involved,
+which any correct evaluation order meets (fused multiply-adds, vector code, an
+equally accurate formula), and bit for bit only where the mathematics fixes
+every bit (copies and sign changes).
 
 Nothing here calls quaternio. Arguments are arrays already in the computation
 dtype; batch axes broadcast as in NumPy. Callers silence floating-point
@@ -83,8 +89,8 @@ def _unit_axis(axis: Array, angle: Array) -> list[Array]:
     usable = np.isfinite(n) & (n != 0)
     identity = (n == 0) & (angle == 0)
     fallback = np.where(identity, _constant(n, 0), _constant(n, np.nan))
-    k = 1 / np.where(usable, n, 1)  # one reciprocal, as the kernel multiplies by it
-    return [np.where(usable, c * k, fallback) for c in a]
+    divisor = np.where(usable, n, 1)
+    return [np.where(usable, c / divisor, fallback) for c in a]
 
 
 # ---------------------------------------------------------------- algebra
@@ -114,25 +120,19 @@ def norm(q: Array) -> Array:
     return np.ldexp(np.sqrt(_sum_of_squares(s)), e)
 
 
-def _reciprocal_of_norm(n: Array) -> Array:
-    """1 / n, with 0/0 = NaN (invalid) for n = 0, as dividing by n would give."""
-    return np.where(n == 0, 0, 1).astype(n.dtype) / n
-
-
 def normalize(q: Array) -> Array:
-    # Rescaling does not change the direction, so the scaled copy is normalized,
-    # by one reciprocal, as the kernel does.
+    # Rescaling does not change the direction, so the scaled copy is normalized.
     s, _ = _rescaled(_parts(q))
-    k = _reciprocal_of_norm(np.sqrt(_sum_of_squares(s)))
-    return _stack([c * k for c in s])
+    n = np.sqrt(_sum_of_squares(s))
+    return _stack([c / n for c in s])
 
 
 def inv(q: Array) -> Array:
     # q = 2^e s, so q̄ / ‖q‖² = 2^-e s̄ / ‖s‖².
     s, e = _rescaled(_parts(q))
-    k = _reciprocal_of_norm(_sum_of_squares(s))
+    n2 = _sum_of_squares(s)
     w, x, y, z = s
-    return _stack([np.ldexp(c * k, -e) for c in (w, -x, -y, -z)])
+    return _stack([np.ldexp(c / n2, -e) for c in (w, -x, -y, -z)])
 
 
 # ---------------------------------------------------------------- rotation
@@ -212,9 +212,9 @@ def to_axis_angle(q: Array, degrees: bool = False) -> tuple[Array, Array]:
     undefined = ~(np.isfinite(n) & np.isfinite(w)) | ((n == 0) & (w == 0))
     identity = ~undefined & (n == 0)
     nan = _constant(n, np.nan)
-    k = 1 / np.where(undefined | identity, 1, np.where(np.signbit(w), -n, n))
+    divisor = np.where(undefined | identity, 1, np.where(np.signbit(w), -n, n))
     axis = [
-        np.where(undefined, nan, np.where(identity, _constant(n, one), c * k))
+        np.where(undefined, nan, np.where(identity, _constant(n, one), c / divisor))
         for c, one in zip(u, (1, 0, 0), strict=True)
     ]
     angle = 2 * np.arctan2(np.ldexp(n, eu), np.abs(w))
@@ -313,9 +313,9 @@ def shepperd_vector(m: Array) -> Array:
 def from_matrix(m: Array) -> Array:
     """Shepperd's vector normalized, its sign chosen so that w ≥ 0."""
     c, _ = _rescaled(_parts(shepperd_vector(m)))
-    k = _reciprocal_of_norm(np.sqrt(_sum_of_squares(c)))
-    k = np.where(np.signbit(c[0]), -k, k)
-    return _stack([ci * k for ci in c])
+    length = np.sqrt(_sum_of_squares(c))
+    n = np.where(np.signbit(c[0]), -length, length)
+    return _stack([ci / n for ci in c])
 
 
 # ---------------------------------------------------------------- layout
