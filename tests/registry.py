@@ -369,7 +369,8 @@ def bad_operands(row: Row, operand: str, value: Array) -> Iterator[tuple[str, An
     else:
         pattern = rf"^{operand} is an integer too large for float64 \(about 332 digits\)$"
         yield "huge int", 2**1100, ValueError, pattern
-    yield "None", None, TypeError, rf"{must} be array_like of real numbers; got None$"
+    if operand not in row.optional:  # None leaves an optional operand out
+        yield "None", None, TypeError, rf"{must} be array_like of real numbers; got None$"
     ragged = [np.zeros(value.shape).tolist(), [0.0]]
     yield "ragged", ragged, ValueError, rf"{must} be array_like of real numbers; could not convert"
     real = rf"{must} hold real numbers \(bool, int or float\); got"

@@ -1,8 +1,9 @@
 """No memory or reference leaks: every public entry point called in a long loop.
 
-Each entry of ``CASES`` (every public function and each ``Quaternion`` operator and
-method) is a list of calls: single items, batches, ``out=``, and error paths that
-must raise a named exception (bad shapes, bad dtypes, bad ``out=``, malformed text).
+Each entry of ``CASES`` (every public function, made from its row in the test
+registry, and each ``Quaternion`` operator and method) is a list of calls: single
+items, batches, ``out=``, and error paths that must raise a named exception (bad
+shapes, bad dtypes, bad ``out=``, malformed text).
 One test per entry makes ``ITERATIONS`` calls in all, cycling through its list:
 
 * the first ``TRACED_ITERATIONS`` calls run under ``tracemalloc`` (which NumPy reports
@@ -11,9 +12,10 @@ One test per entry makes ``ITERATIONS`` calls in all, cycling through its list:
 * the remaining calls run without tracing, which would slow them down several times;
   across all ``ITERATIONS`` calls the peak RSS (``ru_maxrss``) and, where
   ``/proc/self/statm`` exists, the current RSS may grow by at most ``RSS_BOUND``;
-* the reference counts of the shared inputs must be the same before and after, which
-  catches a reference the compiled layer takes and never gives back (that leaks no
-  memory when the object is shared, so the two checks above would miss it).
+* the reference counts of the shared inputs (and of each function's own) must be the
+  same before and after, which catches a reference the compiled layer takes and never
+  gives back (that leaks no memory when the object is shared, so the two checks above
+  would miss it).
 
 A leak of one small array per call is about 100 bytes: 300 kB over the traced calls
 and 10 MB over all of them. Under AddressSanitizer (``QUATERNIO_SANITIZED`` set) the
@@ -23,6 +25,7 @@ allocator is not the one these bounds are for, and the tests are skipped.
 from __future__ import annotations
 
 import gc
+import itertools
 import os
 import pickle
 import sys
@@ -32,8 +35,8 @@ from typing import Any
 
 import numpy as np
 import pytest
+from registry import ROWS, Row, bad_operands, bad_outs
 
-import quaternio as qn
 from quaternio import Quaternion
 
 try:
@@ -61,13 +64,8 @@ QB3 = np.ones((3, 4))
 V = np.array([1.0, -2.0, 0.5])
 VB = np.linspace(-1.0, 1.0, 16 * 3).reshape(16, 3)
 T = np.linspace(0.0, 1.0, 16)
-M3 = np.eye(3)
-M4 = np.eye(4)
 ZERO = np.zeros(4)
 COMPLEX = np.ones(4, dtype=complex)
-READ_ONLY = np.zeros(4)
-READ_ONLY.flags.writeable = False
-INT_OUT = np.zeros(4, dtype=np.int64)
 
 P = Quaternion(Q)
 PB = Quaternion(QB)
@@ -103,109 +101,65 @@ def fails(error: type[BaseException], call: Callable[[], object]) -> Case:
     return (call, error)
 
 
-def function_cases(
-    function: Callable[..., Any], cores: tuple[tuple[int, ...], ...], out_core: tuple[int, ...]
-) -> list[Case]:
-    """Calls of a module function: single, list, float32, batch, out=, and bad input."""
-    single = [np.linspace(0.5, 2.0, int(np.prod(c))).reshape(c) for c in cores]
+def function_cases(row: Row) -> tuple[list[Case], list[object]]:
+    """Calls of a module function, and the inputs they share.
+
+    Single items, lists, float32, batches, single items against batches, the
+    other forms of the call (other core shapes, optional operands left out),
+    ``degrees=``, ``out=``, degenerate and NaN input, and every bad operand and
+    bad ``out=`` the registry knows, each of which must raise.
+    """
+    f = row.function
+    rng = np.random.default_rng(20261215)
+    single = row.sample(rng, ())
     float32 = [a.astype(np.float32) for a in single]
     batch = [np.broadcast_to(a, (16, *a.shape)).copy() for a in single]
     lists = [a.tolist() for a in single]
-    out_single = np.empty(out_core)
-    out_batch = np.empty((16, *out_core))
-    wrong_out = np.empty((15, *out_core))
-    # the first operand that has a core axis gets the bad shapes and dtypes
-    first = next(n for n, c in enumerate(cores) if c)
-    wrong_core = list(single)
-    wrong_core[first] = np.ones((*cores[first][:-1], cores[first][-1] + 1))
-    complex_ = list(single)
-    complex_[first] = single[first].astype(complex)
-    none = list(single)
-    none[first] = None
-    ragged = list(lists)
-    ragged[first] = [lists[first], [1.0]]
+    zero = [np.zeros_like(single[0]), *single[1:]]  # NaN and the invalid flag, for most
+    nan = [np.full_like(single[0], np.nan), *single[1:]]
+    forms = [row.sample(rng, b, form=form) for form in row.forms[1:] for b in [(), (16,)]]
+    held: list[object] = [*single, *float32, *batch, *zero, *nan, *itertools.chain(*forms)]
+
     cases = [
-        ok(lambda: function(*single)),
-        ok(lambda: function(*lists)),
-        ok(lambda: function(*float32)),
-        ok(lambda: function(*batch)),
-        ok(lambda: function(batch[0], *single[1:])),  # broadcast against single items
-        ok(lambda: function(*single, out=out_single)),
-        ok(lambda: function(*batch, out=out_batch)),
-        fails(ValueError, lambda: function(*wrong_core)),
-        fails(TypeError, lambda: function(*complex_)),
-        fails(TypeError, lambda: function(*none)),
-        fails(ValueError, lambda: function(*ragged)),
-        fails(ValueError, lambda: function(*batch, out=wrong_out)),
-        fails(ValueError, lambda: function(*single, out=np.broadcast_to(out_single, out_core))),
-        fails(TypeError, lambda: function(*single, out=out_single.astype(np.int32))),
-        fails(TypeError, lambda: function(*single, out=out_single.tolist())),
+        ok(lambda: f(*single)),
+        ok(lambda: f(*lists)),
+        ok(lambda: f(*float32)),
+        ok(lambda: f(*batch)),
+        ok(lambda: f(batch[0], *single[1:])),  # a batch against single items
+        ok(lambda: f(*zero)),
+        ok(lambda: f(*nan)),
+        *(ok(lambda args=args: f(*args)) for args in forms),
     ]
-    if len(cores) > 1:
-        unmatched = [np.ones((5, *cores[0]))] + [np.ones((3, *c)) for c in cores[1:]]
-        cases.append(fails(ValueError, lambda: function(*unmatched)))
-    return cases
+    if len(single) > 1:
+        cases.append(ok(lambda: f(single[0], *batch[1:])))  # one item against batches
+    if row.takes_degrees:
+        cases += [ok(lambda: f(*single, degrees=True)), ok(lambda: f(*batch, degrees=True))]
+    if row.takes_out:
+        out_single = np.empty(np.shape(f(*single)))
+        out_batch = np.empty(np.shape(f(*batch)))
+        held += [out_single, out_batch]
+        cases += [ok(lambda: f(*single, out=out_single)), ok(lambda: f(*batch, out=out_batch))]
+    for k, (operand, _) in enumerate(row.form):
+        for _, value, error, _ in bad_operands(row, operand, single[k]):
+            args = [*single[:k], value, *single[k + 1 :]]
+            held.append(value)
+            cases.append(fails(error, lambda args=args: f(*args)))
+    for _, out, error, _ in bad_outs(row, (16,)):
+        held.append(out)
+        cases.append(fails(error, lambda out=out: f(*batch, out=out)))
+    if len(single) > 1:
+        unmatched = [np.ones((5, *single[0].shape))] + [np.ones((3, *a.shape)) for a in single[1:]]
+        held += unmatched
+        cases.append(fails(ValueError, lambda: f(*unmatched)))
+    return cases, [x for x in held if isinstance(x, (np.ndarray, np.generic))]
 
 
 # ---------------------------------------------------------------- the public functions
 
-FUNCTION_CASES: dict[str, list[Case]] = {
-    "mul": function_cases(qn.mul, ((4,), (4,)), (4,)),
-    "conj": function_cases(qn.conj, ((4,),), (4,)),
-    "norm": function_cases(qn.norm, ((4,),), ()),
-    "normalize": [
-        *function_cases(qn.normalize, ((4,),), (4,)),
-        ok(lambda: qn.normalize(ZERO)),  # NaN; the loop ignores the invalid flag
-    ],
-    "inv": [*function_cases(qn.inv, ((4,),), (4,)), ok(lambda: qn.inv(ZERO))],
-    "rotate": [*function_cases(qn.rotate, ((4,), (3,)), (3,)), ok(lambda: qn.rotate(Q, VB))],
-    "rodrigues": [
-        *function_cases(qn.rodrigues, ((3,), (3,), ()), (3,)),
-        ok(lambda: qn.rodrigues(VB, V, T, degrees=True)),
-    ],
-    "slerp": [
-        *function_cases(qn.slerp, ((4,), (4,), ()), (4,)),
-        ok(lambda: qn.slerp(Q, QB, T)),
-    ],
-    "from_axis_angle": [
-        *function_cases(qn.from_axis_angle, ((3,), ()), (4,)),
-        ok(lambda: qn.from_axis_angle(V, T, degrees=True)),
-        ok(lambda: qn.from_axis_angle(np.zeros(3), 1.0)),  # NaN
-    ],
-    "to_axis_angle": [
-        ok(lambda: qn.to_axis_angle(Q)),
-        ok(lambda: qn.to_axis_angle(Q32)),
-        ok(lambda: qn.to_axis_angle(QB, degrees=True)),
-        ok(lambda: qn.to_axis_angle(Q.tolist())),
-        ok(lambda: qn.to_axis_angle(ZERO)),  # NaN
-        fails(ValueError, lambda: qn.to_axis_angle(V)),
-        fails(TypeError, lambda: qn.to_axis_angle(COMPLEX)),
-        fails(TypeError, lambda: qn.to_axis_angle(None)),
-        fails(TypeError, lambda: qn.to_axis_angle(Q, out=QB)),  # it takes no out=
-    ],
-    "from_rotvec": [
-        *function_cases(qn.from_rotvec, ((3,),), (4,)),
-        ok(lambda: qn.from_rotvec(VB, degrees=True)),
-    ],
-    "to_rotvec": [
-        *function_cases(qn.to_rotvec, ((4,),), (3,)),
-        ok(lambda: qn.to_rotvec(QB, degrees=True)),
-    ],
-    "to_matrix": function_cases(qn.to_matrix, ((4,),), (3, 3)),
-    "to_homogeneous": [
-        *function_cases(qn.to_homogeneous, ((4,), (3,)), (4, 4)),
-        ok(lambda: qn.to_homogeneous(Q)),
-        ok(lambda: qn.to_homogeneous(QB)),
-        ok(lambda: qn.to_homogeneous(Q32)),
-    ],
-    "from_matrix": [
-        *function_cases(qn.from_matrix, ((3, 3),), (4,)),
-        ok(lambda: qn.from_matrix(M4)),
-        fails(ValueError, lambda: qn.from_matrix(np.ones(9))),
-    ],
-    "from_xyzw": function_cases(qn.from_xyzw, ((4,),), (4,)),
-    "to_xyzw": function_cases(qn.to_xyzw, ((4,),), (4,)),
-}
+FUNCTION_CASES: dict[str, list[Case]] = {}
+FUNCTION_INPUTS: dict[str, list[object]] = {}
+for _name, _row in ROWS.items():
+    FUNCTION_CASES[_name], FUNCTION_INPUTS[_name] = function_cases(_row)
 
 # ---------------------------------------------------------------- Quaternion
 
@@ -349,11 +303,7 @@ OPERATOR_CASES: dict[str, list[Case]] = {
 }
 
 CASES = {**{f"qn.{name}": cases for name, cases in FUNCTION_CASES.items()}, **OPERATOR_CASES}
-
-
-def test_every_public_function_has_leak_cases():
-    public = {name for name in qn.__all__ if callable(getattr(qn, name)) and name != "Quaternion"}
-    assert public == set(FUNCTION_CASES)
+INPUTS = {f"qn.{name}": inputs for name, inputs in FUNCTION_INPUTS.items()}
 
 
 def run(cases: list[Case], calls: int) -> None:
@@ -370,8 +320,11 @@ def run(cases: list[Case], calls: int) -> None:
         raise AssertionError(f"{call} did not raise {error.__name__}")
 
 
-def reference_counts() -> dict[str, int]:
-    return {key: sys.getrefcount(value) for key, value in SHARED.items()}
+def reference_counts(name: str) -> dict[str, int]:
+    """The reference counts of the shared inputs and of those of entry ``name``."""
+    counts = {key: sys.getrefcount(value) for key, value in SHARED.items()}
+    counts |= {f"input {i}": sys.getrefcount(value) for i, value in enumerate(INPUTS.get(name, []))}
+    return counts
 
 
 def peak_rss() -> int | None:
@@ -400,7 +353,7 @@ def test_no_leak(name):
     with np.errstate(invalid="ignore", divide="ignore"):
         run(cases, WARM_UP)
         gc.collect()
-        references = reference_counts()
+        references = reference_counts(name)
         rss_before, peak_before = current_rss(), peak_rss()
 
         tracemalloc.start()
@@ -419,7 +372,7 @@ def test_no_leak(name):
         gc.collect()
         rss_after, peak_after = current_rss(), peak_rss()
 
-    after = reference_counts()
+    after = reference_counts(name)
     changed = {key: (references[key], after[key]) for key in after if after[key] != references[key]}
     assert not changed, f"reference counts (before, after) of shared inputs: {changed}"
     assert traced_after - traced_before < TRACED_BOUND, (
