@@ -220,6 +220,13 @@ class Row:
             forms.append(tuple((n, c) for n, c in self.form if n not in self.optional))
         return tuple(forms)
 
+    def label(self, form: Form) -> str:
+        """How ``form`` differs from the plain form, in words ("" for the plain form)."""
+        cores = dict(form)
+        words = [f"without {n}" for n in self.operands if n not in cores]
+        words += [f"{n} {cores[n]}" for n, c in self.form if n in cores and cores[n] != c]
+        return ", ".join(words)
+
     @cached_property
     def dimension_names(self) -> tuple[str, ...]:
         cores = self.cores + self.result_cores

@@ -1,8 +1,10 @@
 """Thread safety: concurrent calls on shared read-only inputs give the serial results.
 
 ``THREADS`` threads start together (a ``threading.Barrier``) and each calls every
-public function and the ``Quaternion`` operations ``ROUNDS`` times, in an order
-rotated per thread so that different functions overlap too. The batches are large
+public function (every form of its call in the test registry, float32 on reversed
+views, one item against a batch, ``degrees=``) and the ``Quaternion`` operations
+``ROUNDS`` times, in an order rotated per thread so that different functions overlap
+too. The batches are large
 enough that the compiled loops run with the GIL released, concurrently. Every result
 must equal, bit for bit, the result of the same call made serially beforehand, and
 the shared inputs, which are read-only, must be unchanged afterwards. Nothing here
@@ -22,8 +24,8 @@ from typing import Any
 import numpy as np
 import pytest
 from numpy.testing import assert_array_equal
+from registry import ROWS, Form, Row
 
-import quaternio as qn
 from quaternio import Quaternion
 
 THREADS = 8
@@ -37,73 +39,51 @@ def _read_only(array: np.ndarray) -> np.ndarray:
 
 
 _rng = np.random.default_rng(20261214)
-Q = _rng.normal(size=(BATCH, 4))
-Q[7] = 0.0  # the zero quaternion: NaN and the invalid flag, in each thread separately
-Q = _read_only(Q)
-Q2 = _read_only(_rng.normal(size=(BATCH, 4)))
-Q32 = _read_only(Q.astype(np.float32))
-V = _read_only(_rng.normal(size=(BATCH, 3)))
-AXIS = _read_only(_rng.normal(size=(BATCH, 3)))
-ANGLE = _read_only(_rng.uniform(-7.0, 7.0, size=BATCH))
-T = _read_only(_rng.uniform(-0.5, 1.5, size=BATCH))
-# Rotation matrices from the textbook formula (any real 3x3 is valid input, these are typical).
-_u = np.asarray(Q2) / np.linalg.norm(Q2, axis=-1, keepdims=True)
-_w, _x, _y, _z = _u.T
-M3 = _read_only(
-    np.stack(
-        [
-            np.stack([1 - 2 * (_y**2 + _z**2), 2 * (_x * _y - _w * _z), 2 * (_x * _z + _w * _y)]),
-            np.stack([2 * (_x * _y + _w * _z), 1 - 2 * (_x**2 + _z**2), 2 * (_y * _z - _w * _x)]),
-            np.stack([2 * (_x * _z - _w * _y), 2 * (_y * _z + _w * _x), 1 - 2 * (_x**2 + _y**2)]),
-        ]
-    ).transpose(2, 0, 1)
-)
-M4 = np.zeros((BATCH, 4, 4))
-M4[:, :3, :3] = M3
-M4[:, 3, 3] = 1.0
-M4 = _read_only(M4)
-INPUTS = {"Q": Q, "Q2": Q2, "Q32": Q32, "V": V, "AXIS": AXIS, "ANGLE": ANGLE, "T": T}
-INPUTS |= {"M3": M3, "M4": M4}
+
+
+def _inputs(row: Row, form: Form) -> list[np.ndarray]:
+    arrays = row.sample(_rng, (BATCH,), form=form)
+    # A degenerate item (the zero quaternion: NaN and the invalid flag), in each thread separately
+    arrays[0][7] = 0.0
+    return [_read_only(a) for a in arrays]
+
+
+# Every public function's operands, for each form of its call; all read-only.
+INPUTS = {
+    (name, row.label(form)): _inputs(row, form) for name, row in ROWS.items() for form in row.forms
+}
+INPUTS32 = {
+    key: [_read_only(a.astype(np.float32)) for a in arrays] for key, arrays in INPUTS.items()
+}
+Q, Q2 = INPUTS["mul", ""]
+V = INPUTS["rotate", ""][1]
 P = Quaternion(Q)
 P2 = Quaternion(Q2)
 P1 = Quaternion(Q2[0])
 
-# Every public function, with its operands and, where it takes one, the core shape of out=.
-FUNCTIONS: dict[str, tuple[Callable[..., Any], tuple[np.ndarray, ...], tuple[int, ...] | None]] = {
-    "mul": (qn.mul, (Q, Q2), (4,)),
-    "conj": (qn.conj, (Q,), (4,)),
-    "norm": (qn.norm, (Q,), ()),
-    "normalize": (qn.normalize, (Q,), (4,)),
-    "inv": (qn.inv, (Q,), (4,)),
-    "rotate": (qn.rotate, (Q, V), (3,)),
-    "rodrigues": (qn.rodrigues, (V, AXIS, ANGLE), (3,)),
-    "slerp": (qn.slerp, (Q, Q2, T), (4,)),
-    "from_axis_angle": (qn.from_axis_angle, (AXIS, ANGLE), (4,)),
-    "to_axis_angle": (qn.to_axis_angle, (Q,), None),
-    "from_rotvec": (qn.from_rotvec, (V,), (4,)),
-    "to_rotvec": (qn.to_rotvec, (Q,), (3,)),
-    "to_matrix": (qn.to_matrix, (Q,), (3, 3)),
-    "to_homogeneous": (qn.to_homogeneous, (Q, V), (4, 4)),
-    "from_matrix": (qn.from_matrix, (M3,), (4,)),
-    "from_xyzw": (qn.from_xyzw, (Q,), (4,)),
-    "to_xyzw": (qn.to_xyzw, (Q,), (4,)),
-}
 
-CALLS: dict[str, Callable[[], Any]] = {
-    name: (lambda f=function, a=args: f(*a)) for name, (function, args, _) in FUNCTIONS.items()
-}
+def _function_calls(name: str, row: Row) -> dict[str, Callable[[], Any]]:
+    """The calls of one function: each form, float32 on reversed views, one item
+    against a batch, degrees=."""
+    f, args, args32 = row.function, INPUTS[name, ""], INPUTS32[name, ""]
+    calls = {
+        name: lambda: f(*args),
+        f"{name} float32 reversed": lambda: f(*(a[::-1] for a in args32)),
+    }
+    for form in row.forms[1:]:
+        other = INPUTS[name, row.label(form)]
+        calls[f"{name} {row.label(form)}"] = lambda other=other: f(*other)
+    if len(args) > 1:
+        calls[f"{name} one item, a batch"] = lambda: f(args[0][3], *args[1:])
+    if row.takes_degrees:
+        calls[f"{name} degrees"] = lambda: f(*args, degrees=True)
+    return calls
+
+
+CALLS: dict[str, Callable[[], Any]] = {}
+for _name, _row in ROWS.items():
+    CALLS |= _function_calls(_name, _row)
 CALLS |= {
-    # other paths through the same functions: float32 loops, degrees, defaults, broadcasting
-    "mul float32": lambda: qn.mul(Q32, Q32[::-1]),
-    "rotate one q, many v": lambda: qn.rotate(Q2[3], V),
-    "rodrigues degrees": lambda: qn.rodrigues(V, AXIS, ANGLE, degrees=True),
-    "from_axis_angle degrees": lambda: qn.from_axis_angle(AXIS, ANGLE, degrees=True),
-    "to_axis_angle degrees": lambda: qn.to_axis_angle(Q, degrees=True),
-    "to_rotvec degrees": lambda: qn.to_rotvec(Q32, degrees=True),
-    "from_rotvec degrees": lambda: qn.from_rotvec(V, degrees=True),
-    "to_homogeneous no translation": lambda: qn.to_homogeneous(Q),
-    "from_matrix 4x4": lambda: qn.from_matrix(M4),
-    "slerp strided": lambda: qn.slerp(Q[::2], Q2[1::2], T[::2]),
     # the object layer
     "p * q": lambda: P * P2,
     "p / q": lambda: P / P2,
@@ -180,17 +160,16 @@ def _quiet_invalid():
         yield
 
 
-def test_every_public_function_is_called_from_threads():
-    public = {name for name in qn.__all__ if callable(getattr(qn, name)) and name != "Quaternion"}
-    assert public == set(FUNCTIONS)
+def all_inputs() -> list[np.ndarray]:
+    return [a for arrays in (*INPUTS.values(), *INPUTS32.values()) for a in arrays]
 
 
 def test_inputs_are_read_only():
-    assert not any(array.flags.writeable for array in INPUTS.values())
+    assert not any(array.flags.writeable for array in all_inputs())
 
 
 def test_concurrent_calls_give_the_serial_results():
-    snapshots = {name: array.tobytes() for name, array in INPUTS.items()}
+    snapshots = [array.tobytes() for array in all_inputs()]
     expected = serial()
 
     def work(index: int) -> list[dict[str, Any]]:
@@ -204,23 +183,23 @@ def test_concurrent_calls_give_the_serial_results():
             assert results.keys() == expected.keys()
             for name in NAMES:
                 assert_same_results(results[name], expected[name])
-    assert {name: array.tobytes() for name, array in INPUTS.items()} == snapshots
+    assert [array.tobytes() for array in all_inputs()] == snapshots
 
 
 def test_concurrent_calls_into_per_thread_out_arrays():
-    with_out = {name: spec for name, spec in FUNCTIONS.items() if spec[2] is not None}
-    expected = {name: function(*args) for name, (function, args, _) in with_out.items()}
+    with_out = {name: row for name, row in ROWS.items() if row.takes_out}
+    expected = {name: row.function(*INPUTS[name, ""]) for name, row in with_out.items()}
 
     def work(index: int) -> list[dict[str, Any]]:
         with np.errstate(invalid="ignore", divide="ignore"):
             rounds = []
             for _ in range(ROUNDS):
                 written = {}
-                for name, (function, args, out_core) in with_out.items():
+                for name, row in with_out.items():
                     # float32 out for some threads: the float64 result is cast on writing
                     dtype = np.float32 if index % 2 else np.float64
-                    out = np.full((BATCH, *out_core), np.nan, dtype=dtype)
-                    assert function(*args, out=out) is out
+                    out = np.full(expected[name].shape, np.nan, dtype=dtype)
+                    assert row.function(*INPUTS[name, ""], out=out) is out
                     written[name] = out
                 rounds.append(written)
             return rounds
