@@ -1,8 +1,11 @@
 """Bad input: a clear ValueError or TypeError naming the argument, before any kernel runs.
 
-``BAD_INPUT`` is the catalogue: module functions, ``out=``, ``Quaternion(...)`` arguments
-and text, each with the exact exception type and its message. Non-finite axes and angles
-are not bad input (values are never inspected) and are tested apart: they give NaN.
+For every public function, the bad operands, bad ``out=`` and batches that do not
+broadcast are generated from its row in the test registry (``tests/registry.py``).
+``BAD_INPUT`` is the catalogue of the rest: what only some functions or inputs have,
+``Quaternion(...)`` arguments and text. Each must raise the exact exception type with
+a message naming the argument. Non-finite axes and angles are not bad input (values
+are never inspected) and are tested apart: they give NaN.
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ from decimal import Decimal
 
 import numpy as np
 import pytest
+from registry import NAMES, ROWS, bad_operands, bad_outs
 
 import quaternio as qn
 from quaternio import Quaternion
@@ -22,215 +26,44 @@ Q = np.array([1.0, 0.0, 0.0, 0.0])
 V = np.array([1.0, 0.0, 0.0])
 
 
-def read_only(shape):
-    array = np.zeros(shape)
-    array.flags.writeable = False
-    return array
-
-
 TEXT = "cannot read a quaternion from "  # how every message about bad text starts
 
-# (call, exception type, message pattern); the messages are read off the library's code
+# (call, exception type, message pattern); the messages are read off the library's code.
+# The bad operands, out= and batches of every function are generated from the registry
+# (below); these are the cases it cannot derive.
 BAD_INPUT = [
-    # wrong last-axis length
-    (
-        lambda: qn.mul(np.ones(3), Q),
-        ValueError,
-        r"p must have shape \(\.\.\., 4\); got shape \(3,\)",
-    ),
-    (
-        lambda: qn.mul(Q, np.ones((2, 5))),
-        ValueError,
-        r"q must have shape \(\.\.\., 4\); got shape \(2, 5\)",
-    ),
-    (lambda: qn.norm(2.0), ValueError, r"q must have shape \(\.\.\., 4\); got shape \(\)"),
-    (
-        lambda: qn.rotate(Q, np.ones(4)),
-        ValueError,
-        r"v must have shape \(\.\.\., 3\); got shape \(4,\)",
-    ),
-    (lambda: qn.rodrigues(V, np.ones(2), 1.0), ValueError, r"axis must have shape \(\.\.\., 3\)"),
-    (
-        lambda: qn.from_axis_angle(np.ones(4), 1.0),
-        ValueError,
-        r"axis must have shape \(\.\.\., 3\); got shape \(4,\)",
-    ),
-    (
-        lambda: qn.to_homogeneous(Q, np.ones(4)),
-        ValueError,
-        r"translation must have shape \(\.\.\., 3\)",
-    ),
+    # shapes that only some functions refuse, or only some inputs produce
     (
         lambda: qn.from_matrix(np.eye(2)),
         ValueError,
         r"m must have shape \(\.\.\., 3, 3\) or \(\.\.\., 4, 4\); got shape \(2, 2\)",
     ),
-    (
-        lambda: qn.from_matrix(np.ones((3, 4))),
-        ValueError,
-        r"m must have shape .*got shape \(3, 4\)",
-    ),
     (lambda: qn.from_matrix(np.ones(9)), ValueError, r"m must have shape .*got shape \(9,\)"),
-    (
-        lambda: qn.from_rotvec(Q),
-        ValueError,
-        r"rotvec must have shape \(\.\.\., 3\); got shape \(4,\)",
-    ),
-    (
-        lambda: qn.slerp(np.ones((2, 4)), Q, np.ones(3)),
-        ValueError,
-        r"p, q and t do not broadcast together",
-    ),
-    (lambda: qn.slerp(Q, V, 0.5), ValueError, r"q must have shape \(\.\.\., 4\); got shape \(3,\)"),
-    (
-        lambda: qn.from_xyzw([1, 2, 3]),
-        ValueError,
-        r"a must have shape \(\.\.\., 4\); got shape \(3,\)",
-    ),
-    (
-        lambda: qn.conj(np.ones((2, 3))),
-        ValueError,
-        r"q must have shape \(\.\.\., 4\); got shape \(2, 3\)",
-    ),
-    (
-        lambda: qn.normalize(np.ones(5)),
-        ValueError,
-        r"q must have shape \(\.\.\., 4\); got shape \(5,\)",
-    ),
-    (lambda: qn.inv([]), ValueError, r"q must have shape \(\.\.\., 4\); got shape \(0,\)"),
-    (
-        lambda: qn.to_axis_angle(np.ones((4, 3))),
-        ValueError,
-        r"q must have shape \(\.\.\., 4\); got shape \(4, 3\)",
-    ),
-    (lambda: qn.to_rotvec(V), ValueError, r"q must have shape \(\.\.\., 4\); got shape \(3,\)"),
-    (
-        lambda: qn.to_matrix(np.ones((4, 1))),
-        ValueError,
-        r"q must have shape \(\.\.\., 4\); got shape \(4, 1\)",
-    ),
-    (
-        lambda: qn.to_homogeneous(V),
-        ValueError,
-        r"q must have shape \(\.\.\., 4\); got shape \(3,\)",
-    ),
-    (
-        lambda: qn.to_xyzw(np.ones(8)),
-        ValueError,
-        r"q must have shape \(\.\.\., 4\); got shape \(8,\)",
-    ),
-    (
-        lambda: qn.rodrigues(Q, V, 1.0),
-        ValueError,
-        r"v must have shape \(\.\.\., 3\); got shape \(4,\)",
-    ),
-    (lambda: qn.rotate(Q, 1.0), ValueError, r"v must have shape \(\.\.\., 3\); got shape \(\)"),
-    (
-        lambda: qn.slerp(np.ones(5), Q, 0.5),
-        ValueError,
-        r"p must have shape \(\.\.\., 4\); got shape \(5,\)",
-    ),
-    (lambda: qn.from_matrix(5.0), ValueError, r"m must have shape .*got shape \(\)$"),
     (
         lambda: qn.from_matrix(np.ones((2, 4, 3))),
         ValueError,
         r"m must have shape \(\.\.\., 3, 3\) or \(\.\.\., 4, 4\); got shape \(2, 4, 3\)",
     ),
-    # ragged lists, strings, None, non-numeric dtypes
+    (lambda: qn.inv([]), ValueError, r"q must have shape \(\.\.\., 4\); got shape \(0,\)"),
     (
-        lambda: qn.mul([[1, 2, 3, 4], [1, 2]], Q),
+        lambda: qn.from_xyzw([1, 2, 3]),
         ValueError,
-        r"p must be array_like of real numbers; could not convert",
+        r"a must have shape \(\.\.\., 4\); got shape \(3,\)",
     ),
-    (lambda: qn.conj("1 + 2i"), TypeError, r"q must hold real numbers .*got dtype <U6"),
-    (lambda: qn.conj(None), TypeError, r"q must be array_like of real numbers; got None"),
-    (
-        lambda: qn.conj(np.array([1, 2, 3, 4], dtype=object)),
-        TypeError,
-        r"q must hold real numbers .*got dtype object",
-    ),
-    (
-        lambda: qn.conj(np.ones(4, dtype=complex)),
-        TypeError,
-        r"q must hold real numbers .*got complex numbers",
-    ),
-    (lambda: qn.conj([1j, 0, 0, 0]), TypeError, r"q must hold real numbers .*got complex numbers"),
-    (
-        lambda: qn.conj(np.zeros(4, dtype="datetime64[s]")),
-        TypeError,
-        r"q must hold real numbers .*got dtype datetime64\[s\]",
-    ),
-    (
-        lambda: qn.conj(np.zeros(4, dtype="timedelta64[s]")),
-        TypeError,
-        r"q must hold real numbers .*got dtype timedelta64\[s\]",
-    ),
-    (
-        lambda: qn.conj(np.zeros(4, dtype="S1")),
-        TypeError,
-        r"q must hold real numbers .*got dtype \|S1",
-    ),
-    (lambda: qn.from_axis_angle(V, "1"), TypeError, r"angle must hold real numbers"),
-    (
-        lambda: qn.from_axis_angle(V, None),
-        TypeError,
-        r"angle must be array_like of real numbers; got None",
-    ),
-    (
-        lambda: qn.rotate(Q, [[1, 2, 3], [1, 2]]),
-        ValueError,
-        r"v must be array_like of real numbers; could not convert",
-    ),
-    (
-        lambda: qn.from_axis_angle(V, [[1.0], [1.0, 2.0]]),
-        ValueError,
-        r"angle must be array_like of real numbers; could not convert",
-    ),
-    (lambda: qn.mul(Q, "abcd"), TypeError, r"q must hold real numbers .*got dtype <U4"),
-    (lambda: qn.rotate(Q, ["1", "2", "3"]), TypeError, r"v must hold real numbers .*got dtype <U1"),
-    (lambda: qn.slerp(Q, Q, "0.5"), TypeError, r"t must hold real numbers .*got dtype <U3"),
-    (lambda: qn.from_matrix("eye"), TypeError, r"m must hold real numbers .*got dtype <U3"),
-    (lambda: qn.mul(None, Q), TypeError, r"p must be array_like of real numbers; got None"),
-    (lambda: qn.rotate(Q, None), TypeError, r"v must be array_like of real numbers; got None"),
-    (lambda: qn.slerp(Q, Q, None), TypeError, r"t must be array_like of real numbers; got None"),
-    (lambda: qn.from_matrix(None), TypeError, r"m must be array_like of real numbers; got None"),
-    (
-        lambda: qn.from_rotvec(None),
-        TypeError,
-        r"rotvec must be array_like of real numbers; got None",
-    ),
+    # lists of what is not a real number, and Python scalars that are not
     (
         lambda: qn.mul(Q, [1, None, 0, 0]),
         TypeError,
         r"q must hold real numbers \(bool, int or float\); got dtype object",
     ),
     (lambda: qn.conj([Decimal(1)] * 4), TypeError, r"q must hold real numbers .*got dtype object"),
+    (lambda: qn.conj([1j, 0, 0, 0]), TypeError, r"q must hold real numbers .*got complex numbers"),
     (
         lambda: qn.from_axis_angle(V, 1j),
         TypeError,
         r"angle must hold real numbers \(bool, int or float\); got complex numbers",
     ),
-    (
-        lambda: qn.from_matrix(np.eye(3, dtype=complex)),
-        TypeError,
-        r"m must hold real numbers .*got complex numbers",
-    ),
-    (
-        lambda: qn.rodrigues(V, V, np.datetime64("2024-01-01")),
-        TypeError,
-        r"angle must hold real numbers .*got dtype datetime64\[D\]",
-    ),
-    (
-        lambda: qn.slerp(Q, Q, np.timedelta64(1, "s")),
-        TypeError,
-        r"t must hold real numbers .*got dtype timedelta64\[s\]",
-    ),
     # Python ints beyond float64: no OverflowError from deep inside, a named ValueError
-    (
-        lambda: qn.from_axis_angle(V, 2**1100),
-        ValueError,
-        r"angle is an integer too large for float64 \(about 332 digits\)",
-    ),
     (
         lambda: qn.slerp(Q, Q, -(10**400)),
         ValueError,
@@ -246,32 +79,7 @@ BAD_INPUT = [
         ValueError,
         r"the real operand is an integer too large for float64",
     ),
-    # shapes that do not broadcast
-    (
-        lambda: qn.mul(np.ones((5, 4)), np.ones((3, 4))),
-        ValueError,
-        r"p and q do not broadcast together: shapes \(5, 4\), \(3, 4\)",
-    ),
-    (
-        lambda: qn.rotate(np.ones((2, 4)), np.ones((3, 3))),
-        ValueError,
-        r"q and v do not broadcast together",
-    ),
-    (
-        lambda: qn.rodrigues(np.ones((2, 3)), V, np.ones(3)),
-        ValueError,
-        r"v, axis and angle do not broadcast together: shapes \(2, 3\), \(3,\), \(3,\)",
-    ),
-    (
-        lambda: qn.from_axis_angle(np.ones((2, 3)), np.ones(3)),
-        ValueError,
-        r"axis and angle do not broadcast together: shapes \(2, 3\), \(3,\)",
-    ),
-    (
-        lambda: qn.to_homogeneous(np.ones((2, 4)), np.ones((3, 3))),
-        ValueError,
-        r"q and translation do not broadcast together: shapes \(2, 4\), \(3, 3\)",
-    ),
+    # shapes that do not broadcast, some of them broadcasting in pairs
     (
         lambda: qn.slerp(np.ones((2, 1, 4)), np.ones((3, 4)), np.ones(2)),
         ValueError,
@@ -287,64 +95,7 @@ BAD_INPUT = [
         ValueError,
         r"p and q do not broadcast together: shapes \(2, 4\), \(3, 4\)",
     ),
-    # out=
-    (lambda: qn.mul(Q, Q, out=[0, 0, 0, 0]), TypeError, r"out must be a numpy.ndarray; got list"),
-    (
-        lambda: qn.mul(Q, Q, out=np.empty(4, dtype=np.int64)),
-        TypeError,
-        r"out must have dtype float32 or float64; got int64",
-    ),
-    (
-        lambda: qn.mul(Q, Q, out=np.empty(3)),
-        ValueError,
-        r"out must have shape \(4,\); got shape \(3,\)",
-    ),
-    (
-        lambda: qn.mul(np.ones((2, 4)), Q, out=np.empty(4)),
-        ValueError,
-        r"out must have shape \(2, 4\); got shape \(4,\)",
-    ),
-    (
-        lambda: qn.norm(np.ones((2, 4)), out=np.empty((2, 1))),
-        ValueError,
-        r"out must have shape \(2,\); got shape \(2, 1\)",
-    ),
-    (
-        lambda: qn.to_matrix(Q, out=np.empty((4, 4))),
-        ValueError,
-        r"out must have shape \(3, 3\); got shape \(4, 4\)",
-    ),
-    (lambda: qn.mul(Q, Q, out=np.broadcast_to(np.empty(4), (4,))), ValueError, r"out is read-only"),
-    # out= of the other result shapes: read-only, wrong shape, not an ndarray, wrong dtype
-    (lambda: qn.norm(Q, out=read_only(())), ValueError, r"^out is read-only$"),
-    (lambda: qn.rotate(Q, V, out=read_only(3)), ValueError, r"^out is read-only$"),
-    (lambda: qn.to_matrix(Q, out=read_only((3, 3))), ValueError, r"^out is read-only$"),
-    (lambda: qn.to_homogeneous(Q, out=read_only((4, 4))), ValueError, r"^out is read-only$"),
-    (
-        lambda: qn.norm(Q, out=np.empty(1)),
-        ValueError,
-        r"out must have shape \(\); got shape \(1,\)",
-    ),
-    (
-        lambda: qn.rotate(Q, V, out=np.empty(4)),
-        ValueError,
-        r"out must have shape \(3,\); got shape \(4,\)",
-    ),
-    (
-        lambda: qn.rodrigues(np.ones((5, 3)), V, 1.0, out=np.empty(3)),
-        ValueError,
-        r"out must have shape \(5, 3\); got shape \(3,\)",
-    ),
-    (
-        lambda: qn.from_axis_angle(V, np.ones(2), out=np.empty((2, 3))),
-        ValueError,
-        r"out must have shape \(2, 4\); got shape \(2, 3\)",
-    ),
-    (
-        lambda: qn.to_rotvec(Q, out=np.empty(4)),
-        ValueError,
-        r"out must have shape \(3,\); got shape \(4,\)",
-    ),
+    # out= of the other forms of a call
     (
         lambda: qn.to_homogeneous(np.ones((2, 4)), out=np.empty((4, 4))),
         ValueError,
@@ -354,42 +105,6 @@ BAD_INPUT = [
         lambda: qn.from_matrix(np.eye(4), out=np.empty((4, 4))),
         ValueError,
         r"out must have shape \(4,\); got shape \(4, 4\)",
-    ),
-    (lambda: qn.norm(Q, out=0.0), TypeError, r"out must be a numpy.ndarray; got float"),
-    (
-        lambda: qn.rotate(Q, V, out=(0.0, 0.0, 0.0)),
-        TypeError,
-        r"out must be a numpy.ndarray; got tuple",
-    ),
-    (
-        lambda: qn.to_matrix(Q, out=Quaternion(Q)),
-        TypeError,
-        r"out must be a numpy.ndarray; got Quaternion",
-    ),
-    (
-        lambda: qn.norm(Q, out=np.empty((), dtype=np.float16)),
-        TypeError,
-        r"out must have dtype float32 or float64; got float16",
-    ),
-    (
-        lambda: qn.to_matrix(Q, out=np.empty((3, 3), dtype=complex)),
-        TypeError,
-        r"out must have dtype float32 or float64; got complex128",
-    ),
-    (
-        lambda: qn.rotate(Q, V, out=np.empty(3, dtype=bool)),
-        TypeError,
-        r"out must have dtype float32 or float64; got bool",
-    ),
-    (
-        lambda: qn.conj(Q, out=np.empty(4, dtype=np.dtype(np.float64).newbyteorder())),
-        TypeError,
-        r"out must have dtype float32 or float64 in native byte order; got [<>]f8",
-    ),
-    (
-        lambda: qn.to_axis_angle(Q, out=np.empty(4)),
-        TypeError,
-        r"to_axis_angle\(\) got an unexpected keyword argument 'out'",
     ),
     # text that is not a quaternion: the message quotes it (shortened) and says what is wrong
     (lambda: Quaternion(""), ValueError, rf"^{TEXT}'': the text is empty$"),
@@ -480,26 +195,86 @@ def test_bad_input_gives_a_clear_error(call, error, pattern):
     assert type(info.value) is error  # not a subclass: the documented type exactly
 
 
+def problem(call, error: type, pattern: str) -> str | None:
+    """What is wrong with how ``call()`` fails, or None if it raises ``error`` matching ``pattern``."""
+    try:
+        call()
+    except Exception as raised:  # any other exception is the failure reported
+        if type(raised) is not error:  # not a subclass: the documented type exactly
+            return f"{type(raised).__name__}({raised}), not {error.__name__}"
+        if not re.search(pattern, str(raised)):
+            return f"{raised!r} does not match {pattern!r}"
+        return None
+    return f"no {error.__name__}"
+
+
+def check_all(cases) -> None:
+    """Each ``(label, call, error, pattern)`` fails as it should; all failures reported."""
+    failures = [
+        f"{label}: {what}"
+        for label, call, error, pattern in cases
+        if (what := problem(call, error, pattern)) is not None
+    ]
+    assert not failures, "\n".join(failures)
+
+
+# ---------------------------------------------------------------- generated from the registry
+
+
+@pytest.mark.parametrize(("name", "operand"), [(n, o) for n in NAMES for o in ROWS[n].operands])
+def test_bad_operand_is_named(rng, name, operand):
+    # Wrong trailing shapes, scalars where an array is needed, None, ragged lists,
+    # non-real dtypes, integers beyond float64; the other operands are valid.
+    row = ROWS[name]
+    args = row.sample(rng, ())
+    k = row.operands.index(operand)
+    check_all(
+        (label, lambda value=value: row.function(*args[:k], value, *args[k + 1 :]), error, pattern)
+        for label, value, error, pattern in bad_operands(row, operand, args[k])
+    )
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_bad_out_is_named_and_left_untouched(rng, name):
+    # Not an ndarray, not float32 or float64 in native order, the wrong shape, read-only.
+    row = ROWS[name]
+    args = row.sample(rng, (2,))
+    cases = list(bad_outs(row, (2,)))
+    arrays = [out for _, out, _, _ in cases if isinstance(out, np.ndarray)]
+    for out in arrays:
+        if out.flags.writeable:
+            out[...] = 7
+    before = [out.tobytes() for out in arrays]
+    check_all(
+        (label, lambda out=out: row.function(*args, out=out), error, pattern)
+        for label, out, error, pattern in cases
+    )
+    assert [out.tobytes() for out in arrays] == before
+
+
+@pytest.mark.parametrize("name", [n for n in NAMES if len(ROWS[n].operands) > 1])
+def test_batches_that_do_not_broadcast_are_named(rng, name):
+    row = ROWS[name]
+    args = row.sample(rng, [(5,)] + [(3,)] * (len(row.operands) - 1))
+    names = ", ".join(row.operands[:-1]) + " and " + row.operands[-1]
+    shapes = re.escape(", ".join(str(a.shape) for a in args))
+    pattern = rf"^{names} do not broadcast together: shapes {shapes}$"
+    out = np.full(np.shape(row.function(*[a[:1] for a in args])), 7.0)
+    check_all(
+        [
+            ("no out=", lambda: row.function(*args), ValueError, pattern),
+            ("out=", lambda: row.function(*args, out=out), ValueError, pattern),
+        ]
+    )
+    assert (out == 7.0).all()
+
+
 @pytest.mark.skipif(np.dtype(np.longdouble).itemsize <= 8, reason="long double is double here")
 def test_long_double_is_refused_not_truncated():
     with pytest.raises(
         TypeError, match=r"q has dtype float\d+; quaternio computes in float32 or float64"
     ):
         qn.conj(np.ones(4, dtype=np.longdouble))
-
-
-def test_failed_call_leaves_out_untouched():
-    out = np.full(4, 7.0)
-    with pytest.raises(ValueError, match="do not broadcast"):
-        qn.mul(np.ones((5, 4)), np.ones((3, 4)), out=out)
-    assert (out == 7.0).all()
-
-
-def test_out_shape_mismatch_writes_nothing():
-    out = np.full((2, 4), 7.0)
-    with pytest.raises(ValueError, match="out must have shape"):
-        qn.mul(np.ones((3, 4)), Q, out=out)
-    assert (out == 7.0).all()
 
 
 def test_ndarrays_of_a_computed_dtype_reach_the_gufunc_uncopied():
