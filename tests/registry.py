@@ -155,12 +155,15 @@ def _vector_bound(operand: str) -> Bound:
 
 @dataclass(frozen=True)
 class Row:
+    """One public function: what is declared, and what is derived from it (properties)."""
+
     function: Callable[..., Any]
-    gufunc: np.ufunc
-    twin: Callable[..., Any]
+    gufunc: np.ufunc  # the compiled gufunc it calls
+    twin: Callable[..., Any]  # its specification in plain NumPy (twins.py)
+    # The size rounding errors scale with, for the fuzz; None: every bit is fixed.
     bound: Bound | None = largest_component
-    domain: Mapping[str, Domain] = field(default_factory=dict)
-    also: Mapping[str, Core] = field(default_factory=dict)
+    domain: Mapping[str, Domain] = field(default_factory=dict)  # where normal numbers are wrong
+    also: Mapping[str, Core] = field(default_factory=dict)  # other core shapes an operand takes
 
     @property
     def name(self) -> str:
@@ -320,16 +323,19 @@ def single_path(ufunc: np.ufunc, values: Any) -> Any:
 
     Its calling convention is changing: today it takes a tuple of
     ``(name, value, core_shape)`` triples, one per operand; it will take the plain
-    tuple of values. Every test calls the path through here, so that only this
-    function changes (to ``return _gufuncs.single[ufunc](values)``). Anything but a
-    tuple is passed as it is, to see it refused.
+    tuple of values. Every test calls the path through here, so that only the line
+    below changes (to ``return _gufuncs.single[ufunc](values)``).
     """
-    if isinstance(values, tuple):
-        form = BY_GUFUNC[ufunc].form + (("extra", ()),) * len(values)
-        values = tuple(
-            (name, value, core) for (name, core), value in zip(form, values, strict=False)
-        )
-    return _gufuncs.single[ufunc](values)
+    return _gufuncs.single[ufunc](_as_triples(ufunc, values))
+
+
+def _as_triples(ufunc: np.ufunc, values: Any) -> Any:
+    """A tuple of values as the path's present ``(name, value, core_shape)`` triples;
+    anything else as it is, to see it refused."""
+    if not isinstance(values, tuple):
+        return values
+    form = BY_GUFUNC[ufunc].form + (("extra", ()),) * len(values)
+    return tuple((name, value, core) for (name, core), value in zip(form, values, strict=False))
 
 
 # ---------------------------------------------------------------- results and operands

@@ -32,7 +32,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from numpy.testing import assert_array_equal
-from registry import NAMES, ROWS, Core, Domain, Form, Row, concrete
+from registry import NAMES, ROWS, Core, Domain, Form, Row, as_tuple, concrete
 
 # The functions share the time of one module: the CI profile's 1000
 # examples each would take minutes, so each gets at most 200 (about 20 s in all
@@ -329,8 +329,7 @@ def _invoke(call: Call, out: np.ndarray | None = None) -> tuple[Any, ...]:
     if out is not None:
         kwargs["out"] = out
     with np.errstate(all="ignore"):
-        result = call.row.function(*call.operands, **kwargs)
-    return tuple(result) if isinstance(result, tuple) else (result,)
+        return as_tuple(call.row.function(*call.operands, **kwargs))
 
 
 def _twin(call: Call) -> tuple[np.ndarray, ...]:
@@ -339,7 +338,7 @@ def _twin(call: Call) -> tuple[np.ndarray, ...]:
         args = [np.asarray(a).astype(call.dtype) for a in call.operands]
         kwargs = {} if call.degrees is None else {"degrees": call.degrees}
         result = call.row.twin(*args, **kwargs)
-    return tuple(np.asarray(r) for r in (result if isinstance(result, tuple) else (result,)))
+    return tuple(np.asarray(r) for r in as_tuple(result))
 
 
 def _flat(call: Call, a: Any) -> np.ndarray:
