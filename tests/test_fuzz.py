@@ -364,12 +364,13 @@ def _check_agreement(call: Call, got: tuple[Any, ...], expected: tuple[np.ndarra
     tol = ULPS * float(info.eps)
     floor = 4 * float(info.smallest_subnormal)
     if row.bound is not None:
-        names = [name for name, _ in call.form]
-        args = {
-            n: np.asarray(a).astype(dtype).astype(F64)
-            for n, a in zip(names, call.operands, strict=True)
-        }
-        with np.errstate(all="ignore"):
+        with np.errstate(
+            all="ignore"
+        ):  # a Python float beyond float32 becomes inf, as it does there
+            args = {
+                name: np.asarray(a).astype(dtype).astype(F64)
+                for (name, _), a in zip(call.form, call.operands, strict=True)
+            }
             scales = row.bound(args, [_flat(call, e) for e in expected])
     for k, (g, e) in enumerate(zip(got, expected, strict=True)):
         g = np.asarray(g)
