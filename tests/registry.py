@@ -139,10 +139,12 @@ def _to_homogeneous_bound(args: Mapping[str, Array], results: Sequence[Array]) -
 
 def _from_matrix_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
     # Each of Shepperd's components adds up to four entries (and 1) before it is
-    # divided by the length of the vector they make.
+    # divided by the length of the vector they make. With an infinite entry (or
+    # the sum overflowing) the largest divisor is undefined and so is the result.
     m = args["m"][..., :3, :3]
     size = 1 + np.sum(np.abs(m), axis=(-2, -1))
-    return [(size / twins.norm(twins.shepperd_vector(m)))[..., None]]
+    scale = np.where(np.isinf(size), np.inf, size / twins.norm(twins.shepperd_vector(m)))
+    return [scale[..., None]]
 
 
 def _vector_bound(operand: str) -> Bound:

@@ -357,7 +357,8 @@ def _check_agreement(call: Call, got: tuple[Any, ...], expected: tuple[np.ndarra
     NaN must be where the twin has NaN, ±inf where it has ±inf, except that an
     infinity and a finite number within rounding of the overflow limit agree. Where
     the bound itself comes within 16x of overflow, an intermediate may overflow in
-    one order of operations and not in another: any result will do there.
+    one order of operations and not in another: any result will do there (as where
+    the bound is infinite, which a row uses for input whose result is undefined).
     """
     row, dtype = call.row, call.dtype
     info = np.finfo(dtype)

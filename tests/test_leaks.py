@@ -35,7 +35,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from registry import ROWS, Row, bad_operands, bad_outs
+from registry import ROWS, SCALARS, Row, Sub, bad_operands, bad_outs
 
 from quaternio import Quaternion
 
@@ -104,10 +104,11 @@ def fails(error: type[BaseException], call: Callable[[], object]) -> Case:
 def function_cases(row: Row) -> tuple[list[Case], list[object]]:
     """Calls of a module function, and the inputs they share.
 
-    Single items, lists, float32, batches, single items against batches, the
-    other forms of the call (other core shapes, optional operands left out),
-    ``degrees=``, ``out=``, degenerate and NaN input, and every bad operand and
-    bad ``out=`` the registry knows, each of which must raise.
+    Single items, lists, an ndarray subclass, NumPy scalars, float32, batches,
+    single items against batches, the other forms of the call (other core shapes,
+    optional operands left out), ``degrees=``, ``out=``, degenerate and NaN input,
+    and every bad operand and bad ``out=`` the registry knows, each of which must
+    raise.
     """
     f = row.function
     rng = np.random.default_rng(20261215)
@@ -115,10 +116,22 @@ def function_cases(row: Row) -> tuple[list[Case], list[object]]:
     float32 = [a.astype(np.float32) for a in single]
     batch = [np.broadcast_to(a, (16, *a.shape)).copy() for a in single]
     lists = [a.tolist() for a in single]
+    subclass = [a.view(Sub) for a in single]
+    scalar = SCALARS["np.float64"]
+    scalars = [a if core else scalar for a, (_, core) in zip(single, row.form, strict=True)]
     zero = [np.zeros_like(single[0]), *single[1:]]  # NaN and the invalid flag, for most
     nan = [np.full_like(single[0], np.nan), *single[1:]]
     forms = [row.sample(rng, b, form=form) for form in row.forms[1:] for b in [(), (16,)]]
-    held: list[object] = [*single, *float32, *batch, *zero, *nan, *itertools.chain(*forms)]
+    held: list[object] = [
+        *single,
+        *float32,
+        *batch,
+        *subclass,
+        *scalars,
+        *zero,
+        *nan,
+        *itertools.chain(*forms),
+    ]
 
     cases = [
         ok(lambda: f(*single)),
@@ -126,6 +139,8 @@ def function_cases(row: Row) -> tuple[list[Case], list[object]]:
         ok(lambda: f(*float32)),
         ok(lambda: f(*batch)),
         ok(lambda: f(batch[0], *single[1:])),  # a batch against single items
+        ok(lambda: f(*subclass)),
+        ok(lambda: f(*scalars)),  # NumPy scalars where the core shape is ()
         ok(lambda: f(*zero)),
         ok(lambda: f(*nan)),
         *(ok(lambda args=args: f(*args)) for args in forms),
