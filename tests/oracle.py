@@ -121,6 +121,14 @@ def conj(q: Any) -> Mp:
 
 
 @at_high_precision
+def canonical(q: Any) -> Mp:
+    """Of q and −q, the one whose first non-zero component is positive."""
+    c = exact(q)
+    lead = next((x for x in c if x != 0), mpmath.mpf(0))
+    return [-x for x in c] if lead < 0 else c
+
+
+@at_high_precision
 def norm(q: Any) -> Mp:
     return mpmath.sqrt(_norm2(exact(q)))
 

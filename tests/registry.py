@@ -139,11 +139,15 @@ def _to_homogeneous_bound(args: Mapping[str, Array], results: Sequence[Array]) -
 
 def _from_matrix_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
     # Each of Shepperd's components adds up to four entries (and 1) before it is
-    # divided by the length of the vector they make. With an infinite entry (or
-    # the sum overflowing) the largest divisor is undefined and so is the result.
+    # divided by the length of the vector they make. Where finite entries sum
+    # past the overflow limit the largest divisor is undefined, and so is the
+    # result (an infinite bound: anything goes); an infinite or NaN entry must
+    # give all NaN (the bound is then immaterial: the NaN pattern is checked).
     m = args["m"][..., :3, :3]
     size = 1 + np.sum(np.abs(m), axis=(-2, -1))
-    scale = np.where(np.isinf(size), np.inf, size / twins.norm(twins.shepperd_vector(m)))
+    with np.errstate(invalid="ignore"):
+        scale = np.where(np.isinf(size), np.inf, size / twins.norm(twins.shepperd_vector(m)))
+    scale = np.where(np.isfinite(m).all(axis=(-2, -1)), scale, 1.0)
     return [scale[..., None]]
 
 
@@ -280,6 +284,7 @@ ROWS: dict[str, Row] = {
     for row in [
         Row(qn.mul, _gufuncs.mul, twins.mul, bound=_mul_bound),
         Row(qn.conj, _gufuncs.conj, twins.conj, bound=None),
+        Row(qn.canonical, _gufuncs.canonical, twins.canonical, bound=None),
         Row(qn.norm, _gufuncs.norm, twins.norm),
         Row(qn.normalize, _gufuncs.normalize, twins.normalize),
         Row(qn.inv, _gufuncs.inv, twins.inv),
@@ -323,21 +328,19 @@ def public_functions() -> set[str]:
 def single_path(ufunc: np.ufunc, values: Any) -> Any:
     """The gufunc's single-item fast path (``_gufuncs.single[ufunc]``) on these input values.
 
-    Its calling convention is changing: today it takes a tuple of
-    ``(name, value, core_shape)`` triples, one per operand; it will take the plain
-    tuple of values. Every test calls the path through here, so that only the line
-    below changes (to ``return _gufuncs.single[ufunc](values)``).
+    The path takes the call's ``(name, value)`` pairs, as ``_validation.call``
+    receives them; every test calls it through here.
     """
-    return _gufuncs.single[ufunc](_as_triples(ufunc, values))
+    return _gufuncs.single[ufunc](_as_pairs(ufunc, values))
 
 
-def _as_triples(ufunc: np.ufunc, values: Any) -> Any:
-    """A tuple of values as the path's present ``(name, value, core_shape)`` triples;
-    anything else as it is, to see it refused."""
+def _as_pairs(ufunc: np.ufunc, values: Any) -> Any:
+    """A tuple of values as the path's ``(name, value)`` pairs; anything else as
+    it is, to see it refused."""
     if not isinstance(values, tuple):
         return values
-    form = BY_GUFUNC[ufunc].form + (("extra", ()),) * len(values)
-    return tuple((name, value, core) for (name, core), value in zip(form, values, strict=False))
+    names = [name for name, _ in BY_GUFUNC[ufunc].form] + ["extra"] * len(values)
+    return tuple(zip(names, values, strict=False))
 
 
 # ---------------------------------------------------------------- results and operands

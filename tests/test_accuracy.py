@@ -54,6 +54,7 @@ import mpmath
 import numpy as np
 import oracle
 import pytest
+import registry
 from reference import hamilton
 
 import quaternio as qn
@@ -89,6 +90,16 @@ def components(rng: np.random.Generator, shape: tuple[int, ...], scale: np.ndarr
 
 def quaternions(rng, n, dtype, wide=True):
     return components(rng, (n, 4), scales(rng, n, dtype, wide)).astype(dtype)
+
+
+def leading_zeros(rng, n, dtype):
+    """quaternions() with w, or w and x, or w, x and y zeroed (±0) in a quarter each."""
+    q = quaternions(rng, n, dtype)
+    zeros = rng.integers(0, 4, n)
+    signs = rng.choice(np.array([0.0, -0.0], dtype=dtype), (n, 4))
+    for k in (1, 2, 3):
+        q[zeros >= k, k - 1] = signs[zeros >= k, k - 1]
+    return q
 
 
 def vectors(rng, n, dtype, wide=True):
@@ -239,6 +250,15 @@ CASES = [
         {F64: 3, F32: 3},
         "four products summed per component; each term is at most ‖p‖‖q‖ and the "
         "largest component at least ‖pq‖/2 = ‖p‖‖q‖/2, so a few roundings of that size",
+    ),
+    Case(
+        "canonical",
+        lambda rng, n, d: (leading_zeros(rng, n, d),),
+        qn.canonical,
+        oracle.canonical,
+        True,
+        {F64: 0, F32: 0},
+        "a choice of sign is exact",
     ),
     Case(
         "conj",
@@ -530,6 +550,11 @@ def test_accuracy_in_ulps(name, dtype):
     assert worst <= case.bound[dtype], (
         f"{name} ({dtype}): {worst:.3g} ULPs > {case.bound[dtype]} at input {item!r}"
     )
+
+
+def test_every_public_function_has_an_accuracy_case():
+    # A case is named by its function, then what it varies ("slerp extrapolating").
+    assert {name.split()[0] for name in BY_NAME} == set(registry.NAMES)
 
 
 def test_from_matrix_gives_w_at_least_zero():

@@ -223,3 +223,46 @@ def test_nan_propagates_quietly(function):
     args = [[np.nan, 1, 2, 3]] * (2 if function is qn.mul else 1)
     with np.errstate(all="raise"):
         assert np.isnan(function(*args)).any()
+
+
+# ---------------------------------------------------------------- canonical
+
+
+@identity
+@given(quaternions())
+def test_canonical_is_plus_or_minus_q_and_the_same_for_minus_q(q):
+    c = qn.canonical(q)
+    assert np.array_equal(c, q) or np.array_equal(c, -q)  # exact: a choice of sign
+    assert_array_equal(qn.canonical(-q), c)
+    lead = next((x for x in c if x != 0), 0.0)
+    assert lead >= 0
+
+
+def test_canonical_breaks_ties_on_the_first_non_zero_component():
+    # Half-turns (w = 0) and the rest, with -0 counting as zero.
+    cases = {
+        (-1.0, 2.0, 3.0, 4.0): (1.0, -2.0, -3.0, -4.0),
+        (0.0, -1.0, 2.0, 0.0): (-0.0, 1.0, -2.0, -0.0),
+        (-0.0, 0.0, -3.0, 1.0): (0.0, -0.0, 3.0, -1.0),
+        (0.0, 0.0, 0.0, -2.0): (-0.0, -0.0, -0.0, 2.0),
+        (0.5, -1.0, 0.0, 0.0): (0.5, -1.0, 0.0, 0.0),
+    }
+    for q, expected in cases.items():
+        assert_array_equal(qn.canonical(q), expected)
+
+
+def test_canonical_matches_scipy(rng):
+    rotation = pytest.importorskip("scipy.spatial.transform").Rotation
+    q = rng.normal(size=(200, 4))
+    q[:50, 0] = 0.0  # half-turns, where the tie-break decides
+    q[:20, 1] = 0.0
+    expected = rotation.from_quat(qn.to_xyzw(q)).as_quat(canonical=True)
+    assert_allclose(qn.to_xyzw(qn.canonical(qn.normalize(q))), expected, rtol=0, atol=1e-15)
+
+
+def test_canonical_keeps_nan_and_the_norm():
+    assert np.isnan(qn.canonical([np.nan, 1.0, 0.0, 0.0])[0])
+    q = np.array([-3.0, 0.0, 4.0, 0.0], dtype=np.float32)
+    c = qn.canonical(q)
+    assert c.dtype == np.float32
+    assert_array_equal(c, -q)

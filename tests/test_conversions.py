@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import warnings
+
 import mpmath
 import numpy as np
 import oracle
@@ -366,3 +368,36 @@ def test_xyzw_round_trip(rng):
     a = rng.normal(size=(6, 5, 4))
     assert_array_equal(qn.to_xyzw(qn.from_xyzw(a)), a)
     assert_array_equal(qn.from_xyzw(a), a[..., [3, 0, 1, 2]])
+
+
+@pytest.mark.parametrize("function", [qn.to_matrix, qn.to_homogeneous])
+def test_rotation_matrix_of_zero_raises_invalid_alone(function):
+    # As normalize and every other function of the zero quaternion: NaN with the
+    # invalid flag, not a division by zero first (it raised both).
+    with np.errstate(divide="raise", invalid="ignore"):
+        m = function(np.zeros(4))
+    assert np.isnan(m[:3, :3]).all()
+    with pytest.raises(FloatingPointError, match="invalid"), np.errstate(invalid="raise"):
+        function(np.zeros((2, 4)))
+
+
+def test_from_matrix_of_infinite_or_nan_entries_is_all_nan():
+    for bad in (np.inf, -np.inf, np.nan):
+        for where in [(0, 0), (1, 2), (2, 2)]:
+            m = np.eye(3)
+            m[where] = bad
+            with np.errstate(invalid="ignore"):
+                assert np.isnan(qn.from_matrix(m)).all(), (bad, where)
+    opposite = np.diag([np.inf, -np.inf, 1.0])  # a NaN trace
+    with np.errstate(invalid="ignore"):
+        assert np.isnan(qn.from_matrix(opposite)).all()
+
+
+def test_from_matrix_of_an_np_matrix_is_a_plain_array():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", PendingDeprecationWarning)  # np.matrix itself warns
+        m = np.asmatrix(np.eye(3))
+    q = qn.from_matrix(m)
+    assert type(q) is np.ndarray
+    assert q.shape == (4,)
+    assert_array_equal(q, [1.0, 0.0, 0.0, 0.0])

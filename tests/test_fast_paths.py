@@ -259,7 +259,7 @@ def read_only(a: np.ndarray) -> np.ndarray:
 
 
 def test_the_array_slot_checks_what_it_is_given():
-    q = Quaternion(1, 2, 3, 4)
+    fresh = Quaternion.__new__(Quaternion)  # as the constructor sees it, before setting it
     bad_values = [
         "1 + 2i",
         read_only(np.ones(3)),
@@ -268,10 +268,13 @@ def test_the_array_slot_checks_what_it_is_given():
         np.ones(4),  # writeable: the inline copy of a single quaternion would go stale
     ]
     for bad in bad_values:
-        with pytest.raises(TypeError, match=r"_q must be a read-only native float32 or float64"):
-            q._q = bad
+        with pytest.raises(TypeError, match=r"_q must be a native float32 or float64 array"):
+            fresh._q = bad
+    q = Quaternion(1, 2, 3, 4)
     with pytest.raises(AttributeError):
         del q._q
+    with pytest.raises(AttributeError, match="set once"):
+        q._q = read_only(np.zeros(4))
     assert q == Quaternion(1, 2, 3, 4)
     with pytest.raises(AttributeError):
         Quaternion.__new__(Quaternion).array  # noqa: B018  (never initialised)
@@ -279,7 +282,7 @@ def test_the_array_slot_checks_what_it_is_given():
 
 def test_quaternion_base_is_not_instantiable():
     with pytest.raises(
-        TypeError, match=r"QuaternionBase is not instantiable; use quaternio\.Quaternion"
+        TypeError, match=r"QuaternionBase is not instantiable; use its Python subclass"
     ):
         _gufuncs.QuaternionBase()
 

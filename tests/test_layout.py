@@ -274,6 +274,8 @@ def difference(got: Any, expected: Any) -> str | None:
     return None
 
 
+# np.matrix warns that it is not recommended: it is here because users still pass it.
+@pytest.mark.filterwarnings("ignore:the matrix subclass:PendingDeprecationWarning")
 @pytest.mark.parametrize("kind", ["list", "tuple", "np.matrix", "subclass", "scalar"])
 def test_operands_of_every_kind_in_every_slot(rng, kind):
     # The result is what the plain ndarrays give: the same values and dtype, and

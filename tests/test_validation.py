@@ -278,11 +278,11 @@ def test_long_double_is_refused_not_truncated():
 
 
 def test_ndarrays_of_a_computed_dtype_reach_the_gufunc_uncopied():
-    from quaternio._validation import QUATERNION, VECTOR, prepare
+    from quaternio._validation import prepare
 
     q = np.ones((5, 4), dtype=np.float32)
     v = np.ones((5, 3), dtype=np.float32)[::-1]  # a view: still no copy
-    prepared = prepare(("q", q, QUATERNION), ("v", v, VECTOR))
+    prepared = prepare(("q", q, (4,)), ("v", v, (3,)))
     assert prepared.arrays[0] is q
     assert prepared.arrays[1] is v
     assert prepared.dtype == np.float32

@@ -115,6 +115,14 @@ def conj(q: Array) -> Array:
     return _stack([w, -x, -y, -z])
 
 
+def canonical(q: Array) -> Array:
+    """±q with w > 0; for w = 0 the first non-zero of x, y, z positive (−0 is zero)."""
+    w, x, y, z = _parts(q)
+    lead = np.where(w != 0, w, np.where(x != 0, x, np.where(y != 0, y, z)))
+    flip = np.signbit(lead)
+    return _stack([np.where(flip, -c, c) for c in (w, x, y, z)])
+
+
 def norm(q: Array) -> Array:
     s, e = _rescaled(_parts(q))
     return np.ldexp(np.sqrt(_sum_of_squares(s)), e)
@@ -311,10 +319,15 @@ def shepperd_vector(m: Array) -> Array:
 
 
 def from_matrix(m: Array) -> Array:
-    """Shepperd's vector normalized, its sign chosen so that w ≥ 0."""
+    """Shepperd's vector normalized, its sign chosen so that w ≥ 0.
+
+    A vector with an infinite component (from infinite entries, or finite ones
+    whose sums overflow) has no direction: all NaN, w included.
+    """
     c, _ = _rescaled(_parts(shepperd_vector(m)))
     length = np.sqrt(_sum_of_squares(c))
     n = np.where(np.signbit(c[0]), -length, length)
+    n = np.where(np.isinf(length), _constant(length, np.nan), n)
     return _stack([ci / n for ci in c])
 
 

@@ -255,7 +255,8 @@ def from_matrix(m: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     Input that is not a rotation is not checked (values are never inspected):
     for a nearly orthogonal matrix the result is close to its nearest rotation;
     for anything else (a reflection, a scaled or singular matrix) it is a unit
-    quaternion without a meaning. Orthonormalize such input first.
+    quaternion without a meaning. Orthonormalize such input first. A NaN or
+    infinite entry gives all NaN.
 
     Parameters
     ----------

@@ -60,8 +60,9 @@ template <class T> inline void canonical(const Quat<T>& q, Quat<T>& r)
 {
     const bool w0 = is_zero(q.w), x0 = is_zero(q.x), y0 = is_zero(q.y);
     const bool negative = std::signbit(select(!w0, q.w, select(!x0, q.x, select(!y0, q.y, q.z))));
-    const T k = select(negative, T(-1), T(1));
-    r = {q.w * k, q.x * k, q.y * k, q.z * k};
+    // Negation, not a product with -1: exact, and it flips a NaN's sign too, as
+    // it does every other component's.
+    r = select(negative, Quat<T>{-q.w, -q.x, -q.y, -q.z}, q);
 }
 
 }  // namespace qio
