@@ -11,8 +11,10 @@ from hypothesis import HealthCheck, settings
 settings.register_profile(
     "default", deadline=None, suppress_health_check=[HealthCheck.too_slow], print_blob=True
 )
-# CI runs more examples; QUATERNIO_HYPOTHESIS_PROFILE=ci selects it.
-settings.register_profile("ci", parent=settings.get_profile("default"), max_examples=1000)
+# CI runs more examples; QUATERNIO_HYPOTHESIS_PROFILE=ci selects it. Most of its
+# budget goes to the compiled kernels' fuzz (tests/test_fuzz.py, 1000 examples a
+# function there); the properties of the pure-Python layers get 200.
+settings.register_profile("ci", parent=settings.get_profile("default"), max_examples=200)
 settings.load_profile(os.environ.get("QUATERNIO_HYPOTHESIS_PROFILE", "default"))
 
 

@@ -21,6 +21,7 @@ bit for bit. The inputs must be left as they were.
 from __future__ import annotations
 
 import ast
+import os
 import pathlib
 from typing import Any, NamedTuple
 
@@ -34,10 +35,13 @@ from hypothesis.extra import numpy as hnp
 from numpy.testing import assert_array_equal
 from registry import NAMES, ROWS, Core, Domain, Form, Row, as_tuple, concrete
 
-# The functions share the time of one module: the CI profile's 1000
-# examples each would take minutes, so each gets at most 200 (about 20 s in all
-# on two cores); the default profile's 100 run as they are.
-EXAMPLES = min(settings().max_examples, 200)
+# Where the Hypothesis budget goes: the compiled kernels, on every layout, dtype
+# and special value. The CI profile gives each function 1000 examples (about
+# 100 s in all on two cores); the default profile's 100 (and the sanitized
+# run's) run as they are.
+EXAMPLES = (
+    1000 if os.environ.get("QUATERNIO_HYPOTHESIS_PROFILE") == "ci" else settings().max_examples
+)
 
 # Rounding allowed, in units of the computation dtype's eps, times the size
 # rounding scales with (the registry's bound for each function).

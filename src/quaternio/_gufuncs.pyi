@@ -17,8 +17,6 @@ _FloatArray = npt.NDArray[np.floating[Any]]
 single: dict[np.ufunc, Callable[[tuple[tuple[str, object], ...]], Any]]
 _testing: ModuleType
 
-def take_conditions() -> list[str]: ...
-
 @disjoint_base
 class QuaternionBase:
     _q: _FloatArray
@@ -28,6 +26,8 @@ class QuaternionBase:
     def __rtruediv__(self, other: object, /) -> Self: ...
     def rotate(self, v: npt.ArrayLike, /) -> _FloatArray: ...
 
+def take_conditions() -> list[str]: ...
+
 # Every other name is a gufunc of a table row (mul, rotate, ...). stubtest does
-# not take this for the runtime names, hence its allowlist (.ci/stubtest-allowlist).
+# not take this for the runtime names, hence its allowlist (.ci/stubtest-allowlist.txt).
 def __getattr__(name: str) -> np.ufunc: ...
