@@ -23,6 +23,7 @@
 
 #include <cfenv>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -39,8 +40,27 @@ template <class T> struct Mat4 { T m[4][4]; };  // m[row][col]
 
 // select(mask, a, b): a where mask holds, else b. For one item a mask is a
 // bool; a lane type will give its own overloads (a blend on a lane mask), so a
-// kernel written with select compiles to either without change.
-template <class V> inline V select(bool mask, const V& a, const V& b) { return mask ? a : b; }
+// kernel written with select compiles to either without change. By value, and
+// component by component for the vector types: each becomes a conditional move
+// (a select of whole structs through references made the compiler keep them in
+// memory, which doubled from_matrix's time).
+template <class V, class = std::enable_if_t<std::is_arithmetic_v<V>>> inline V select(bool mask, V a, V b)
+{
+    return mask ? a : b;
+}
+template <class T> inline Quat<T> select(bool mask, const Quat<T>& a, const Quat<T>& b)
+{
+    return {select(mask, a.w, b.w), select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)};
+}
+template <class T> inline Vec3<T> select(bool mask, const Vec3<T>& a, const Vec3<T>& b)
+{
+    return {select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)};
+}
+// choose(index, candidates): candidates[index], for a choice among more than
+// two values. For one item it is one indexed load (nested selects of whole
+// vectors cost a conditional move per component and level); a lane type will
+// blend by index masks.
+template <class V, std::size_t N> inline V choose(int index, const V (&candidates)[N]) { return candidates[index]; }
 
 // ---------------------------------------------------------------- conditions
 

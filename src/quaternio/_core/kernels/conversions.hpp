@@ -133,9 +133,8 @@ template <class T> inline void from_matrix(const Mat3<T>& a, Quat<T>& r)
     const bool use_trace = kt >= k0 && kt >= k1 && kt >= k2;
     const bool use_x = k0 >= k1 && k0 >= k2;
     const bool use_y = k1 >= k2;
-    const Quat<T> q = select(use_trace, Quat<T>{t0, a0, a1, a2},
-                             select(use_x, Quat<T>{a0, t1, s0, s1},
-                                    select(use_y, Quat<T>{a1, s0, t2, s2}, Quat<T>{a2, s1, s2, t3})));
+    const Quat<T> candidates[4] = {{t0, a0, a1, a2}, {a0, t1, s0, s1}, {a1, s0, t2, s2}, {a2, s1, s2, t3}};
+    const Quat<T> q = choose(select(use_trace, 0, select(use_x, 1, select(use_y, 2, 3))), candidates);
     Quat<T> unit = q;
     const T len = std::sqrt(direction_norm2(unit));
     // An infinite candidate (from infinite input) has no direction: NaN in
