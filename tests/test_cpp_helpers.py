@@ -12,8 +12,10 @@ import os
 import shlex
 import shutil
 import subprocess
+import sysconfig
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -45,3 +47,44 @@ def test_bit_level_helpers(tmp_path: Path) -> None:
     run = subprocess.run([str(binary)], capture_output=True, text=True, check=False, timeout=120)
     assert run.returncode == 0, run.stdout + run.stderr
     assert run.stdout.strip().endswith("0 failed")
+
+
+ROW_OF_KERNEL = """
+#include "registry.hpp"
+namespace qio {
+struct Factor : Parameters { double factor; };
+constexpr Factor twice{{}, 2.0};
+template <class T> inline void scaled(const Factor& p, const Quat<T>& q, Quat<T>& r) { r = q; }
+template <class T> inline void plain(const Quat<T>& q, Quat<T>& r) { r = q; }
+static GufuncSpec rows[] = {ROW};
+}
+"""
+
+
+@pytest.mark.parametrize(
+    ("row", "message"),
+    [
+        ('QIO_GUFUNC(scaled, "doc")', "this kernel takes Parameters: use QIO_GUFUNC_WITH"),
+        ('QIO_GUFUNC_WITH("plain", plain, twice, "doc")', "this kernel takes no Parameters"),
+        ('QIO_GUFUNC_WITH("s", scaled, twice, "doc")', None),  # the right macro compiles
+    ],
+)
+def test_a_row_must_match_its_kernels_parameters(tmp_path: Path, row: str, message: str | None):
+    # A kernel with Parameters registered without them would read a null pointer.
+    compiler = shlex.split(os.environ.get("CXX", "c++"))
+    if shutil.which(compiler[0]) is None:
+        pytest.skip(f"no C++ compiler {compiler[0]!r}")
+    source = tmp_path / "row.cpp"
+    source.write_text(ROW_OF_KERNEL.replace("ROW", row))
+    includes = [f"-I{CORE}", f"-I{np.get_include()}", f"-I{sysconfig.get_paths()['include']}"]
+    result = subprocess.run(
+        [*compiler, "-std=c++17", "-fsyntax-only", *includes, str(source)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    if message is None:
+        assert result.returncode == 0, result.stderr
+    else:
+        assert result.returncode != 0
+        assert message in result.stderr

@@ -78,6 +78,17 @@ def test_float32_stays_float32(rng):
     assert qn.normalize(q).compute().dtype == np.float32
 
 
+def test_python_scalars_stay_weak_in_every_chunk(rng):
+    # The chunks are computed in the dtype the lazy array declares: a Python
+    # float beside a float32 Dask array must not make them float64.
+    p = rng.normal(size=(20, 4)).astype(np.float32)
+    lazy_result = qn.slerp(da.from_array(p, chunks=(5, 4)), p[::-1], 0.25)
+    assert lazy_result.dtype == np.float32
+    computed = lazy_result.compute()
+    assert computed.dtype == np.float32
+    assert_array_equal(computed, qn.slerp(p, p[::-1], 0.25))
+
+
 def test_core_axis_split_over_chunks_is_rechunked(rng):
     q = rng.normal(size=(12, 4))
     lazy = da.from_array(q, chunks=(6, 2))

@@ -122,18 +122,34 @@ def test_int64_and_bool_operands():
     assert_array_equal(result, [False, True])
 
 
-def test_conditions_become_user_warnings_naming_the_callers_line():
-    x = np.array([1.0, -2.0, 3.0])
-    result = call(T.report_negative, None, ("x", x))
+def report_negative(x):
+    """As a typed function would be written: one call of ``call``."""
+    return call(T.report_negative, None, ("x", x))
+
+
+@pytest.mark.parametrize(
+    "x",
+    [np.array([1.0, -2.0, 3.0]), np.float64(-2.0), np.array(-2.0), -2.0, [1, -2]],
+    ids=["batch", "NumPy scalar", "0-d", "Python float", "list"],
+)
+def test_conditions_become_user_warnings_at_the_callers_line(x):
+    # Every path of call: the one-item path (which declines a call whose kernel
+    # reported), the direct gufunc call and the validated one.
     with pytest.warns(UserWarning, match="a test condition was reported") as caught:
-        warn_conditions(1)
+        result = report_negative(x)
     assert_array_equal(result, x)
-    assert caught[0].filename == __file__
+    assert [w.filename for w in caught] == [__file__]
+    assert _gufuncs.take_conditions() is None  # each report is taken once
+
+
+def test_no_condition_no_warning_and_none_left_behind():
+    T.report_negative(np.array([-1.0]))  # a direct use of the gufunc leaves a report
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        call(T.report_negative, None, ("x", np.abs(x)))
-        warn_conditions(1)  # nothing reported: nothing to say
-    assert _gufuncs.take_conditions() == []  # and each report is taken once
+        assert_array_equal(report_negative(np.array([1.0, 2.0])), [1.0, 2.0])
+        assert report_negative(np.float64(3.0)) == 3.0
+        warn_conditions(1)
+    assert _gufuncs.take_conditions() is None
 
 
 def test_conditions_belong_to_the_thread_that_raised_them():
@@ -147,7 +163,7 @@ def test_conditions_belong_to_the_thread_that_raised_them():
     thread.start()
     thread.join()
     assert seen == [["a test condition was reported"]]
-    assert _gufuncs.take_conditions() == []  # this thread reported nothing
+    assert _gufuncs.take_conditions() is None  # this thread reported nothing
 
 
 def test_conditions_in_dask_chunks_warn_when_computed():
@@ -157,6 +173,32 @@ def test_conditions_in_dask_chunks_warn_when_computed():
     with pytest.warns(UserWarning, match="a test condition was reported"):
         result = lazy.compute(scheduler="synchronous")
     assert_array_equal(result, [1.0, -2.0, 3.0, -4.0])
+    # A report left by another call in the computing thread is not the chunk's.
+    T.report_negative(np.array([-1.0]))
+    positive = call(T.report_negative, None, ("x", da.from_array(np.array([1.0, 2.0]))))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        positive.compute(scheduler="synchronous")
+
+
+def test_bool_inputs_read_any_non_zero_byte_as_true():
+    q = np.array([1.0, 2.0, 3.0, 4.0])
+    mask = np.array([0, 1, 2, 255], dtype=np.uint8).view(np.bool_)  # bytes NumPy may hold
+    assert_array_equal(T.negate_where(q, mask), [q, -q, -q, -q])
+
+
+def test_the_testing_submodule_imports_and_pickles():
+    import pickle
+
+    import quaternio._gufuncs._testing as testing
+
+    assert testing.twice is T.twice
+    with warnings.catch_warnings():
+        # Where a ufunc has no __module__ (NumPy 2.0), pickle searches sys.modules
+        # for it, and touching some of NumPy's private modules warns.
+        warnings.simplefilter("ignore", DeprecationWarning)
+        assert pickle.loads(pickle.dumps(T.weighted_sum)) is T.weighted_sum
+        assert pickle.loads(pickle.dumps(_gufuncs.mul)) is _gufuncs.mul
 
 
 def test_the_python_layer_reads_named_dimensions_from_the_signature():

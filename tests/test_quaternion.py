@@ -288,16 +288,43 @@ def test_the_array_slot_is_set_once(batch):
         assert (q * Quaternion(1.0)).array.tolist() == [0.0, 0.0, 0.0, 0.0]
 
 
-def test_the_array_slot_refuses_a_read_only_view_of_a_writeable_array():
-    data = np.array([1.0, 2.0, 3.0, 4.0])
+def test_the_array_slot_refuses_memory_someone_else_can_write():
+    refused = "memory no one else can write"
+    data = np.array([[1.0, 2.0, 3.0, 4.0]])
     view = data.view()
     view.flags.writeable = False  # read-only itself, but data can still change it
+    buffer = np.frombuffer(bytearray(64), dtype=np.float64).reshape(2, 4)  # a bytearray's
+    single = np.array([1.0, 2.0, 3.0, 4.0])
+    single.flags.writeable = False  # its own memory, but the flag can be set back
+    for value in (view, buffer, single, view[0]):
+        q = Quaternion.__new__(Quaternion)
+        with pytest.raises(TypeError, match=refused):
+            q._q = value
+    immutable = np.frombuffer(bytes(32), dtype=np.float64)
     q = Quaternion.__new__(Quaternion)
-    with pytest.raises(TypeError, match="owns its data"):
-        q._q = view
-    buffer = np.frombuffer(bytearray(32), dtype=np.float64)  # memory NumPy does not own
-    with pytest.raises(TypeError, match="owns its data"):
-        q._q = buffer
+    q._q = immutable  # a single item over bytes is accepted
+    assert q == Quaternion(0.0)
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: Quaternion(1.0, 2.0, 3.0, 4.0),
+        lambda: Quaternion(1.0, 2.0, 3.0, 4.0) * Quaternion(0.5, 0.0, 0.0, 1.0),  # made in C
+        lambda: Quaternion(np.float32([1, 2, 3, 4])),
+    ],
+    ids=["constructed", "fast product", "float32"],
+)
+def test_a_single_quaternions_memory_cannot_be_made_writeable(make):
+    # Its inline copy (what `*` computes with) must never differ from .array: the
+    # memory is immutable, not only flagged read-only (the owner's flag could be
+    # set back, through .base).
+    q = make()
+    before = q.array.tolist()
+    for array in (q.array, q.array.base):
+        with pytest.raises((ValueError, AttributeError)):
+            array.flags.writeable = True
+    assert q.array.tolist() == before
 
 
 def test_a_quaternion_never_shares_memory_with_its_input():

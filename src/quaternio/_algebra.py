@@ -39,7 +39,6 @@ def mul(p: ArrayLike, q: ArrayLike, *, out: FloatArray | None = None) -> FloatAr
     p, q : array_like, shape (..., 4)
         Quaternions ``(w, x, y, z)``; leading axes broadcast.
     {out}
-        Where to write the result.
 
     Returns
     -------

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike
 
 from . import _gufuncs
 from ._docstrings import fill
-from ._validation import MATRIX3, MATRIX4, QUATERNION, FloatArray, apply, as_array, call, prepare
+from ._validation import MATRIX3, MATRIX4, FloatArray, as_array, call
 
 __all__ = [
     "from_axis_angle",
@@ -24,10 +24,10 @@ __all__ = [
     "to_xyzw",
 ]
 
-# The translation of to_homogeneous(q) without one; read-only, broadcast (stride 0).
-_NO_TRANSLATION = {np.dtype(dtype): np.zeros(3, dtype=dtype) for dtype in (np.float32, np.float64)}
-for _zeros in _NO_TRANSLATION.values():
-    _zeros.flags.writeable = False
+# The translation of to_homogeneous(q) without one: read-only, broadcast (stride 0),
+# float32 so that it never raises the computation's dtype (float32 q stays float32).
+_NO_TRANSLATION = np.zeros(3, dtype=np.float32)
+_NO_TRANSLATION.flags.writeable = False
 
 
 @fill(_gufuncs.from_axis_angle)
@@ -233,13 +233,8 @@ def to_homogeneous(
     >>> np.allclose(h @ [1, 0, 0, 1], [1, 3, 3, 1])
     True
     """
-    if translation is not None:
-        t = ("translation", translation)
-        return call(_gufuncs.to_homogeneous, out, ("q", q), t)
-    ops = prepare(("q", q, QUATERNION))
-    ops.arrays.append(_NO_TRANSLATION[ops.dtype])
-    result: FloatArray = apply(_gufuncs.to_homogeneous, ops, out)
-    return result
+    t = _NO_TRANSLATION if translation is None else translation
+    return call(_gufuncs.to_homogeneous, out, ("q", q), ("translation", t))
 
 
 @fill(_gufuncs.from_matrix)

@@ -62,7 +62,16 @@ def _float_dtype(dtype: DTypeLike | None, default: np.dtype[Any]) -> np.dtype[An
 
 
 def _frozen(array: FloatArray) -> FloatArray:
-    """A read-only view of ``array``: a view of a read-only array cannot be made writeable."""
+    """``array``'s values, read-only for good.
+
+    A single quaternion is copied into an immutable bytes object: the C base keeps
+    it inline too, and no flag may ever let the two differ. A batch becomes a
+    read-only view of itself made read-only (a view of a read-only array cannot be
+    made writeable again; only its owner, ``.base``, could be).
+    """
+    if array.ndim == 1:
+        single: FloatArray = np.frombuffer(array.tobytes(), dtype=array.dtype)
+        return single
     array.flags.writeable = False
     view: FloatArray = array.view()
     view.flags.writeable = False

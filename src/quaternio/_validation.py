@@ -247,6 +247,7 @@ def _lazy_signature(signature: str) -> tuple[str, dict[str, int]]:
 
 def _chunk(ufunc: np.ufunc, *arrays: Any, **kwargs: Any) -> Any:
     """``ufunc`` on one Dask chunk, warning of the conditions it reported there."""
+    _gufuncs.take_conditions()  # what this thread reported before is not this chunk's
     result = ufunc(*arrays, **kwargs)
     warn_conditions(1)
     return result
@@ -258,7 +259,8 @@ def _apply_lazy(ufunc: np.ufunc, prepared: Prepared) -> Any:
     signature, sizes = _lazy_signature(signature_of(ufunc))
     dtypes: Any = (prepared.dtype,) * ufunc.nout if ufunc.nout > 1 else prepared.dtype
     return da.apply_gufunc(  # type: ignore[no-untyped-call]
-        functools.partial(_chunk, ufunc),
+        # dtype= for the chunks' calls (apply_gufunc keeps its own dtype= for the meta).
+        functools.partial(_chunk, ufunc, dtype=prepared.dtype),
         signature,
         *prepared.arrays,
         output_dtypes=dtypes,
@@ -329,7 +331,9 @@ def call(
     the index of an operand given in degrees, converted to radians at the
     computation's precision. A gufunc with several results gives a tuple.
     Conditions the kernels report (see ``_gufuncs.take_conditions``) become
-    ``UserWarning``s at the caller's line.
+    ``UserWarning``s at the line that called the typed function (for Dask
+    arrays, when each chunk is computed). The one-item path declines any call
+    whose kernel reported one, as it declines IEEE flags.
     """
     if degrees_at is None:
         if out is None:
@@ -345,11 +349,13 @@ def call(
             (type(value) is np.ndarray and value.dtype in _DIRECT) or type(value) in _SCALARS
             for value in values
         ) and (out is None or _out_fits(out, ufunc, values)):
+            _gufuncs.take_conditions()  # what a direct use of a gufunc left behind
             try:
                 direct: FloatArray = ufunc(*values, out=out)
             except (ValueError, TypeError):
                 pass
             else:
+                warn_conditions(3)  # at the line that called the typed function
                 return direct
     in_cores = core_shapes(signature_of(ufunc))[0]
     prepared = prepare(
@@ -359,11 +365,17 @@ def call(
         # Cast first: deg2rad of an int8 or float16 angle would round in float16.
         angle = prepared.arrays[degrees_at].astype(prepared.dtype, copy=False)
         prepared.arrays[degrees_at] = np.deg2rad(angle)
+    _gufuncs.take_conditions()
     result: FloatArray = apply(ufunc, prepared, out)
+    warn_conditions(3)
     return result
 
 
 def warn_conditions(stacklevel: int) -> None:
-    """Turn the conditions the kernels reported in this thread into UserWarnings."""
-    for message in _gufuncs.take_conditions():
+    """Turn the conditions the kernels reported in this thread into UserWarnings.
+
+    ``stacklevel`` counts from the caller of this function, as ``warnings.warn``
+    does from its own caller: 1 names the caller's line.
+    """
+    for message in _gufuncs.take_conditions() or ():
         warnings.warn(message, UserWarning, stacklevel=stacklevel + 1)

@@ -85,7 +85,6 @@ template <> constexpr char npy_type_of<float>() { return NPY_FLOAT; }
 template <> constexpr char npy_type_of<double>() { return NPY_DOUBLE; }
 template <> constexpr char npy_type_of<bool>() { return NPY_BOOL; }
 template <> constexpr char npy_type_of<std::int64_t>() { return NPY_INT64; }
-static_assert(sizeof(bool) == sizeof(npy_bool), "NumPy's bool is one byte, as C++'s");
 
 // Layout<V>: ncore core dimensions and their text in a signature; `fixed` when
 // the core shape is known at compile time (then `size` is its packed byte size
@@ -121,6 +120,24 @@ template <class T, int N> struct VectorLayout {
     {
         return Packed ? npy_intp(sizeof(T)) : core[0];
     }
+};
+
+// NumPy's bool is a byte that may hold any value (a view of uint8 data, say);
+// C++'s bool must be 0 or 1, so it is read as a byte and compared.
+template <> struct Layout<bool> {
+    using Scalar = void;
+    static constexpr int ncore = 0;
+    static constexpr bool fixed = true;
+    static constexpr bool is_view = false;
+    static constexpr npy_intp size = sizeof(npy_bool);
+    static constexpr char npy_type = NPY_BOOL;
+    static std::string text() { return ""; }
+    static bool packed(const npy_intp*) { return true; }
+    template <bool Packed> static bool load(const char* p, const npy_intp*, npy_intp)
+    {
+        return read<npy_bool>(p, 0) != 0;
+    }
+    template <bool Packed> static void store(char* p, const npy_intp*, bool v) { write<npy_bool>(p, 0, v); }
 };
 
 template <class T> struct Layout<Quat<T>> : VectorLayout<T, 4> {

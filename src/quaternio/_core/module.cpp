@@ -42,16 +42,29 @@ int add_row(PyObject* module, PyObject* single, qio::GufuncSpec& spec)
     int status = fast == nullptr ? -1 : PyDict_SetItem(single, ufunc, fast);
     Py_XDECREF(fast);
     if (status == 0) status = PyModule_AddObjectRef(module, spec.name, ufunc);
+    // Where pickle finds the gufunc again (NumPy 2.0's ufuncs have no __module__
+    // to set: pickle then searches sys.modules, which finds it too).
+    PyObject* module_name = status == 0 ? PyModule_GetNameObject(module) : nullptr;
+    if (module_name != nullptr && PyObject_SetAttrString(ufunc, "__module__", module_name) < 0) {
+        if (PyErr_ExceptionMatches(PyExc_AttributeError))
+            PyErr_Clear();
+        else
+            status = -1;
+    }
+    if (status == 0 && module_name == nullptr) status = -1;
+    Py_XDECREF(module_name);
     Py_DECREF(ufunc);
     return status;
 }
 
 // take_conditions(): the messages of the conditions the kernels reported in
-// this thread since the last call (see kernels/common.hpp), and clears them.
+// this thread since the last call (see kernels/common.hpp), and clears them;
+// None when there are none (the common case, so it costs no allocation).
 PyObject* take_conditions(PyObject*, PyObject*)
 {
     const unsigned reported = qio::reported_conditions;
     qio::reported_conditions = 0;
+    if (reported == 0) Py_RETURN_NONE;
     PyObject* messages = PyList_New(0);
     for (const auto& text : qio::condition_texts) {
         if (messages == nullptr || !(reported & text.condition)) continue;
@@ -64,21 +77,28 @@ PyObject* take_conditions(PyObject*, PyObject*)
 
 PyMethodDef module_methods[] = {
     {"take_conditions", take_conditions, METH_NOARGS,
-     "take_conditions()\n--\n\nThe messages of the conditions reported in this thread since the last call; "
-     "clears them."},
+     "take_conditions()\n--\n\nThe messages of the conditions reported in this thread since the last call "
+     "(None if there are none); clears them."},
     {nullptr, nullptr, 0, nullptr},
 };
 
 // The module a table registers into: the extension itself or a new submodule.
+// A submodule is also entered in sys.modules, so that it can be imported by
+// name and its gufuncs pickled (Dask's distributed scheduler pickles them).
 PyObject* table_module(PyObject* module, const qio::GufuncTable& table)
 {
     if (table.module[0] == '\0') return Py_NewRef(module);
     PyObject* existing = PyObject_GetAttrString(module, table.module);
     if (existing != nullptr) return existing;
+    if (!PyErr_ExceptionMatches(PyExc_AttributeError)) return nullptr;
     PyErr_Clear();
-    const std::string name = std::string(PyModule_GetName(module)) + "." + table.module;
+    const char* parent = PyModule_GetName(module);
+    if (parent == nullptr) return nullptr;
+    const std::string name = std::string(parent) + "." + table.module;
     PyObject* submodule = PyModule_New(name.c_str());
-    if (submodule == nullptr || PyModule_AddObjectRef(module, table.module, submodule) < 0) Py_CLEAR(submodule);
+    if (submodule == nullptr || PyModule_AddObjectRef(module, table.module, submodule) < 0 ||
+        PyDict_SetItemString(PyImport_GetModuleDict(), name.c_str(), submodule) < 0)
+        Py_CLEAR(submodule);
     return submodule;
 }
 

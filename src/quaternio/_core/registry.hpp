@@ -30,14 +30,16 @@ struct GufuncSpec {
     PyMethodDef single;    // METH_O: single_entry, see single.hpp
 };
 
+// The row of a kernel; `parameters` is given exactly when its first parameter
+// is a Parameters type, and must be of that type (checked at compile time).
 template <auto KernelFloat, auto KernelDouble>
-constexpr GufuncSpec make_spec(const char* name, const char* doc, const void* parameters = nullptr)
+constexpr GufuncSpec make_row(const char* name, const char* doc, const void* parameters)
 {
     using F = Gufunc<KernelFloat>;
     using D = Gufunc<KernelDouble>;
     static_assert(F::nin == D::nin && F::nout == D::nout, "one kernel, two dtypes");
     static_assert(std::is_same_v<typename F::Scalar, float> && std::is_same_v<typename D::Scalar, double>);
-    static_assert(F::has_parameters == D::has_parameters);
+    static_assert(std::is_same_v<typename F::ParameterType, typename D::ParameterType>);
     GufuncSpec spec{name,
                     doc,
                     &D::signature,
@@ -53,6 +55,20 @@ constexpr GufuncSpec make_spec(const char* name, const char* doc, const void* pa
         spec.types[F::nargs + i] = D::npy_type(i);
     }
     return spec;
+}
+
+template <auto KernelFloat, auto KernelDouble> constexpr GufuncSpec make_spec(const char* name, const char* doc)
+{
+    static_assert(!Gufunc<KernelDouble>::has_parameters, "this kernel takes Parameters: use QIO_GUFUNC_WITH");
+    return make_row<KernelFloat, KernelDouble>(name, doc, nullptr);
+}
+
+template <auto KernelFloat, auto KernelDouble>
+constexpr GufuncSpec make_spec(const char* name, const char* doc,
+                               const typename Gufunc<KernelDouble>::ParameterType* parameters)
+{
+    static_assert(Gufunc<KernelDouble>::has_parameters, "this kernel takes no Parameters: use QIO_GUFUNC");
+    return make_row<KernelFloat, KernelDouble>(name, doc, parameters);
 }
 
 // A table row for kernel template K, instantiated for float and double, named K.

@@ -52,14 +52,17 @@ template <class V> inline void escape(V& value)
 #endif
 }
 
-// Runs kernel(values...) between the barriers; true when it raised no IEEE trouble.
+// Runs kernel(values...) between the barriers; true when it raised no IEEE
+// trouble and reported no condition (kernels/common.hpp): either is the
+// gufunc's to report, as np.errstate says or as a UserWarning.
 template <class Kernel, class... Values> inline bool run_quietly(Kernel kernel, Values&... values)
 {
     clear_ieee_trouble();
+    reported_conditions = 0;
     (escape(values), ...);
     kernel(values...);
     (escape(values), ...);
-    return !std::fetestexcept(ieee_trouble);
+    return !std::fetestexcept(ieee_trouble) && reported_conditions == 0;
 }
 
 // The core shape of each value type, for checking and allocating arrays.

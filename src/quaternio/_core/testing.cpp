@@ -67,6 +67,12 @@ template <class T> inline void has_nan(const Quat<T>& q, bool& r)
     r = is_nan(q.w) || is_nan(q.x) || is_nan(q.y) || is_nan(q.z);
 }
 
+// "(4),()->(4)": -q where the mask holds (bool input: any non-zero byte is true).
+template <class T> inline void negate_where(const Quat<T>& q, const bool& mask, Quat<T>& r)
+{
+    r = select(mask, Quat<T>{-q.w, -q.x, -q.y, -q.z}, q);
+}
+
 // "()->()": x itself, reporting condition_testing where x < 0.
 template <class T> inline void report_negative(const T& x, T& r)
 {
@@ -82,6 +88,7 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC_WITH("thrice", scaled, thrice, "thrice(q): 3 q (a test of per-gufunc parameters)."),
     QIO_GUFUNC(component, "component(q, index): one component (a test of int64 operands)."),
     QIO_GUFUNC(has_nan, "has_nan(q): any component NaN (a test of bool outputs)."),
+    QIO_GUFUNC(negate_where, "negate_where(q, mask): -q where mask (a test of bool inputs)."),
     QIO_GUFUNC(report_negative, "report_negative(x): x, reporting a condition for x < 0 (a test of conditions)."),
 };
 

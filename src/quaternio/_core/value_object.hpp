@@ -6,9 +6,9 @@
 // component count: 4 for Quat). A single item is also held inline, as N
 // numbers, and its array is made only when first asked for (then kept), so
 // the fast operators read and write plain values. The array is set once, by
-// the Python constructor, and must own its data through a chain of read-only
-// arrays: no one else holds a writeable view of it, so the inline copy can
-// never go stale.
+// the Python constructor; a single item's lies over an immutable bytes object,
+// so the inline copy can never go stale, and a batch's owns its memory through
+// a chain of read-only arrays.
 #pragma once
 
 #include <Python.h>
@@ -62,35 +62,38 @@ template <template <class> class Item> struct ValueObject {
                 PyErr_SetString(PyExc_AttributeError, static_cast<const char*>(name));  // as an empty slot
                 return nullptr;
             }
-            npy_intp n = components;
-            PyObject* owner = PyArray_SimpleNew(1, &n, self->type);
-            if (owner == nullptr) return nullptr;
-            auto* data = PyArray_BYTES(reinterpret_cast<PyArrayObject*>(owner));
+            // The array's memory is an immutable bytes object: a flag alone could
+            // be set back by whoever reaches the memory's owner (array.base).
+            const Py_ssize_t itemsize = Py_ssize_t(self->type == NPY_DOUBLE ? sizeof(double) : sizeof(float));
+            PyObject* memory = PyBytes_FromStringAndSize(nullptr, components * itemsize);
+            if (memory == nullptr) return nullptr;
+            char* data = PyBytes_AS_STRING(memory);  // still private: filled before anyone sees it
             if (self->type == NPY_DOUBLE)
                 Layout<Item<double>>::template store<true>(data, nullptr, self->value.d);
             else
                 Layout<Item<float>>::template store<true>(data, nullptr, self->value.f);
-            // As _frozen() in _quaternion.py: a read-only view of a read-only array,
-            // which no one can make writeable again.
-            PyArray_CLEARFLAGS(reinterpret_cast<PyArrayObject*>(owner), NPY_ARRAY_WRITEABLE);
-            PyObject* view = PyArray_View(reinterpret_cast<PyArrayObject*>(owner), nullptr, nullptr);
-            Py_DECREF(owner);
-            if (view == nullptr) return nullptr;
-            PyArray_CLEARFLAGS(reinterpret_cast<PyArrayObject*>(view), NPY_ARRAY_WRITEABLE);
-            self->array = view;
+            PyObject* array = PyArray_FromBuffer(memory, PyArray_DescrFromType(self->type), components, 0);
+            Py_DECREF(memory);  // the array holds it as its base
+            if (array == nullptr) return nullptr;
+            self->array = array;
         }
         return Py_NewRef(self->array);
     }
 
-    // True if `array` and every array it views are read-only and the last of
-    // them owns its memory: nothing can write to it any more.
-    static bool owns_frozen_data(PyArrayObject* array)
+    // Where an array's memory comes from, through a chain of read-only views:
+    // an immutable bytes object (what a single item needs: its inline copy must
+    // never go stale), an array that owns it (enough for a batch, which has no
+    // copy; its owner's flag could be set back only by reaching into .base), or
+    // anything else (writeable, or a buffer someone else may write).
+    enum class Memory { immutable, owned, foreign };
+    static Memory memory_of(PyArrayObject* array)
     {
         for (;;) {
-            if (PyArray_ISWRITEABLE(array)) return false;
+            if (PyArray_ISWRITEABLE(array)) return Memory::foreign;
             PyObject* base = PyArray_BASE(array);
-            if (base == nullptr) return PyArray_CHKFLAGS(array, NPY_ARRAY_OWNDATA);
-            if (!PyArray_Check(base)) return false;  // a buffer someone else may write
+            if (base == nullptr) return PyArray_CHKFLAGS(array, NPY_ARRAY_OWNDATA) ? Memory::owned : Memory::foreign;
+            if (PyBytes_CheckExact(base)) return Memory::immutable;
+            if (!PyArray_Check(base)) return Memory::foreign;
             array = reinterpret_cast<PyArrayObject*>(base);
         }
     }
@@ -110,12 +113,15 @@ template <template <class> class Item> struct ValueObject {
         }
         auto* array = reinterpret_cast<PyArrayObject*>(value);
         const int type = PyArray_Check(value) ? PyArray_TYPE(array) : -1;
-        if ((type != NPY_DOUBLE && type != NPY_FLOAT) || PyArray_NDIM(array) < 1 ||
-            PyArray_DIMS(array)[PyArray_NDIM(array) - 1] != components || !PyArray_ISNOTSWAPPED(array) ||
-            !PyArray_ISALIGNED(array) || !owns_frozen_data(array)) {
+        const bool shaped = (type == NPY_DOUBLE || type == NPY_FLOAT) && PyArray_NDIM(array) >= 1 &&
+                            PyArray_DIMS(array)[PyArray_NDIM(array) - 1] == components &&
+                            PyArray_ISNOTSWAPPED(array) && PyArray_ISALIGNED(array);
+        const Memory memory = shaped ? memory_of(array) : Memory::foreign;
+        if (memory == Memory::foreign || (PyArray_NDIM(array) == 1 && memory != Memory::immutable)) {
             PyErr_Format(PyExc_TypeError,
-                         "%s must be a native float32 or float64 array of shape (..., %d) that is read-only "
-                         "and owns its data (through read-only views only)",
+                         "%s must be a native float32 or float64 array of shape (..., %d), read-only, over "
+                         "memory no one else can write: an array it owns through read-only views, or for a "
+                         "single item an immutable bytes object",
                          static_cast<const char*>(name), int(components));
             return -1;
         }
