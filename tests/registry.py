@@ -80,7 +80,7 @@ def concrete(core: Core, sizes: Mapping[str, int]) -> tuple[int, ...]:
 
 def shape_text(core: Core) -> str:
     """A core shape as the library's messages write it: ``(..., 3, 3)``."""
-    return "(" + ", ".join(["...", *map(str, core)]) + ")" if core else "any shape"
+    return "(" + ", ".join(["...", *map(str, core)]) + ")"
 
 
 class Domain(NamedTuple):

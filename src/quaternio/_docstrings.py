@@ -37,7 +37,7 @@ def _indented(text: str, indent: str) -> str:
 
 def fill(ufunc: np.ufunc) -> Callable[[F], F]:
     """Decorator: fill the placeholders of a function's docstring for ``ufunc``."""
-    shape = core_text(core_shapes(signature_of(ufunc))[1][0]).replace("any shape", "(...)")
+    shape = core_text(core_shapes(signature_of(ufunc))[1][0])
     fragments = {"q": _Q, "out": _OUT.format(shape=shape), "degrees": _DEGREES}
 
     def decorate(function: F) -> F:

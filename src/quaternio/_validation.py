@@ -15,7 +15,7 @@ import functools
 import itertools
 import re
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple, TypeAlias
 
 import numpy as np
@@ -85,8 +85,8 @@ Core = tuple[int | str, ...]  # a core shape: fixed sizes, or names of variable-
 
 
 def core_text(core: Core) -> str:
-    """``(..., 4)``, ``(..., n, 4)``; "any shape" for a scalar core."""
-    return "(" + ", ".join(["..."] + [str(n) for n in core]) + ")" if core else "any shape"
+    """``(..., 4)``, ``(..., n, 4)``; ``(...)`` for a scalar core."""
+    return "(" + ", ".join(["...", *map(str, core)]) + ")"
 
 
 def check_core(name: str, array: Any, core: Core) -> None:
@@ -245,22 +245,15 @@ def _lazy_signature(signature: str) -> tuple[str, dict[str, int]]:
     return _LAZY_SIGNATURES[signature]
 
 
-def _chunk(ufunc: np.ufunc, *arrays: Any, **kwargs: Any) -> Any:
-    """``ufunc`` on one Dask chunk, warning of the conditions it reported there."""
-    _gufuncs.take_conditions()  # what this thread reported before is not this chunk's
-    result = ufunc(*arrays, **kwargs)
-    warn_conditions(1)
-    return result
-
-
 def _apply_lazy(ufunc: np.ufunc, prepared: Prepared) -> Any:
     import dask.array as da
 
     signature, sizes = _lazy_signature(signature_of(ufunc))
     dtypes: Any = (prepared.dtype,) * ufunc.nout if ufunc.nout > 1 else prepared.dtype
     return da.apply_gufunc(  # type: ignore[no-untyped-call]
-        # dtype= for the chunks' calls (apply_gufunc keeps its own dtype= for the meta).
-        functools.partial(_chunk, ufunc, dtype=prepared.dtype),
+        # Each chunk warns of its own conditions, and computes in the declared
+        # dtype (apply_gufunc keeps its own dtype= for the meta).
+        functools.partial(reported, 1, ufunc, dtype=prepared.dtype),
         signature,
         *prepared.arrays,
         output_dtypes=dtypes,
@@ -349,13 +342,11 @@ def call(
             (type(value) is np.ndarray and value.dtype in _DIRECT) or type(value) in _SCALARS
             for value in values
         ) and (out is None or _out_fits(out, ufunc, values)):
-            _gufuncs.take_conditions()  # what a direct use of a gufunc left behind
             try:
-                direct: FloatArray = ufunc(*values, out=out)
+                direct: FloatArray = reported(3, ufunc, *values, out=out)
             except (ValueError, TypeError):
                 pass
             else:
-                warn_conditions(3)  # at the line that called the typed function
                 return direct
     in_cores = core_shapes(signature_of(ufunc))[0]
     prepared = prepare(
@@ -365,9 +356,21 @@ def call(
         # Cast first: deg2rad of an int8 or float16 angle would round in float16.
         angle = prepared.arrays[degrees_at].astype(prepared.dtype, copy=False)
         prepared.arrays[degrees_at] = np.deg2rad(angle)
+    result: FloatArray = reported(3, apply, ufunc, prepared, out)
+    return result
+
+
+def reported(stacklevel: int, run: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
+    """``run(*args, **kwargs)``, then the conditions its kernels reported, as UserWarnings.
+
+    What this thread reported before (a direct use of a gufunc) is cleared first:
+    it is not this call's. ``stacklevel`` as for :func:`warn_conditions`, counted
+    from the caller of this function; 3 from ``call`` names the line that called
+    the typed function.
+    """
     _gufuncs.take_conditions()
-    result: FloatArray = apply(ufunc, prepared, out)
-    warn_conditions(3)
+    result = run(*args, **kwargs)
+    warn_conditions(stacklevel + 1)
     return result
 
 
