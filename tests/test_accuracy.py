@@ -24,17 +24,18 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
 
     function                  float64 160 / 16000   float32 160 / 16000   bound
     mul                         1.61 /  2.34          1.58 /  2.37        3
-    conj, from_xyzw, to_xyzw    0                     0                   0
+    canonical, conj,            0                     0                   0
+    from_xyzw, to_xyzw
     norm                        1.22 /  1.53          1.00 /  1.49        2
-    normalize                   2.56 /  2.81          2.54 /  2.51        3.5
+    normalize                   2.56 /  2.81          2.54 /  2.50        3.5
     inv                         2.59 /  3.91          2.13 /  3.47        5
     rotate                      7.53 / 12.13          7.73 / 11.05        15
     rodrigues                   6.64 / 11.43          5.84 / 10.95        14
     slerp, t in [0, 1]          2.61 /  4.37          3.22 /  4.99        6
     slerp, extrapolating        5.37 /  7.32          6.38 /  5.50        9
-    from_axis_angle             2.17 /  3.01          2.27 /  3.09        4
+    from_axis_angle             2.17 /  3.01          2.27 /  3.08        4
     to_axis_angle               2.06 /  2.46          1.83 /  2.73        3.5
-    from_rotvec                 2.19 /  2.69          1.89 /  2.44        3.5
+    from_rotvec                 2.19 /  2.69          1.88 /  2.44        3.5
     from_rotvec, vector part    2.02 /  2.28          1.61 /  2.45        3.5
     to_rotvec                   2.48 /  3.06          2.13 /  2.90        4
     to_matrix                   3.20 /  4.56          3.05 /  4.32        6
