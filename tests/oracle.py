@@ -283,6 +283,55 @@ def to_xyzw(q: Any) -> Mp:
     return [x, y, z, w]
 
 
+# ---------------------------------------------------------------- euler
+
+
+def _unit(v: Sequence[Mp]) -> list[Mp]:
+    return _scaled(v, 1 / _length(v))
+
+
+def _wrapped(x: Mp) -> Mp:
+    """x in [−π, π): the angle ranges SciPy states."""
+    return x - 2 * mpmath.pi * mpmath.floor((x + mpmath.pi) / (2 * mpmath.pi))
+
+
+@at_high_precision
+def from_davenport(axes: Any, extrinsic: bool, angles: Any) -> Mp:
+    """The rotations by angles[i] about axes[i] composed: q_n ⋯ q_1 (extrinsic), q_1 ⋯ q_n."""
+    q = [mpmath.mpf(1), mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)]
+    for axis, angle in zip(exact(axes), exact(angles), strict=True):
+        e = from_axis_angle(axis, angle)
+        q = _product(e, q) if extrinsic else _product(q, e)
+    return q
+
+
+@at_high_precision
+def to_davenport(q: Any, axes: Any, extrinsic: bool) -> Mp:
+    """The angles (a1, a2, a3) of q about three axes, in SciPy's ranges (away from gimbal lock).
+
+    Bernardes and Viollet (2022): with unit n1, n2, n3 (n1 and n3 swapped for the
+    intrinsic order) and λ = atan2(n3 · (n1 × n2), n3 · n1), the rotation by λ about
+    n2 makes the sequence a proper Euler one, whose angles are polar angles of
+    t = (cos λ/2, sin λ/2 n2) q in the basis (1, n1, n2, n1 × n2) = (a, b, c, d).
+    λ < 0 is written as −|λ| about −n2, with a2 negated (SciPy's choice).
+    """
+    n1, n2, n3 = (_unit(a) for a in exact(axes))
+    if not extrinsic:
+        n1, n3 = n3, n1
+    nc = cross(n1, n2)
+    lam = mpmath.atan2(dot(n3, nc), dot(n3, n1))
+    sign = -1 if lam < 0 else 1
+    n2, nc, lam = _scaled(n2, sign), _scaled(nc, sign), abs(lam)
+    t = _product([mpmath.cos(lam / 2), *_scaled(n2, mpmath.sin(lam / 2))], exact(q))
+    a, b, c, d = t[0], dot(t[1:], n1), dot(t[1:], n2), dot(t[1:], nc)
+    half_sum, half_diff = mpmath.atan2(b, a), mpmath.atan2(d, c)
+    middle = 2 * mpmath.atan2(mpmath.hypot(c, d), mpmath.hypot(a, b))
+    first, third = half_sum - half_diff, half_sum + half_diff
+    if not extrinsic:
+        first, third = third, first
+    return [_wrapped(first), sign * _wrapped(middle - lam), _wrapped(third)]
+
+
 # ---------------------------------------------------------------- rounding and ULPs
 
 _BITS = {np.dtype(np.float32): 24, np.dtype(np.float64): 53}
@@ -313,21 +362,27 @@ def ulp(x: Mp, dtype: Any) -> Mp:
     return mpmath.mpf(float(np.spacing(np.abs(rounded(x, dtype)))))
 
 
-def ulp_error(got: Any, exact_values: Mp, dtype: Any, *, each: bool = False) -> float:
+def ulp_error(
+    got: Any, exact_values: Mp, dtype: Any, *, each: bool = False, of: float | None = None
+) -> float:
     """max |got − exact| in ULPs: of the largest |exact| component, or with ``each``,
-    of every component's own |exact|.
+    of every component's own |exact|, or of the value ``of`` (an absolute error).
 
     ULPs of the largest component measure errors that are small against the
     result as a whole (what a rotation or a product can promise when components
     cancel); ``each`` measures relative accuracy component by component (what a
-    product of accurately computed factors can promise).
+    product of accurately computed factors can promise). ``of=π`` measures angles,
+    whose own size means nothing (a small angle is a difference of larger ones).
     """
     flat_exact = flat(exact_values)
     flat_got = [mpmath.mpf(float(g)) for g in np.asarray(got).ravel()]
     if len(flat_got) != len(flat_exact):
         raise ValueError(f"{len(flat_got)} values against {len(flat_exact)}")
     with mpmath.workdps(DPS):
-        if each:
+        if of is not None:
+            unit = ulp(mpmath.mpf(of), dtype)
+            errors = [abs(g - e) / unit for g, e in zip(flat_got, flat_exact, strict=True)]
+        elif each:
             errors = [abs(g - e) / ulp(e, dtype) for g, e in zip(flat_got, flat_exact, strict=True)]
         else:
             unit = ulp(max(abs(e) for e in flat_exact), dtype)

@@ -9,7 +9,15 @@ specification in ``twins.py``) and adds only what cannot be read off them:
   rounding errors scale with (default: the largest component of each result
   item); None where the mathematics fixes every bit (copies, sign changes);
 * ``domain``: how to sample an operand where normal random numbers are wrong;
-* ``also``: another core shape an operand accepts.
+* ``also``: another core shape an operand accepts;
+* ``fixed``: the arguments that are not arrays (a sequence, an order), with the
+  value the generic tests pass, by keyword;
+* ``constants``: gufunc inputs the function makes itself instead of taking them
+  (the axes ``from_euler`` makes of its ``seq``), by name, with ``inputs``
+  naming all the gufunc's inputs in order, and ``dimensions`` the named core
+  dimensions that the fixed arguments fix (``n = len(seq)``);
+* ``sizes``: the sizes of named core dimensions worth trying, where the
+  function does not take them all.
 
 Everything else is derived: the operand names from the function's positional
 parameters, which of them may be left out (a default of None), whether it takes
@@ -39,7 +47,8 @@ from quaternio import _gufuncs
 Array = npt.NDArray[Any]
 Core = tuple[int | str, ...]  # a core shape: fixed sizes, and names of variable ones
 Form = tuple[tuple[str, Core], ...]  # the operands of one way of calling, with their cores
-# (operands in float64 by name, results in float64 with each item's core flattened
+# (operands in float64 by name, and "degrees" where degrees=True was passed; results
+# in float64 with each item's core flattened
 # into one last axis) -> the size rounding errors scale with, broadcastable to each result
 Bound = Callable[[Mapping[str, Array], Sequence[Array]], Sequence[Any]]
 
@@ -97,6 +106,8 @@ def _rotations(q: Array, core: tuple[int, ...]) -> Array:
 
 
 ROTATION_MATRICES = Domain((4,), _rotations)
+# n perpendicular unit axes (the first rows of a rotation matrix), for Davenport angles.
+FRAMES = Domain((4,), lambda q, core: twins.to_matrix(q)[..., : core[0], :])
 
 
 # ---------------------------------------------------------------- the fuzz's bounds
@@ -151,6 +162,28 @@ def _from_matrix_bound(args: Mapping[str, Array], results: Sequence[Array]) -> l
     return [scale[..., None]]
 
 
+def _from_davenport_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # A product of versors of sin and cos of θ/2, θ known to rounding.
+    return [1 + np.sum(np.abs(args["angles"]), axis=-1, keepdims=True)]
+
+
+def _to_davenport_bound(order: str, seq: str | None = None) -> Bound:
+    """atan2(b, a) and atan2(d, c) are as accurate as (a, b) and (c, d) are large
+    beside the whole, ‖(a, b, c, d)‖; π for λ and the reduction to [−π, π). The
+    axes are the operand, or those of ``seq``."""
+
+    def bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+        axes = args["axes"] if seq is None else twins._basis_axes(seq, np.float64)
+        (a, b, c, d), _, _ = twins.davenport_parts(args["q"], axes, order)
+        whole = np.sqrt(a * a + b * b + c * c + d * d)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            size = np.pi + whole / np.hypot(a, b) + whole / np.hypot(c, d)
+        unit = 180 / np.pi if "degrees" in args else 1.0
+        return [unit * np.where(np.isnan(size), np.inf, size)[..., None]]
+
+    return bound
+
+
 def _vector_bound(operand: str) -> Bound:
     """Three terms the size of ``operand`` (the vector being rotated) add up."""
     return lambda args, results: [3 * largest(args[operand])]
@@ -170,10 +203,44 @@ class Row:
     bound: Bound | None = largest_component
     domain: Mapping[str, Domain] = field(default_factory=dict)  # where normal numbers are wrong
     also: Mapping[str, Core] = field(default_factory=dict)  # other core shapes an operand takes
+    fixed: Mapping[str, Any] = field(default_factory=dict)  # non-array arguments, by keyword
+    constants: Mapping[str, Any] = field(default_factory=dict)  # inputs not taken as operands
+    inputs: tuple[str, ...] = ()  # the gufunc's inputs by name, where constants are among them
+    dimensions: Mapping[str, int] = field(default_factory=dict)  # named dimensions fixed
+    sizes: tuple[int, ...] = (3, 1, 0)  # the sizes of named dimensions worth trying
 
     @property
     def name(self) -> str:
         return self.function.__name__
+
+    def call(self, *operands: Any, **kwargs: Any) -> Any:
+        """The function on these operands (positional, in order) and the fixed arguments."""
+        return self._bound(self.function, operands, kwargs)
+
+    def call_twin(self, *operands: Any, **kwargs: Any) -> Any:
+        """The twin on these operands and the fixed arguments."""
+        return self._bound(self.twin, operands, kwargs)
+
+    def _bound(self, f: Callable[..., Any], operands: Sequence[Any], kwargs: Any) -> Any:
+        if not self.fixed:
+            return f(*operands, **kwargs)
+        return f(**dict(zip(self.operands, operands, strict=False)), **self.fixed, **kwargs)
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        """The gufunc's inputs, by name."""
+        return self.inputs or self.operands
+
+    def gufunc_inputs(self, operands: Sequence[Any]) -> tuple[Any, ...]:
+        """The gufunc's inputs for these operands: the constants put in their places."""
+        values = iter(operands)
+        return tuple(
+            self.constants[n] if n in self.constants else next(values) for n in self.input_names
+        )
+
+    def call_gufunc(self, *operands: Any, **kwargs: Any) -> Any:
+        """The gufunc called directly, on these operands and the constants."""
+        return self.gufunc(*self.gufunc_inputs(operands), **kwargs)
 
     @cached_property
     def _parameters(self) -> Mapping[str, inspect.Parameter]:
@@ -183,7 +250,9 @@ class Row:
     def operands(self) -> tuple[str, ...]:
         """The positional parameters, in order: the gufunc's inputs."""
         positional = (inspect.Parameter.POSITIONAL_ONLY, inspect.Parameter.POSITIONAL_OR_KEYWORD)
-        return tuple(n for n, p in self._parameters.items() if p.kind in positional)
+        return tuple(
+            n for n, p in self._parameters.items() if p.kind in positional and n not in self.fixed
+        )
 
     @cached_property
     def optional(self) -> frozenset[str]:
@@ -200,11 +269,18 @@ class Row:
 
     @cached_property
     def _signature(self) -> tuple[tuple[Core, ...], tuple[Core, ...]]:
-        return parse_signature(self.gufunc.signature)
+        inputs, results = parse_signature(self.gufunc.signature)
+
+        def fix(core: Core) -> Core:
+            return tuple(self.dimensions.get(d, d) if isinstance(d, str) else d for d in core)
+
+        return tuple(map(fix, inputs)), tuple(map(fix, results))
 
     @property
     def cores(self) -> tuple[Core, ...]:
-        return self._signature[0]
+        """The operands' core shapes (those of the gufunc's inputs that are operands)."""
+        inputs = zip(self.input_names, self._signature[0], strict=True)
+        return tuple(core for name, core in inputs if name not in self.constants)
 
     @property
     def result_cores(self) -> tuple[Core, ...]:
@@ -245,7 +321,7 @@ class Row:
         """Sizes of the named dimensions worth trying (several, 1 and 0), or one empty choice."""
         if not self.dimension_names:
             return [{}]
-        return [{name: size for name in self.dimension_names} for size in (3, 1, 0)]
+        return [{name: size for name in self.dimension_names} for size in self.sizes]
 
     def sample(
         self,
@@ -310,12 +386,51 @@ ROWS: dict[str, Row] = {
             domain={"m": ROTATION_MATRICES},
             also={"m": (4, 4)},
         ),
+        Row(
+            qn.from_davenport,
+            _gufuncs.from_davenport_extrinsic,
+            twins.from_davenport,
+            bound=_from_davenport_bound,
+            domain={"axes": FRAMES},
+            fixed={"order": "extrinsic"},
+            sizes=(3, 1),
+        ),
+        Row(
+            qn.to_davenport,
+            _gufuncs.to_davenport_extrinsic,
+            twins.to_davenport,
+            bound=_to_davenport_bound("extrinsic"),
+            domain={"axes": FRAMES},
+            fixed={"order": "extrinsic"},
+        ),
+        Row(
+            qn.from_euler,
+            _gufuncs.from_davenport_intrinsic,
+            twins.from_euler,
+            bound=_from_davenport_bound,
+            fixed={"seq": "ZYX"},
+            constants={"axes": twins._basis_axes("ZYX", np.float32)},
+            inputs=("axes", "angles"),
+            dimensions={"n": 3},
+        ),
+        Row(
+            qn.to_euler,
+            _gufuncs.to_davenport_intrinsic,
+            twins.to_euler,
+            bound=_to_davenport_bound("intrinsic", "ZXZ"),
+            fixed={"seq": "ZXZ"},
+            constants={"axes": twins._basis_axes("ZXZ", np.float32)},
+            inputs=("q", "axes"),
+        ),
         Row(qn.from_xyzw, _gufuncs.from_xyzw, twins.from_xyzw, bound=None),
         Row(qn.to_xyzw, _gufuncs.to_xyzw, twins.to_xyzw, bound=None),
     ]
 }
 NAMES = sorted(ROWS)
-BY_GUFUNC = {row.gufunc: row for row in ROWS.values()}
+# A row of each gufunc: one whose operands are its inputs where there is one (not
+# one that makes some of them itself).
+BY_GUFUNC = {row.gufunc: row for row in ROWS.values() if row.constants}
+BY_GUFUNC |= {row.gufunc: row for row in ROWS.values() if not row.constants}
 
 
 def public_functions() -> set[str]:
@@ -339,7 +454,7 @@ def _as_pairs(ufunc: np.ufunc, values: Any) -> Any:
     it is, to see it refused."""
     if not isinstance(values, tuple):
         return values
-    names = [name for name, _ in BY_GUFUNC[ufunc].form] + ["extra"] * len(values)
+    names = [*BY_GUFUNC[ufunc].input_names, *["extra"] * len(values)]
     return tuple(zip(names, values, strict=False))
 
 

@@ -8,7 +8,7 @@ error in ULPs. The oracle is the mathematics, not the kernels' order of
 operations, so a correct rewrite of a kernel (FMA, SIMD, another grouping of
 terms) keeps these tests passing as long as it stays within the bounds.
 
-Two ways of counting ULPs (see oracle.ulp_error):
+Three ways of counting ULPs (see oracle.ulp_error):
 
 * ``largest``: ULPs of the result's largest component. For results whose
   components cancel (a product, a rotation, a matrix entry such as
@@ -17,6 +17,9 @@ Two ways of counting ULPs (see oracle.ulp_error):
 * ``each``: ULPs of every component's own magnitude, for results that are
   products of accurately computed factors (q_i / ‖q‖, sin(θ/2) û_i, θ û_i):
   every component, however small, keeps its relative accuracy.
+* ``of=π``: ULPs of π, an absolute error, for angles: Euler angles are sums
+  and differences of polar angles of up to π, so a small one is only as
+  accurate as π is.
 
 The bounds were set from the worst error measured on these samples and on
 100 times as many (``python tests/test_accuracy.py 16000`` prints both), with
@@ -41,6 +44,13 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     to_matrix                   3.20 /  4.56          3.05 /  4.32        6
     to_homogeneous (block)      3.22 /  4.30          3.28 /  4.49        6
     from_matrix                 1.73 /  2.41          1.87 /  2.24        3.5
+    from_euler                  1.99 /  2.34*         1.77 /  2.63*       3.5
+    from_davenport              3.06 /  3.46*         2.97 /  2.28*       4.5
+    to_euler (ULPs of π)        2.09 /  2.93*         1.86 /  2.28*       4
+    to_euler proper             1.75 /  1.98*         1.85 /  2.26*       3.5
+    to_davenport                2.74 /  3.12*         2.96 /  3.42*       4.5
+
+(* on 3000 samples, not 16000.)
 """
 
 from __future__ import annotations
@@ -221,6 +231,47 @@ class Case:
     each: bool  # ULPs of every component (else of the largest one)
     bound: dict[np.dtype[Any], float]
     why: str
+    of: float | None = None  # ULPs of this value (absolute errors), for angles: π
+
+
+def sample_euler_rotations(rng, n, dtype, seq):
+    """Rotations by uniformly random angles about ``seq``, of random norm, the second
+    angle at least 1/4 from gimbal lock: within δ of it the first and third
+    angles' condition number grows as 1/sin δ, which no fixed bound covers (the
+    agreement with SciPy near the lock is tested in test_euler.py)."""
+    low, high = (0.0, np.pi) if seq[0].lower() == seq[2].lower() else (-np.pi / 2, np.pi / 2)
+    a = rng.uniform(-np.pi, np.pi, (n, 3))
+    a[:, 1] = rng.uniform(low + 0.25, high - 0.25, n)
+    norms = 10.0 ** rng.uniform(-3, 3, (n, 1))
+    return ((qn.from_euler(seq, a) * norms).astype(dtype),)
+
+
+def sample_frames(rng, n, dtype, count=3):
+    """``count`` perpendicular unit axes, the rows of a rotation matrix, not unit after
+    a random scaling."""
+    frames = np.stack(
+        [oracle.rounded(oracle.to_matrix(item), F64) for item in rotations(rng, n, dtype)]
+    )
+    return (frames[:, :count] * rng.uniform(0.5, 2, (n, count, 1))).astype(dtype)
+
+
+def sample_from_davenport(rng, n, dtype):
+    count = rng.integers(1, 4)
+    return sample_frames(rng, n, dtype, count), rng.uniform(
+        -2 * np.pi, 2 * np.pi, (n, count)
+    ).astype(dtype)
+
+
+def sample_to_davenport(rng, n, dtype):
+    axes = sample_frames(rng, n, dtype)
+    q = rotations(rng, n, dtype)
+    second = qn.to_davenport(q, axes, "e")[:, 1]
+    keep = np.abs(np.abs(second) - np.pi / 2) > 0.25  # away from gimbal lock
+    return q[keep].astype(dtype), axes[keep]
+
+
+_ZYX = np.eye(3)[[2, 1, 0]]
+_ZXZ = np.eye(3)[[2, 0, 2]]
 
 
 def _axis_angle(q):
@@ -427,6 +478,60 @@ CASES = [
         "amplified; against the quaternion of the nearest rotation",
     ),
     Case(
+        "from_euler",
+        lambda rng, n, d: (rng.uniform(-2 * np.pi, 2 * np.pi, (n, 3)).astype(d),),
+        lambda a: qn.from_euler("ZYX", a),
+        lambda a: oracle.from_davenport(_ZYX, False, a),
+        False,
+        {F64: 3.5, F32: 3.5},
+        "three versors of cos and sin of exact half angles, multiplied: two "
+        "Hamilton products of unit quaternions, whose components are at most 1",
+    ),
+    Case(
+        "from_davenport",
+        sample_from_davenport,
+        lambda axes, a: qn.from_davenport(axes, "extrinsic", a),
+        lambda axes, a: oracle.from_davenport(axes, True, a),
+        False,
+        {F64: 4.5, F32: 4.5},
+        "as from_euler, with each axis normalized first (one rounded reciprocal of a "
+        "norm per axis)",
+    ),
+    Case(
+        "to_euler",
+        lambda rng, n, d: sample_euler_rotations(rng, n, d, "xyz"),
+        lambda q: qn.to_euler(q, "xyz"),
+        lambda q: oracle.to_davenport(q, np.eye(3), True),
+        False,
+        {F64: 4, F32: 4},
+        "atan2 of components of one product of q with a rotation by π/4: a few "
+        "roundings of the largest angle; at 10^-3 from gimbal lock the outer angles' "
+        "condition number is about 10^3 relative to that angle, which the bound "
+        "does not cover, so that case is its own",
+        of=np.pi,
+    ),
+    Case(
+        "to_euler proper",
+        lambda rng, n, d: sample_euler_rotations(rng, n, d, "ZXZ"),
+        lambda q: qn.to_euler(q, "ZXZ"),
+        lambda q: oracle.to_davenport(q, _ZXZ, False),
+        False,
+        {F64: 3.5, F32: 3.5},
+        "as to_euler; for a proper Euler sequence λ = 0 and no product is needed",
+        of=np.pi,
+    ),
+    Case(
+        "to_davenport",
+        sample_to_davenport,
+        lambda q, axes: qn.to_davenport(q, axes, "extrinsic"),
+        lambda q, axes: oracle.to_davenport(q, axes, True),
+        False,
+        {F64: 4.5, F32: 4.5},
+        "as to_euler, with the axes normalized and λ = atan2(n3·(n1×n2), n3·n1) "
+        "rounded: a few more roundings of the angles",
+        of=np.pi,
+    ),
+    Case(
         "from_xyzw",
         lambda rng, n, d: (quaternions(rng, n, d),),
         qn.from_xyzw,
@@ -469,7 +574,7 @@ def measure(case: Case, dtype: np.dtype[Any], n: int, seed: int = 0) -> tuple[fl
                 oracle.ulp_error(got[index], flipped, dtype),
             )
         else:
-            error = oracle.ulp_error(got[index], exact, dtype, each=case.each)
+            error = oracle.ulp_error(got[index], exact, dtype, each=case.each, of=case.of)
         if error > worst:
             worst, where = error, index
     return worst, where, tuple(x[where] for x in inputs)

@@ -7,7 +7,7 @@ import re
 import numpy as np
 import pytest
 from numpy.testing import assert_array_equal
-from registry import NAMES, ROWS, as_tuple
+from registry import NAMES, ROWS, SIZE, as_tuple, concrete
 
 import quaternio as qn
 
@@ -41,14 +41,14 @@ def test_lazy_and_equal_to_numpy(rng, name):
     for form in row.forms:
         arrays = row.sample(rng, (40,), form=form)
         for kwargs in options:
-            expected = as_tuple(row.function(*arrays, **kwargs))
-            check_lazy_call(row.function, [lazy(a) for a in arrays], kwargs, expected)
+            expected = as_tuple(row.call(*arrays, **kwargs))
+            check_lazy_call(row.call, [lazy(a) for a in arrays], kwargs, expected)
     # Dask in any one slot, NumPy single items in the others, broadcast against it
     if len(row.form) > 1:
         for k in range(len(row.form)):
             arrays = row.sample(rng, [(40,) if i == k else () for i in range(len(row.form))])
             operands = [lazy(a) if i == k else a for i, a in enumerate(arrays)]
-            check_lazy_call(row.function, operands, {}, as_tuple(row.function(*arrays)))
+            check_lazy_call(row.call, operands, {}, as_tuple(row.call(*arrays)))
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -59,17 +59,18 @@ def test_bad_shapes_and_out_are_caught_before_dask_runs(rng, name):
             if not core or not isinstance(core[-1], int):
                 continue
             arrays = [lazy(a) for a in row.sample(rng, (10,))]
-            arrays[k] = da.zeros((10, *core[:-1], core[-1] + 1), chunks=5)
+            sizes = {name: SIZE for name in row.dimension_names}
+            arrays[k] = da.zeros((10, *concrete(core[:-1], sizes), core[-1] + 1), chunks=5)
             shapes = re.escape(row.accepted_shapes(operand))
             with pytest.raises(
                 ValueError, match=rf"^{operand} must have shape {shapes}; got shape"
             ):
-                row.function(*arrays)
+                row.call(*arrays)
     if row.takes_out:
         arrays = row.sample(rng, (10,))
-        out = np.empty_like(row.function(*arrays))
+        out = np.empty_like(row.call(*arrays))
         with pytest.raises(TypeError, match="out= is not supported with Dask"):
-            row.function(*[lazy(a) for a in arrays], out=out)
+            row.call(*[lazy(a) for a in arrays], out=out)
 
 
 def test_float32_stays_float32(rng):

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from registry import NAMES, ROWS, SCALARS, Sub, single_path
+from registry import NAMES, ROWS, SCALARS, SIZE, Row, Sub, concrete, single_path
 
 import quaternio as qn
 from quaternio import Quaternion, _gufuncs
@@ -76,12 +76,21 @@ def test_module_functions_on_one_item_match_the_gufunc(rng, name, dtype):
             args = [np.asarray(a, dtype=dtype) for a in args]
             # The gufunc on a batch of one, then the batch axis dropped, is the reference.
             batch = [a[np.newaxis] for a in args]
-            expected = ufunc_item(row.gufunc, batch)
+            expected = ufunc_item(row.call_gufunc, batch)
             with np.errstate(all="warn"):
-                got, got_warnings = outcome(lambda args=args: row.function(*args))
-                _, expected_warnings = outcome(lambda batch=batch: row.gufunc(*batch))
+                got, got_warnings = outcome(lambda args=args: row.call(*args))
+                _, expected_warnings = gufunc_outcome(row, batch)
             assert_identical(got, expected)
             assert got_warnings == expected_warnings
+
+
+def gufunc_outcome(row: Row, batch: list[Any]) -> tuple[Any, list[tuple[type, str]]]:
+    """The gufunc's result and warnings, with the conditions its kernel reported
+    as the UserWarnings the module functions give for them."""
+    _gufuncs.take_conditions()
+    result, caught = outcome(lambda: row.call_gufunc(*batch))
+    conditions = [(UserWarning, message) for message in _gufuncs.take_conditions() or ()]
+    return result, caught + conditions
 
 
 def ufunc_item(ufunc: np.ufunc, batch: list[Any]) -> Any:
@@ -93,15 +102,16 @@ def ufunc_item(ufunc: np.ufunc, batch: list[Any]) -> Any:
 @pytest.mark.parametrize("name", NAMES)
 def test_module_functions_raise_under_errstate_as_the_gufunc_does(name):
     row = ROWS[name]
-    args = [np.full(core, np.inf) for _, core in row.form]
+    sizes = {name: SIZE for name in row.dimension_names}
+    args = [np.full(concrete(core, sizes), np.inf) for _, core in row.form]
     with np.errstate(all="raise"):
         try:
-            row.gufunc(*[a[np.newaxis] for a in args])
+            row.call_gufunc(*[a[np.newaxis] for a in args])
         except FloatingPointError:
             with pytest.raises(FloatingPointError):
-                row.function(*args)
+                row.call(*args)
         else:
-            row.function(*args)  # must not raise either
+            row.call(*args)  # must not raise either
 
 
 @pytest.mark.parametrize("scalar", [float, np.float64, np.float32])
@@ -115,8 +125,8 @@ def test_scalar_operands_keep_numpys_promotion(rng, name, dtype, scalar):
         for a, (_, core) in zip(row.sample(rng, ()), row.form, strict=True)
     ]
     batch = [a[np.newaxis] if isinstance(a, np.ndarray) else a for a in args]
-    expected = ufunc_item(row.gufunc, batch)
-    assert_identical(row.function(*args), expected)
+    expected = ufunc_item(row.call_gufunc, batch)
+    assert_identical(row.call(*args), expected)
     # ... whose dtype is the one the validating path picks for the same inputs.
     operands = [(n, a, core) for a, (n, core) in zip(args, row.form, strict=True)]
     assert expected.dtype == prepare(*operands).dtype
@@ -155,7 +165,11 @@ def test_single_path_declines_scalars_and_subclasses_in_any_slot(rng, name):
             wrong = [*(SCALARS.values() if core else []), args[k].view(Sub)]
             for value in wrong:
                 others[k] = value
-                assert single_path(row.gufunc, tuple(others)) is None, (row.name, k, value)
+                assert single_path(row.gufunc, row.gufunc_inputs(others)) is None, (
+                    row.name,
+                    k,
+                    value,
+                )
 
 
 # ---------------------------------------------------------------- Quaternion objects

@@ -23,6 +23,7 @@ from __future__ import annotations
 import ast
 import os
 import pathlib
+import warnings
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -262,21 +263,16 @@ def _text(core: Core) -> str:
 def calls(draw: st.DrawFn, name: str) -> Call:
     row = ROWS[name]
     form = draw(st.sampled_from(row.forms))  # other core shapes, optional operands left out
-    signature = ",".join(_text(core) for _, core in form) + "->()"
+    # The named dimensions' sizes among those the function takes, then the batches.
+    sizes = {d: draw(st.sampled_from(row.sizes)) for d in row.dimension_names}
+    cores = [concrete(core, sizes) for _, core in form]
+    signature = ",".join(_text(core) for core in cores) + "->()"
     drawn = draw(
         hnp.mutually_broadcastable_shapes(
             signature=signature, max_dims=3, max_side=3, min_side=draw(st.sampled_from([1, 0]))
         )
     )
     shapes = list(drawn.input_shapes)
-    # The sizes the named dimensions were given, read off the shapes drawn.
-    sizes = {
-        d: shape[len(shape) - len(core) + i]
-        for (_, core), shape in zip(form, shapes, strict=True)
-        for i, d in enumerate(core)
-        if isinstance(d, str)
-    }
-    cores = [concrete(core, sizes) for _, core in form]
     dtypes = [draw(st.sampled_from([F64, F32])) for _ in form]
     values = [
         draw(operands(s, c, d, row.domain.get(n)))
@@ -332,8 +328,10 @@ def _invoke(call: Call, out: np.ndarray | None = None) -> tuple[Any, ...]:
         kwargs["degrees"] = call.degrees
     if out is not None:
         kwargs["out"] = out
-    with np.errstate(all="ignore"):
-        return as_tuple(call.row.function(*call.operands, **kwargs))
+    # Conditions (gimbal lock) warn as tests/test_euler.py checks; here only values count.
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        return as_tuple(call.row.call(*call.operands, **kwargs))
 
 
 def _twin(call: Call) -> tuple[np.ndarray, ...]:
@@ -341,7 +339,7 @@ def _twin(call: Call) -> tuple[np.ndarray, ...]:
     with np.errstate(all="ignore"):
         args = [np.asarray(a).astype(call.dtype) for a in call.operands]
         kwargs = {} if call.degrees is None else {"degrees": call.degrees}
-        result = call.row.twin(*args, **kwargs)
+        result = call.row.call_twin(*args, **kwargs)
     return tuple(np.asarray(r) for r in as_tuple(result))
 
 
@@ -376,6 +374,8 @@ def _check_agreement(call: Call, got: tuple[Any, ...], expected: tuple[np.ndarra
                 name: np.asarray(a).astype(dtype).astype(F64)
                 for (name, _), a in zip(call.form, call.operands, strict=True)
             }
+            if call.degrees:
+                args["degrees"] = np.True_
             scales = row.bound(args, [_flat(call, e) for e in expected])
     for k, (g, e) in enumerate(zip(got, expected, strict=True)):
         g = np.asarray(g)

@@ -39,7 +39,7 @@ def test_every_public_function_has_a_row():
     assert public_functions() == set(ROWS)
     for name, row in ROWS.items():
         assert row.function is getattr(qn, name)
-        assert row.gufunc.nin == len(row.operands)
+        assert row.gufunc.nin == len(row.input_names)
         assert row.gufunc.nout == len(row.result_cores)
         assert row.takes_out == (row.gufunc.nout == 1)
 
@@ -87,7 +87,7 @@ def item_by_item(
         for a, b in zip(args, batches, strict=True):
             view = np.broadcast_to(a, batch + a.shape[len(b) :])
             single.append(np.array(view[index]))  # a contiguous copy; 0-d stays 0-d
-        items.append([np.asarray(r) for r in as_tuple(row.function(*single))])
+        items.append([np.asarray(r) for r in as_tuple(row.call(*single))])
     return tuple(
         np.array([item[k] for item in items]).reshape(batch + items[0][k].shape)
         for k in range(len(items[0]))
@@ -117,7 +117,7 @@ def test_broadcasting(rng, name):
             batches = [(5, 1), (3,), (1, 3)][: len(form)]
             args = row.sample(rng, batches, form=form, sizes=sizes)
             batch = np.broadcast_shapes(*batches)
-            check_same(row.function(*args), item_by_item(row, form, args, batch))
+            check_same(row.call(*args), item_by_item(row, form, args, batch))
 
 
 def test_mul_broadcasts_5_1_with_3():
@@ -131,7 +131,7 @@ def test_single_items_have_no_batch_axes(rng, name):
     row = ROWS[name]
     for form in row.forms:
         for sizes in row.size_choices():
-            results = as_tuple(row.function(*row.sample(rng, (), form=form, sizes=sizes)))
+            results = as_tuple(row.call(*row.sample(rng, (), form=form, sizes=sizes)))
             assert [np.shape(r) for r in results] == result_shapes(row, (), sizes)
 
 
@@ -160,11 +160,11 @@ def strided_views(a: np.ndarray) -> dict[str, np.ndarray]:
 def test_non_contiguous_inputs(rng, name, layout):
     row = ROWS[name]
     args = row.sample(rng, (6,))
-    expected = as_tuple(row.function(*args))
+    expected = as_tuple(row.call(*args))
     views = [strided_views(a)[layout] for a in args]
     for v, a in zip(views, args, strict=True):
         assert_array_equal(v, a)
-    check_same(row.function(*views), expected)
+    check_same(row.call(*views), expected)
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -172,8 +172,8 @@ def test_zero_stride_broadcast_inputs(rng, name):
     row = ROWS[name]
     singles = row.sample(rng, ())
     wide = [np.broadcast_to(a, (7, *a.shape)) for a in singles]
-    one = as_tuple(row.function(*singles))
-    check_same(row.function(*wide), tuple(np.broadcast_to(r, (7, *np.shape(r))) for r in one))
+    one = as_tuple(row.call(*singles))
+    check_same(row.call(*wide), tuple(np.broadcast_to(r, (7, *np.shape(r))) for r in one))
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -181,9 +181,9 @@ def test_zero_length_batches(rng, name):
     row = ROWS[name]
     for form in row.forms:
         sizes = row.size_choices()[0]
-        results = as_tuple(row.function(*row.sample(rng, (0,), form=form, sizes=sizes)))
+        results = as_tuple(row.call(*row.sample(rng, (0,), form=form, sizes=sizes)))
         assert [r.shape for r in results] == result_shapes(row, (0,), sizes)
-        results = as_tuple(row.function(*row.sample(rng, (2, 0), form=form, sizes=sizes)))
+        results = as_tuple(row.call(*row.sample(rng, (2, 0), form=form, sizes=sizes)))
         assert all(r.shape[:2] == (2, 0) for r in results)
 
 
@@ -195,9 +195,9 @@ def test_out_is_written_and_returned(rng, name):
     row = ROWS[name]
     for form in row.forms:
         args = row.sample(rng, (4, 3), form=form)
-        expected = as_tuple(row.function(*args))
+        expected = as_tuple(row.call(*args))
         out = np.full(result_shapes(row, (4, 3), {})[0], np.nan)
-        result = row.function(*args, out=out)
+        result = row.call(*args, out=out)
         assert result is out
         assert_array_equal(out, expected[0])
 
@@ -206,9 +206,9 @@ def test_out_is_written_and_returned(rng, name):
 def test_out_may_be_a_non_contiguous_view(rng, name):
     row = ROWS[name]
     args = row.sample(rng, (5,))
-    expected = as_tuple(row.function(*args))[0]
+    expected = as_tuple(row.call(*args))[0]
     storage = np.zeros((10, *expected.shape[1:]))
-    row.function(*args, out=storage[::2])
+    row.call(*args, out=storage[::2])
     assert_array_equal(storage[::2], expected)
     assert_array_equal(storage[1::2], 0)
 
@@ -223,8 +223,8 @@ def test_out_may_alias_an_input(rng, name):
         if core != row.out_core:
             continue
         args = row.sample(rng, (8,))
-        expected = row.function(*args)
-        row.function(*args, out=args[k])
+        expected = row.call(*args)
+        row.call(*args, out=args[k])
         assert_array_equal(args[k], expected)
 
 
@@ -233,7 +233,7 @@ def test_inputs_are_never_modified(rng, name):
     row = ROWS[name]
     args = row.sample(rng, (9,))
     copies = [a.copy() for a in args]
-    row.function(*args)
+    row.call(*args)
     for a, c in zip(args, copies, strict=True):
         assert_array_equal(a, c)
 
@@ -286,8 +286,11 @@ def test_operands_of_every_kind_in_every_slot(rng, kind):
         args = row.sample(rng, ())
         for k, (operand, core) in enumerate(row.form):
             for value, plain in kinds(args[k], core, kind):
-                expected = as_tuple(row.function(*args[:k], plain, *args[k + 1 :]))
-                got = as_tuple(row.function(*args[:k], value, *args[k + 1 :]))
+                # A matrix's changed entry may leave an operand's domain (Davenport
+                # axes no longer perpendicular): NaN then, on both sides alike.
+                with np.errstate(invalid="ignore"):
+                    expected = as_tuple(row.call(*args[:k], plain, *args[k + 1 :]))
+                    got = as_tuple(row.call(*args[:k], value, *args[k + 1 :]))
                 for i, (g, e) in enumerate(zip(got, expected, strict=True)):
                     if (problem := difference(g, e)) is not None:
                         what = f"{type(value).__name__} {np.shape(plain)}"
@@ -303,7 +306,7 @@ def test_operands_of_every_kind_in_every_slot(rng, kind):
 def test_dtype_is_kept(rng, name, dtype):
     row = ROWS[name]
     args = [a.astype(dtype) for a in row.sample(rng, (3,))]
-    for r in as_tuple(row.function(*args)):
+    for r in as_tuple(row.call(*args)):
         assert r.dtype == dtype
 
 
@@ -311,8 +314,8 @@ def test_dtype_is_kept(rng, name, dtype):
 def test_float32_results_are_float32_accurate(rng, name):
     row = ROWS[name]
     args = row.sample(rng, (50,))
-    f64 = as_tuple(row.function(*args))
-    f32 = as_tuple(row.function(*[a.astype(np.float32) for a in args]))
+    f64 = as_tuple(row.call(*args))
+    f32 = as_tuple(row.call(*[a.astype(np.float32) for a in args]))
     for a, b in zip(f32, f64, strict=True):
         scale = max(float(np.abs(b).max()), 1.0)
         np.testing.assert_allclose(a, b, rtol=0, atol=5e-6 * scale)
@@ -323,7 +326,7 @@ def test_integers_and_bools_compute_in_float64(rng, dtype):
     for row in ROWS.values():
         args = [np.abs(np.round(a)).astype(dtype) for a in row.sample(rng, (2,))]
         with np.errstate(invalid="ignore", divide="ignore"):  # zeros are degenerate input
-            assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float64)}
+            assert {r.dtype for r in as_tuple(row.call(*args))} == {np.dtype(np.float64)}
 
 
 def test_lists_and_python_numbers_compute_in_float64():
@@ -334,7 +337,9 @@ def test_lists_and_python_numbers_compute_in_float64():
 def test_float16_computes_in_float32(rng):
     for row in ROWS.values():
         args = [a.astype(np.float16) for a in row.sample(rng, (2,))]
-        assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float32)}
+        # float16's rounding leaves Davenport axes not quite perpendicular: NaN there.
+        with np.errstate(invalid="ignore"):
+            assert {r.dtype for r in as_tuple(row.call(*args))} == {np.dtype(np.float32)}
 
 
 def test_mixed_float32_and_float64_compute_in_float64(rng):
@@ -342,7 +347,7 @@ def test_mixed_float32_and_float64_compute_in_float64(rng):
         for k in range(len(row.form)):
             args = [a.astype(np.float32) for a in row.sample(rng, (2,))]
             args[k] = args[k].astype(np.float64)
-            assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float64)}
+            assert {r.dtype for r in as_tuple(row.call(*args))} == {np.dtype(np.float64)}
 
 
 def test_python_scalars_do_not_promote_float32(rng):
@@ -353,9 +358,9 @@ def test_python_scalars_do_not_promote_float32(rng):
             args: list[Any] = [a.astype(np.float32) for a in row.sample(rng, ())]
             for scalar in (0.5, 2):
                 args[k] = scalar
-                assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float32)}
+                assert {r.dtype for r in as_tuple(row.call(*args))} == {np.dtype(np.float32)}
                 if row.takes_degrees:
-                    results = as_tuple(row.function(*args, degrees=True))
+                    results = as_tuple(row.call(*args, degrees=True))
                     assert {r.dtype for r in results} == {np.dtype(np.float32)}
 
 

@@ -110,7 +110,7 @@ def function_cases(row: Row) -> tuple[list[Case], list[object]]:
     and every bad operand and bad ``out=`` the registry knows, each of which must
     raise.
     """
-    f = row.function
+    f = row.call
     rng = np.random.default_rng(20261215)
     single = row.sample(rng, ())
     float32 = [a.astype(np.float32) for a in single]

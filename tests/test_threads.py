@@ -65,7 +65,7 @@ P1 = Quaternion(Q2[0])
 def _function_calls(name: str, row: Row) -> dict[str, Callable[[], Any]]:
     """The calls of one function: each form, float32 on reversed views, one item
     against a batch, degrees=."""
-    f, args, args32 = row.function, INPUTS[name, ""], INPUTS32[name, ""]
+    f, args, args32 = row.call, INPUTS[name, ""], INPUTS32[name, ""]
     calls = {
         name: lambda: f(*args),
         f"{name} float32 reversed": lambda: f(*(a[::-1] for a in args32)),
@@ -188,7 +188,7 @@ def test_concurrent_calls_give_the_serial_results():
 
 def test_concurrent_calls_into_per_thread_out_arrays():
     with_out = {name: row for name, row in ROWS.items() if row.takes_out}
-    expected = {name: row.function(*INPUTS[name, ""]) for name, row in with_out.items()}
+    expected = {name: row.call(*INPUTS[name, ""]) for name, row in with_out.items()}
 
     def work(index: int) -> list[dict[str, Any]]:
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -199,7 +199,7 @@ def test_concurrent_calls_into_per_thread_out_arrays():
                     # float32 out for some threads: the float64 result is cast on writing
                     dtype = np.float32 if index % 2 else np.float64
                     out = np.full(expected[name].shape, np.nan, dtype=dtype)
-                    assert row.function(*INPUTS[name, ""], out=out) is out
+                    assert row.call(*INPUTS[name, ""], out=out) is out
                     written[name] = out
                 rounds.append(written)
             return rounds

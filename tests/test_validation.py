@@ -229,7 +229,7 @@ def test_bad_operand_is_named(rng, name, operand):
     args = row.sample(rng, ())
     k = row.operands.index(operand)
     check_all(
-        (label, lambda value=value: row.function(*args[:k], value, *args[k + 1 :]), error, pattern)
+        (label, lambda value=value: row.call(*args[:k], value, *args[k + 1 :]), error, pattern)
         for label, value, error, pattern in bad_operands(row, operand, args[k])
     )
 
@@ -246,7 +246,7 @@ def test_bad_out_is_named_and_left_untouched(rng, name):
             out[...] = 7
     before = [out.tobytes() for out in arrays]
     check_all(
-        (label, lambda out=out: row.function(*args, out=out), error, pattern)
+        (label, lambda out=out: row.call(*args, out=out), error, pattern)
         for label, out, error, pattern in cases
     )
     assert [out.tobytes() for out in arrays] == before
@@ -259,11 +259,11 @@ def test_batches_that_do_not_broadcast_are_named(rng, name):
     names = ", ".join(row.operands[:-1]) + " and " + row.operands[-1]
     shapes = re.escape(", ".join(str(a.shape) for a in args))
     pattern = rf"^{names} do not broadcast together: shapes {shapes}$"
-    out = np.full(np.shape(row.function(*[a[:1] for a in args])), 7.0)
+    out = np.full(np.shape(row.call(*[a[:1] for a in args])), 7.0)
     check_all(
         [
-            ("no out=", lambda: row.function(*args), ValueError, pattern),
-            ("out=", lambda: row.function(*args, out=out), ValueError, pattern),
+            ("no out=", lambda: row.call(*args), ValueError, pattern),
+            ("out=", lambda: row.call(*args, out=out), ValueError, pattern),
         ]
     )
     assert (out == 7.0).all()

@@ -340,3 +340,128 @@ def from_xyzw(a: Array) -> Array:
 
 def to_xyzw(q: Array) -> Array:
     return q[..., [1, 2, 3, 0]]
+
+
+# ---------------------------------------------------------------- euler
+
+# Consecutive Davenport axes must be perpendicular to within this cosine.
+_PERPENDICULAR = {np.dtype(np.float64): 1e-7, np.dtype(np.float32): 4e-6}
+# Gimbal lock: the middle angle of the proper Euler form within this of 0 or π.
+_LOCK = 1e-7
+
+
+def _basis_axes(seq: str, dtype: Any) -> Array:
+    return np.eye(3, dtype=dtype)[["xyz".index(a) for a in seq.lower()]]
+
+
+def _unit_rows(axes: Array) -> list[list[Array]]:
+    return [_unit_axis(axes[..., i, :], _constant(axes, 1)) for i in range(axes.shape[-2])]
+
+
+def _perpendicular(a: list[Array], b: list[Array]) -> Array:
+    cos = _dot(a, b)
+    return np.abs(cos) <= _PERPENDICULAR[cos.dtype]
+
+
+def from_davenport(axes: Array, order: str, angles: Array, degrees: bool = False) -> Array:
+    """q_n ⋯ q_2 q_1 (extrinsic) or q_1 q_2 ⋯ q_n (intrinsic), q_i the rotation by
+    angles[i] about axes[i]; NaN where an axis is not perpendicular to the next."""
+    if degrees:
+        angles = np.deg2rad(angles)
+    dtype = np.result_type(axes, angles)
+    q = np.zeros(4, dtype=dtype)
+    q[0] = 1
+    valid: Any = np.True_
+    previous = None
+    for i in range(axes.shape[-2]):
+        axis, angle = axes[..., i, :], angles[..., i]
+        u = _unit_axis(axis, angle)
+        if previous is not None:
+            valid = valid & (np.isnan(u[0]) | _perpendicular(previous, u))
+        e = from_axis_angle(axis, angle)
+        q = mul(e, q) if order[0] == "e" else mul(q, e)
+        previous = u
+    return np.where(valid[..., None], q, _constant(q, np.nan))
+
+
+def from_euler(seq: str, angles: Array, degrees: bool = False) -> Array:
+    """from_davenport about the coordinate axes of seq, lower case extrinsic."""
+    if len(seq) == 1:
+        angles = angles[..., None]
+    order = "extrinsic" if seq.islower() else "intrinsic"
+    return from_davenport(_basis_axes(seq, angles.dtype), order, angles, degrees)
+
+
+def davenport_parts(q: Array, axes: Array, order: str) -> tuple[list[Array], Array, Array]:
+    """(a, b, c, d), λ and whether λ < 0, of Bernardes and Viollet's general method.
+
+    With n1, n2, n3 the unit axes (n1 and n3 swapped for the intrinsic order),
+    λ = atan2(n3 · (n1 × n2), n3 · n1), folded to λ ≥ 0 by n2 → −n2, and
+    t = (cos λ/2, sin λ/2 n2) q: a = t_w, b = t·n1, c = t·n2, d = t·(n1 × n2).
+    """
+    n1, n2, n3 = _unit_rows(axes)
+    if order[0] != "e":
+        n1, n3 = n3, n1
+    nc = _cross(n1, n2)
+    lam = np.arctan2(_dot(n3, nc), _dot(n3, n1))
+    flip = lam < -8 * np.finfo(lam.dtype).eps  # lambda within rounding of 0 is 0
+
+    n2 = [np.where(flip, -c, c) for c in n2]
+    nc = [np.where(flip, -c, c) for c in nc]
+    lam = np.abs(lam)
+    s, _ = _rescaled(_parts(q))
+    ql = _stack([np.cos(lam / 2), *(np.sin(lam / 2) * c for c in n2)])
+    t = _parts(mul(ql, _stack(s)))
+    return [t[0], _dot(t[1:], n1), _dot(t[1:], n2), _dot(t[1:], nc)], lam, flip
+
+
+def _wrapped(x: Array) -> Array:
+    """x in [−π, π), as SciPy states its ranges: (x + π) mod 2π − π, floored."""
+    pi = _constant(x, np.pi)
+    return np.mod(x + pi, 2 * pi) - pi
+
+
+def to_davenport(q: Array, axes: Array, order: str, degrees: bool = False) -> Array:
+    """The angles of from_davenport's three rotations, in SciPy's ranges.
+
+    middle = 2 atan2(‖(c, d)‖, ‖(a, b)‖); the outer angles atan2(b, a) ∓ atan2(d, c)
+    (the first with −, the third with + for the extrinsic order; swapped for the
+    intrinsic one); the second middle − λ (negated if λ was). Gimbal lock (middle
+    within 1e-7 of 0 or π): the third angle 0, the first 2 atan2(b, a) near 0 and
+    ∓2 atan2(d, c) near π. Zero or infinite q, NaN axes or axes not perpendicular
+    to the next: NaN.
+    """
+    (a, b, c, d), lam, flip = davenport_parts(q, axes, order)
+    extrinsic = order[0] == "e"
+    half_sum, half_diff = np.arctan2(b, a), np.arctan2(d, c)
+    middle = 2 * np.arctan2(np.hypot(c, d), np.hypot(a, b))
+    near_zero = np.abs(middle) <= _LOCK
+    near_pi = np.abs(middle - _constant(middle, np.pi)) <= _LOCK
+    locked = near_zero | near_pi
+    locked_first = np.where(near_zero, 2 * half_sum, 2 * (-half_diff if extrinsic else half_diff))
+    first = np.where(
+        locked, locked_first, half_sum - half_diff if extrinsic else half_sum + half_diff
+    )
+    third = np.where(locked, 0, half_sum + half_diff if extrinsic else half_sum - half_diff)
+    second = _wrapped(middle - lam)
+    angles = _stack(
+        [_wrapped(first), np.where(flip, -second, second), _wrapped(third.astype(a.dtype))]
+    )
+    n = _unit_rows(axes)
+    parts = _parts(q)
+    valid = (
+        functools.reduce(np.logical_and, [np.isfinite(c) for c in parts])
+        & functools.reduce(np.logical_or, [c != 0 for c in parts])
+        & ~np.isnan(n[0][0])
+        & ~np.isnan(n[1][0])
+        & ~np.isnan(n[2][0])
+        & _perpendicular(n[0], n[1])
+        & _perpendicular(n[1], n[2])
+    )
+    angles = np.where(valid[..., None], angles, _constant(angles, np.nan))
+    return np.rad2deg(angles) if degrees else angles
+
+
+def to_euler(q: Array, seq: str, degrees: bool = False) -> Array:
+    order = "extrinsic" if seq.islower() else "intrinsic"
+    return to_davenport(q, _basis_axes(seq, q.dtype), order, degrees)

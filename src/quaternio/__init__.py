@@ -17,9 +17,10 @@ True
 from typing import TYPE_CHECKING
 
 # The module functions, one private module per family (each lists its own in __all__).
-from . import _algebra, _conversions, _rotation
+from . import _algebra, _conversions, _euler, _rotation
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
+from ._euler import *  # noqa: F403
 from ._quaternion import Quaternion as Quaternion  # `as`: re-exported, for type checkers
 from ._quaternion import i as i
 from ._quaternion import j as j
@@ -40,4 +41,5 @@ if not TYPE_CHECKING:
         *_algebra.__all__,
         *_rotation.__all__,
         *_conversions.__all__,
+        *_euler.__all__,
     ]

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike
 
 from . import _gufuncs
 from ._docstrings import fill
-from ._validation import MATRIX3, MATRIX4, FloatArray, as_array, call
+from ._validation import MATRIX3, MATRIX4, FloatArray, as_array, call, in_degrees
 
 __all__ = [
     "from_axis_angle",
@@ -163,11 +163,8 @@ def to_rotvec(q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = N
     >>> to_rotvec([0, 0, 0, 1], degrees=True)
     array([  0.,   0., 180.])
     """
-    result: FloatArray = call(_gufuncs.to_rotvec, out, ("q", q))
-    if not degrees:
-        return result
-    # In place on a fresh (or the caller's) array; a lazy Dask result has no place.
-    return np.rad2deg(result, out=result) if isinstance(result, np.ndarray) else np.rad2deg(result)
+    result = call(_gufuncs.to_rotvec, out, ("q", q))
+    return in_degrees(result) if degrees else result
 
 
 @fill(_gufuncs.to_matrix)

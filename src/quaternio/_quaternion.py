@@ -21,7 +21,7 @@ from typing import Any, SupportsIndex, overload
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike
 
-from . import _algebra, _conversions, _rotation
+from . import _algebra, _conversions, _euler, _rotation
 from ._gufuncs import QuaternionBase
 from ._notation import format_quaternion, parse_quaternion
 from ._validation import (
@@ -254,6 +254,59 @@ class Quaternion(QuaternionBase):
         Quaternion(1 + 0i + 0j + 0k)
         """
         return cls._wrap(_conversions.from_matrix(m))
+
+    @classmethod
+    def from_euler(cls, seq: str, angles: ArrayLike, *, degrees: bool = False) -> Quaternion:
+        """The rotation by Euler angles about the axes of ``seq``; see :func:`quaternio.from_euler`.
+
+        Parameters
+        ----------
+        seq : str
+            One to three axes, lower case extrinsic (``"xyz"``), upper case intrinsic (``"ZYX"``).
+        angles : array_like, shape (..., len(seq))
+            Plain angles, shape ``(...)``, for a one-axis ``seq``.
+        degrees : bool, optional
+            Angles in degrees instead of radians (default ``False``).
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> Quaternion.from_euler("x", 180, degrees=True).isclose(Quaternion(0, 1, 0, 0))
+        True
+        """
+        return cls._wrap(_euler.from_euler(seq, angles, degrees=degrees))
+
+    @classmethod
+    def from_davenport(
+        cls, axes: ArrayLike, order: str, angles: ArrayLike, *, degrees: bool = False
+    ) -> Quaternion:
+        """The rotation by angles about axes in turn; see :func:`quaternio.from_davenport`.
+
+        Parameters
+        ----------
+        axes : array_like, shape (..., n, 3) or (3,)
+            One to three axes, each perpendicular to the next.
+        order : {"extrinsic", "intrinsic"}
+            About the fixed axes or about the moving body's.
+        angles : array_like, shape (..., n)
+            Plain angles, shape ``(...)``, for a single axis of shape ``(3,)``.
+        degrees : bool, optional
+            Angles in degrees instead of radians (default ``False``).
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> q = Quaternion.from_davenport([[0, 0, 1], [1, 0, 0]], "intrinsic", [90, 90], degrees=True)
+        >>> bool(np.allclose(q.rotate([1, 0, 0]), [0, 1, 0]))
+        True
+        """
+        return cls._wrap(_euler.from_davenport(axes, order, angles, degrees=degrees))
 
     # ---------------------------------------------------------------- views
 
@@ -566,6 +619,40 @@ class Quaternion(QuaternionBase):
         angle : ndarray, shape (...)
         """
         return _conversions.to_axis_angle(self._q, degrees=degrees)
+
+    def to_euler(self, seq: str, *, degrees: bool = False) -> FloatArray:
+        """The Euler angles about the axes of ``seq``; see :func:`quaternio.to_euler`.
+
+        Parameters
+        ----------
+        seq : str
+            Three axes, lower case extrinsic (``"xyz"``), upper case intrinsic (``"ZYX"``).
+        degrees : bool, optional
+            Return the angles in degrees.
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+        """
+        return _euler.to_euler(self._q, seq, degrees=degrees)
+
+    def to_davenport(self, axes: ArrayLike, order: str, *, degrees: bool = False) -> FloatArray:
+        """The Davenport angles about three axes; see :func:`quaternio.to_davenport`.
+
+        Parameters
+        ----------
+        axes : array_like, shape (..., 3, 3)
+            The axes as rows, each perpendicular to the next.
+        order : {"extrinsic", "intrinsic"}
+            About the fixed axes or about the moving body's.
+        degrees : bool, optional
+            Return the angles in degrees.
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+        """
+        return _euler.to_davenport(self._q, axes, order, degrees=degrees)
 
 
 def _indexed_axes(key: object) -> int:

@@ -360,6 +360,15 @@ def call(
     return result
 
 
+def in_degrees(result: FloatArray) -> FloatArray:
+    """A result's angles, in radians, converted to degrees: in place on a fresh
+    (or the caller's ``out=``) array; a lazy Dask result gets a lazy conversion."""
+    converted: FloatArray = (
+        np.rad2deg(result, out=result) if isinstance(result, np.ndarray) else np.rad2deg(result)
+    )
+    return converted
+
+
 def reported(stacklevel: int, run: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
     """``run(*args, **kwargs)``, then the conditions its kernels reported, as UserWarnings.
 

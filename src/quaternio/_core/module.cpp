@@ -1,5 +1,5 @@
 // The extension module quaternio._gufuncs: registers every row of the gufunc
-// tables (algebra.cpp, rotation.cpp, conversions.cpp; testing.cpp into the
+// tables (algebra.cpp, rotation.cpp, conversions.cpp, euler.cpp; testing.cpp into the
 // submodule _testing) as a NumPy gufunc, their single-item fast paths in the
 // dict `single` (gufunc -> function, see single.hpp), take_conditions (the
 // kernels' warning channel), and QuaternionBase (quaternion_type.cpp).
@@ -108,7 +108,8 @@ int exec_module(PyObject* module)
     if (single == nullptr) return -1;
     int status = PyModule_AddObjectRef(module, "single", single);
     for (const qio::GufuncTable* table :
-         {&qio::algebra_gufuncs, &qio::rotation_gufuncs, &qio::conversion_gufuncs, &qio::testing_gufuncs}) {
+         {&qio::algebra_gufuncs, &qio::rotation_gufuncs, &qio::conversion_gufuncs, &qio::euler_gufuncs,
+          &qio::testing_gufuncs}) {
         PyObject* target = status == 0 ? table_module(module, *table) : nullptr;
         if (target == nullptr) status = -1;
         for (std::size_t i = 0; status == 0 && i < table->count; ++i) status = add_row(target, single, table->rows[i]);

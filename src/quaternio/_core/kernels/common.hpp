@@ -283,4 +283,13 @@ inline void sin_cos(float x, float& s, float& c)
 #endif
 }
 
+// The versor (cos(a/2), sin(a/2) u) of a rotation by a about the unit axis u
+// (as unit_axis gives it: NaN components give an all-NaN result, w included).
+template <class T> inline Quat<T> versor(const Vec3<T>& u, T angle)
+{
+    T s, c;
+    sin_cos(angle / T(2), s, c);
+    return {select(is_nan(u.x), u.x, c), u.x * s, u.y * s, u.z * s};
+}
+
 }  // namespace qio

@@ -11,11 +11,7 @@ namespace qio {
 // q = (cos(a/2), sin(a/2) u) with u = axis / ||axis||; all NaN when u is.
 template <class T> inline void from_axis_angle(const Vec3<T>& axis, const T& angle, Quat<T>& r)
 {
-    const Vec3<T> u = unit_axis(axis, angle);
-    const T half = angle / T(2);
-    T s, c;
-    sin_cos(half, s, c);
-    r = {select(is_nan(u.x), u.x, c), u.x * s, u.y * s, u.z * s};
+    r = versor(unit_axis(axis, angle), angle);
 }
 
 // The inverse of from_axis_angle with the angle in [0, pi]: q and -q are the same

@@ -1,0 +1,153 @@
+// Kernels of the euler family: rotations as a sequence of rotations about given
+// axes, in both directions. Euler (and Tait-Bryan) angles are the case of the
+// coordinate axes; Davenport angles allow any three axes, each perpendicular to
+// the next (gufunc table: euler.cpp; Python: quaternio._euler; tests:
+// tests/test_euler.py).
+//
+// Orders: extrinsic rotations are about fixed axes, the first angle's rotation
+// applied first, so the quaternion is q3 q2 q1; intrinsic rotations are about
+// the axes of the moving body, q = q1 q2 q3. An intrinsic sequence is the
+// extrinsic one with the axes (and angles) in reverse order.
+#pragma once
+
+#include "algebra.hpp"
+#include "common.hpp"
+
+namespace qio {
+
+// The order of a sequence, one gufunc per order (a string argument in Python).
+struct Order : Parameters {
+    bool extrinsic;
+};
+constexpr Order extrinsic_order{{}, true};
+constexpr Order intrinsic_order{{}, false};
+
+// Consecutive axes must be perpendicular to within this |cos| of their unit
+// vectors for the angles to be unique: SciPy's 1e-7 in double; in float, whose
+// rounding of unit axes alone is a few 1e-7, about 32 eps.
+template <class T> constexpr T perpendicular_tolerance = T(1e-7);
+template <> constexpr float perpendicular_tolerance<float> = 4e-6f;
+
+template <class T> inline bool perpendicular(const Vec3<T>& a, const Vec3<T>& b)
+{
+    return magnitude(dot(a, b)) <= magnitude(perpendicular_tolerance<T>);
+}
+
+// Gimbal lock: the middle angle of the proper Euler form within this of 0 or pi
+// (SciPy's threshold, in both precisions).
+template <class T> constexpr T lock_tolerance = T(1e-7);
+
+template <class T> inline Quat<T> product(const Quat<T>& p, const Quat<T>& q)
+{
+    Quat<T> r;
+    mul(p, q, r);
+    return r;
+}
+
+template <class T> inline Quat<T> all_nan(T nan) { return {nan, nan, nan, nan}; }
+
+// q of the rotations by angles[i] about axes[i] in turn (n = 0 gives the
+// identity). Each axis is normalized; a zero axis with a zero angle is no
+// rotation, with any other angle NaN with the invalid flag (as
+// from_axis_angle). Axes that are not perpendicular to the next one do not make
+// a Davenport sequence: NaN with the invalid flag.
+template <class T>
+inline void from_davenport(const Order& order, const Rows<Vec3<T>, 'n'>& axes, const Rows<T, 'n'>& angles, Quat<T>& r)
+{
+    Quat<T> q = {T(1), T(0), T(0), T(0)};
+    Vec3<T> previous = {T(0), T(0), T(0)};
+    bool valid = true;
+    for (npy_intp i = 0; i < axes.size(); ++i) {
+        const T angle = angles[i];
+        const Vec3<T> u = unit_axis(axes[i], angle);
+        valid = valid && (i == 0 || is_nan(u.x) || perpendicular(previous, u));
+        const Quat<T> e = versor(u, angle);
+        q = order.extrinsic ? product(e, q) : product(q, e);
+        previous = u;
+    }
+    // A rare case, so a branch: undefined() raises the flag only when taken.
+    r = valid ? q : all_nan(undefined<T>());
+}
+
+// x reduced to [-pi, pi), as (x + pi) mod 2 pi - pi with the floored modulo
+// (Python's %), which is how SciPy states its angle ranges.
+template <class T> inline T wrapped(T x)
+{
+    const T pi = T(3.14159265358979323846), two_pi = T(2 * 3.14159265358979323846);
+    const T m = std::fmod(x + pi, two_pi);
+    return select(order_key(m) < 0, m + two_pi, m) - pi;
+}
+
+// The three angles (a1, a2, a3) with q = the rotation of from_davenport(axes,
+// (a1, a2, a3)), after Bernardes and Viollet (2022, "Quaternion to Euler angles
+// conversion: a direct, general and computationally efficient method", PLoS ONE
+// 17(11)) in the general form SciPy uses for Davenport axes. For the extrinsic
+// order with unit axes n1, n2, n3 (intrinsic: n1 and n3 swapped) and
+// lambda = atan2(n3 . (n1 x n2), n3 . n1), the rotation by lambda about n2 turns
+// the sequence into a proper Euler one: with (a, b, c, d) the components of
+// (cos lambda/2, sin lambda/2 n2) q along 1, n1, n2, n1 x n2,
+//   middle = 2 atan2(hypot(c, d), hypot(a, b)),
+//   a1, a3 = atan2(b, a) -+ atan2(d, c)  (a3, a1 for the intrinsic order),
+// and a2 = middle - lambda. lambda < 0 is folded into n2 -> -n2 and a2 -> -a2
+// (SciPy's choice between the two sets of angles).
+// Ranges, as SciPy's: a1 and a3 in [-pi, pi), a2 in [0, pi] for proper Euler
+// axes (n1 = n3) and [-pi/2, pi/2] for Tait-Bryan ones (n1 x n2 = +-n3).
+// Gimbal lock (middle within 1e-7 of 0 or pi): a1 and a3 are not independent;
+// the third angle is set to zero, its share given to the first, and the
+// condition reported (a UserWarning). q need not be unit (every angle is a
+// ratio of its components) and is rescaled first, so none overflows. The zero
+// quaternion and infinite components: NaN with the invalid flag; NaN quietly;
+// axes not perpendicular to the next: NaN with the invalid flag.
+template <class T> inline void to_davenport(const Order& order, const Quat<T>& q, const Mat3<T>& axes, Vec3<T>& r)
+{
+    const T pi = T(3.14159265358979323846);
+    Vec3<T> n[3];
+    for (int i = 0; i < 3; ++i) n[i] = unit_axis(Vec3<T>{axes.m[i][0], axes.m[i][1], axes.m[i][2]}, T(1));
+    const Vec3<T> n1 = order.extrinsic ? n[0] : n[2], n3 = order.extrinsic ? n[2] : n[0];
+    Vec3<T> n2 = n[1];
+    Vec3<T> nc = cross(n1, n2);
+    T lambda = std::atan2(dot(n3, nc), dot(n3, n1));
+    // For proper Euler axes (n3 = n1) lambda is 0 but for rounding, whose sign
+    // must not choose the other set of angles: below a few rounding errors of
+    // the triple product it counts as 0.
+    const bool flip = order_key(lambda) < 0 && magnitude(lambda) > magnitude(T(8) * std::numeric_limits<T>::epsilon());
+    n2 = select(flip, scale(n2, T(-1)), n2);
+    nc = select(flip, scale(nc, T(-1)), nc);
+    lambda = std::fabs(lambda);
+    T sl, cl;
+    sin_cos(lambda / T(2), sl, cl);
+
+    Rescaling<T> scaling;
+    const Quat<T> s = rescaled(q, scaling);
+    const Quat<T> t = product(Quat<T>{cl, sl * n2.x, sl * n2.y, sl * n2.z}, s);
+    const Vec3<T> tv = vector_part(t);
+    const T a = t.w, b = dot(tv, n1), c = dot(tv, n2), d = dot(tv, nc);
+
+    const T half_sum = std::atan2(b, a), half_diff = std::atan2(d, c);
+    const T middle = T(2) * std::atan2(std::hypot(c, d), std::hypot(a, b));
+    const bool near_zero = magnitude(middle) <= magnitude(lock_tolerance<T>);
+    const bool near_pi = magnitude(middle - pi) <= magnitude(lock_tolerance<T>);
+    const bool locked = near_zero || near_pi;
+    // At the lock only a1 + a3 (near 0) or a1 - a3 (near pi) is defined.
+    const T locked_first = select(near_zero, T(2) * half_sum, T(2) * (order.extrinsic ? -half_diff : half_diff));
+    const T outer_first = order.extrinsic ? half_sum - half_diff : half_sum + half_diff;
+    const T outer_third = order.extrinsic ? half_sum + half_diff : half_sum - half_diff;
+    const T second = wrapped(middle - lambda);
+    r = {wrapped(select(locked, locked_first, outer_first)), select(flip, -second, second),
+         wrapped(select(locked, T(0), outer_third))};
+
+    const bool finite = is_finite(s.w) && is_finite(s.x) && is_finite(s.y) && is_finite(s.z);
+    const bool zero = is_zero(s.w) && is_zero(s.x) && is_zero(s.y) && is_zero(s.z);
+    const bool valid_axes = !is_nan(n[0].x) && !is_nan(n[1].x) && !is_nan(n[2].x) && perpendicular(n[0], n[1]) &&
+                            perpendicular(n[1], n[2]);
+    const bool valid = finite && !zero && valid_axes;
+    report(locked && valid, condition_gimbal_lock);
+    // Rare cases, so a branch: undefined() raises the flag only when taken.
+    if (!valid) {
+        const bool quiet = valid_axes && (is_nan(s.w) || is_nan(s.x) || is_nan(s.y) || is_nan(s.z));
+        const T nan = quiet ? std::numeric_limits<T>::quiet_NaN() : undefined<T>();
+        r = {nan, nan, nan};
+    }
+}
+
+}  // namespace qio
