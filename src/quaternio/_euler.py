@@ -31,9 +31,10 @@ class _Sequence(NamedTuple):
     extrinsic: bool
 
     def axes_like(self, operand: Any) -> np.ndarray:
-        """The axes in float32 for a float32 operand, else in float64: constants
-        that never change the computation's dtype."""
-        return self.axes[_FLOAT32 if getattr(operand, "dtype", None) == _FLOAT32 else _FLOAT64]
+        """The axes in float32 for a float32 (or float16) operand, else in float64:
+        constants that never change the computation's dtype."""
+        dtype = getattr(operand, "dtype", _FLOAT64)
+        return self.axes[_FLOAT32 if dtype.kind == "f" and dtype.itemsize <= 4 else _FLOAT64]
 
 
 _FLOAT32, _FLOAT64 = np.dtype(np.float32), np.dtype(np.float64)
