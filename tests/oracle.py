@@ -333,3 +333,54 @@ def ulp_error(got: Any, exact_values: Mp, dtype: Any, *, each: bool = False) -> 
             unit = ulp(max(abs(e) for e in flat_exact), dtype)
             errors = [abs(g - e) / unit for g, e in zip(flat_got, flat_exact, strict=True)]
     return float(max(errors))
+
+
+# ---------------------------------------------------------------- exp, log, power
+# A quaternion (w, u) with a = ‖u‖ > 0 is w + a i in the complex plane of 1 and
+# n = u / a (n² = −1), where exp, log and powers are mpmath's complex ones; the
+# result (re, im) is (re, im n). Where u = 0 the plane is any; the documented
+# choice for a negative real w is n = (±1, 0, 0) with the sign of x's zero.
+
+
+def _in_plane(q: Any) -> tuple[Any, Mp, list[Mp]]:
+    """The complex number w + ‖u‖ i and the unit n of the plane q lies in."""
+    raw = np.asarray(q, dtype=np.float64)
+    c = exact(q)
+    a = _length(c[1:])
+    if a != 0:
+        return mpmath.mpc(c[0], a), a, _scaled(c[1:], 1 / a)
+    x_sign = -1 if np.signbit(raw[1]) else 1
+    return mpmath.mpc(c[0], 0), a, [mpmath.mpf(x_sign), mpmath.mpf(0), mpmath.mpf(0)]
+
+
+def _from_plane(z: Any, n: Sequence[Mp]) -> list[Mp]:
+    return [mpmath.re(z), *_scaled(n, mpmath.im(z))]
+
+
+@at_high_precision
+def exp(q: Any) -> Mp:
+    # sin ‖u‖ and cos ‖u‖ need ‖u‖ to DPS digits after the point: as many more
+    # digits as ‖u‖ has before it.
+    size = float(np.max(np.abs(np.asarray(q, dtype=np.float64)[1:]), initial=1.0))
+    with mpmath.workdps(DPS + max(0, int(np.log10(size)) + 1)):
+        z, _, n = _in_plane(q)
+        return _from_plane(mpmath.exp(z), n)
+
+
+@at_high_precision
+def log(q: Any) -> Mp:
+    """The principal complex log: its imaginary part, the angle, is in [0, π]."""
+    z, _, n = _in_plane(q)
+    if mpmath.im(z) == 0 and mpmath.re(z) > 0:
+        return [mpmath.log(mpmath.re(z)), mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)]
+    return _from_plane(mpmath.log(z), n)
+
+
+@at_high_precision
+def power(q: Any, t: Any) -> Mp:
+    """The principal complex power z^t = exp(t log z)."""
+    z, _, n = _in_plane(q)
+    t = exact(t)
+    if t == 0:
+        return [mpmath.mpf(1), mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)]
+    return _from_plane(mpmath.power(z, t), n)

@@ -156,6 +156,35 @@ def _vector_bound(operand: str) -> Bound:
     return lambda args, results: [3 * largest(args[operand])]
 
 
+def _exp_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # e^w times cos a and sin(a)/a u, a = ‖u‖: the rounding of a (a few ε of a)
+    # moves each by up to a ε, and e^w's own rounding is relative.
+    q = args["q"]
+    with np.errstate(over="ignore"):
+        size = np.exp(q[..., 0]) * (1 + 2 * np.linalg.norm(q[..., 1:], axis=-1))
+    return [size[..., None]]
+
+
+def _log_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # ln ‖q‖ to a few ε absolute (its argument's relative rounding); θ n to a
+    # few ε of θ, which the largest vector component is at least θ/√3 of.
+    theta = np.linalg.norm(results[0][..., 1:], axis=-1, keepdims=True)
+    return [np.concatenate([np.ones_like(theta), np.repeat(theta, 3, axis=-1)], axis=-1)]
+
+
+def _power_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # ‖q‖ᵗ (cos tθ, sin tθ n): ‖q‖² rounds by a few ε, which pow raises to the
+    # t/2 (|t| ε relative), and the angle tθ rounds by a few ε of itself.
+    # At t = 2 the result is the product q q, with the product's bound.
+    q, t = args["q"], args["t"]
+    with np.errstate(all="ignore"):
+        length = twins.norm(q)
+        theta = np.arctan2(np.linalg.norm(q[..., 1:], axis=-1), q[..., 0])
+        size = (np.power(length, t) * (1 + np.abs(t) + np.abs(t * theta)))[..., None]
+        square = _mul_bound({"p": q, "q": q}, results)[0]
+    return [np.where((t == 2)[..., None], square, size)]
+
+
 # ---------------------------------------------------------------- the row
 
 
@@ -312,6 +341,10 @@ ROWS: dict[str, Row] = {
         ),
         Row(qn.from_xyzw, _gufuncs.from_xyzw, twins.from_xyzw, bound=None),
         Row(qn.to_xyzw, _gufuncs.to_xyzw, twins.to_xyzw, bound=None),
+        # exp, log, power of general quaternions
+        Row(qn.exp, _gufuncs.exp, twins.exp, bound=_exp_bound),
+        Row(qn.log, _gufuncs.log, twins.log, bound=_log_bound),
+        Row(qn.power, _gufuncs.power, twins.power, bound=_power_bound),
     ]
 }
 NAMES = sorted(ROWS)

@@ -41,6 +41,12 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     to_matrix                   3.20 /  4.56          3.05 /  4.32        6
     to_homogeneous (block)      3.22 /  4.30          3.28 /  4.49        6
     from_matrix                 1.73 /  2.41          1.87 /  2.24        3.5
+    exp                         2.85 /  5.01          2.66 /  4.56        6
+    exp, vector part            2.33 /  2.85          2.01 /  2.72        4
+    log                         1.94 /  2.87          1.93 /  2.81        3.5
+    log, vector part            1.75 /  3.33          2.32 /  3.44        4
+    power, |t| ≤ 1              1.95 /  4.46          2.50 /  4.09        6
+    power, |t| ≤ 8              11.54 / 25.02         13.60 / 30.60       36
 """
 
 from __future__ import annotations
@@ -443,6 +449,114 @@ CASES = [
         True,
         {F64: 0, F32: 0},
         "a permutation is exact",
+    ),
+]
+
+
+# ---------------------------------------------------------------- exp, log, power
+
+
+def sample_exp(rng, n, dtype, longest=np.pi):
+    """w in [−20, 20] and a vector part of length in (0, ``longest``], a third
+    tiny (from 10^-300, float32 10^-30, with w in [−1, 1] so that no component
+    of the result is subnormal)."""
+    u = vectors(rng, n, dtype, wide=False).astype(F64)
+    length = rng.uniform(0, longest, n)
+    w = rng.uniform(-20, 20, n)
+    third = n // 3
+    length[:third] = 10.0 ** rng.uniform(-WIDE[dtype], -1, third)
+    w[:third] = rng.uniform(-1, 1, third)
+    u *= (length / np.linalg.norm(u, axis=-1))[:, None]
+    return (np.concatenate([w[:, None], u], axis=-1).astype(dtype),)
+
+
+def sample_log(rng, n, dtype):
+    """A third quaternions() (1e±300), a third unit quaternions (near the identity
+    and half-turns too), a third off the unit sphere by 10^-15 .. 10^-1 (float32
+    10^-7 ..), where ln ‖q‖ is small."""
+    q = quaternions(rng, n, dtype).astype(F64)
+    third = n // 3
+    q[:third] = rotations(rng, third, dtype)
+    e = {F64: 15, F32: 7}[dtype]
+    off = 1 + rng.choice([-1, 1], third) * 10.0 ** -rng.uniform(1, e, third)
+    q[third : 2 * third] = rotations(rng, third, dtype) * off[:, None]
+    return (q.astype(dtype),)
+
+
+def sample_power(rng, n, dtype, largest_t=1.0):
+    """t in [−largest_t, largest_t]; a third unit quaternions, the rest of norm
+    10^±(300 / max(1, |t|)) (float32 10^±36 ..), so that ‖q‖ᵗ stays normal."""
+    t = rng.uniform(-largest_t, largest_t, n)
+    e = {F64: 300, F32: 36}[dtype] / np.maximum(1, np.abs(t))
+    q = directions(components(rng, (n, 4), np.ones(n))) * 10.0 ** (
+        rng.uniform(-1, 1, (n, 1)) * e[:, None]
+    )
+    third = n // 3
+    q[:third] = rotations(rng, third, dtype)
+    return q.astype(dtype), t.astype(dtype)
+
+
+CASES += [
+    Case(
+        "exp",
+        sample_exp,
+        qn.exp,
+        oracle.exp,
+        False,
+        {F64: 6, F32: 6},
+        "e^w (correctly rounded or nearly) times cos a and sin(a)/a u for a = ‖u‖ "
+        "≤ π rounded by ~1.5 ULPs, which moves cos a and sin a by up to a ULPs of 1",
+    ),
+    Case(
+        "exp vector part",
+        lambda rng, n, d: sample_exp(rng, n, d, longest=np.pi / 2),
+        lambda q: qn.exp(q)[..., 1:],
+        lambda q: oracle.exp(q)[1:],
+        True,
+        {F64: 4, F32: 4},
+        "e^w (sin a / a) u_i per component: for a ≤ π/2 the rounding of a changes "
+        "sin(a)/a by at most its own relative size (|a cot a − 1| ≤ 1), and u_i is "
+        "exact, so tiny vector parts keep every digit",
+    ),
+    Case(
+        "log",
+        sample_log,
+        qn.log,
+        oracle.log,
+        False,
+        {F64: 3.5, F32: 3.5},
+        "ln ‖q‖ to a few ε absolute (½ log1p(‖q‖² − 1) near the unit sphere, so it "
+        "is small only where the rest is), θ = atan2(‖u‖, w) (relative condition "
+        "at most 1) times the unit u/‖u‖",
+    ),
+    Case(
+        "log vector part",
+        sample_log,
+        lambda q: qn.log(q)[..., 1:],
+        lambda q: oracle.log(q)[1:],
+        True,
+        {F64: 4, F32: 4},
+        "θ u_i/‖u‖ per component: the angle and the unit vector, each a few ULPs",
+    ),
+    Case(
+        "power",
+        sample_power,
+        qn.power,
+        oracle.power,
+        False,
+        {F64: 6, F32: 6},
+        "‖q‖ᵗ from pow of the rescaled ‖q‖² (its rounding raised to t/2), times "
+        "cos tθ and sin tθ n, |tθ| ≤ π: tθ rounds by a few ULPs of itself",
+    ),
+    Case(
+        "power wide exponents",
+        lambda rng, n, d: sample_power(rng, n, d, largest_t=8.0),
+        qn.power,
+        oracle.power,
+        False,
+        {F64: 36, F32: 36},
+        "as power, but for |t| ≤ 8 the angle tθ reaches 8π and its rounding (a few "
+        "ULPs of tθ) grows with it, as in from_rotvec beyond π",
     ),
 ]
 BY_NAME = {case.name: case for case in CASES}

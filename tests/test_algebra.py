@@ -1,4 +1,6 @@
-"""mul, conj, norm, normalize, inv: against the lecture's formulas and the algebra's identities."""
+"""mul, conj, norm, normalize, inv, canonical, exp, log, power: against the lecture's
+formulas, closed forms, NumPy's complex functions, SciPy, the oracle and the
+algebra's identities."""
 
 from __future__ import annotations
 
@@ -8,9 +10,10 @@ import numpy as np
 import oracle
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose, assert_array_equal
-from reference import BASIS_TABLE, conjugate, hamilton, inverse, norm
-from strategies import nonzero_quaternions, quaternions
+from reference import BASIS_TABLE, conjugate, hamilton, inverse, norm, same_rotation_distance
+from strategies import nonzero_quaternions, quaternions, random_axes, random_unit_quaternions
 
 import quaternio as qn
 
@@ -266,3 +269,257 @@ def test_canonical_keeps_nan_and_the_norm():
     c = qn.canonical(q)
     assert c.dtype == np.float32
     assert_array_equal(c, -q)
+
+
+# ---------------------------------------------------------------- exp, log, power
+#
+# Closed forms: for a unit q = (cos θ, sin θ n), log q = (0, θ n); for a pure
+# (0, v), exp = (cos ‖v‖, sin ‖v‖ v/‖v‖); on (w, x, 0, 0) all three are NumPy's
+# complex functions of w + xi. Identities: exp(log q) = q, power(q, 2) = q q,
+# power(q, ½)² = q, power(q, −1) = q⁻¹. SciPy: from_rotvec(2 log(q).vec) = q.
+
+UNIT_TOL = 8 * EPS  # a few roundings of quantities of size 1
+
+
+def as_complex(q):
+    q = np.asarray(q, dtype=float)
+    return q[..., 0] + 1j * q[..., 1]
+
+
+def from_complex(z):
+    z = np.asarray(z)
+    return np.stack([z.real, z.imag, np.zeros_like(z.real), np.zeros_like(z.real)], axis=-1)
+
+
+def test_log_of_a_unit_quaternion_is_half_its_rotation_vector(rng):
+    axis, angle = random_axes(rng, 500), rng.uniform(0, np.pi, 500)  # θ = angle / 2 ≤ π/2
+    q = qn.from_axis_angle(axis, angle)
+    log_q = qn.log(q)
+    assert_allclose(log_q[:, 0], 0, rtol=0, atol=2 * EPS)
+    assert_allclose(log_q[:, 1:], axis * (angle / 2)[:, None], rtol=0, atol=UNIT_TOL)
+    # and of −q, the same rotation: the angle π − θ about −n
+    assert_allclose(qn.log(-q)[:, 1:], -axis * (np.pi - angle / 2)[:, None], rtol=0, atol=UNIT_TOL)
+
+
+def test_log_of_unit_quaternions_matches_scipys_rotation_vector(rng):
+    rotation = pytest.importorskip("scipy.spatial.transform").Rotation
+    q = qn.canonical(random_unit_quaternions(rng, 2000))  # w ≥ 0: angle ≤ π, as SciPy's
+    back = rotation.from_rotvec(2 * qn.log(q)[:, 1:])
+    assert same_rotation_distance(qn.from_xyzw(back.as_quat()), q).max() < 1e-14
+    assert_allclose(2 * qn.log(q)[:, 1:], rotation.from_quat(qn.to_xyzw(q)).as_rotvec(), atol=1e-14)
+
+
+def test_exp_of_a_pure_quaternion_is_the_versor(rng):
+    v = rng.normal(size=(500, 3)) * rng.uniform(0, 3, (500, 1))
+    length = np.linalg.norm(v, axis=-1)
+    expected = np.concatenate(
+        [np.cos(length)[:, None], np.sin(length)[:, None] * v / length[:, None]], -1
+    )
+    pure = np.concatenate([np.zeros((500, 1)), v], axis=-1)
+    assert_allclose(qn.exp(pure), expected, rtol=0, atol=UNIT_TOL)
+    assert_allclose(qn.exp(pure), qn.from_rotvec(2 * v), rtol=0, atol=UNIT_TOL)
+
+
+@pytest.mark.parametrize("function", ["exp", "log"])
+def test_on_the_complex_plane_they_are_numpys_complex_functions(function, rng):
+    z = (rng.normal(size=300) + 1j * rng.normal(size=300)) * 10.0 ** rng.uniform(-3, 2, 300)
+    z[:40] = -np.abs(z[:40].real)  # negative reals: x = +0 gives +π ...
+    z.imag[20:40] = -0.0  # ... and −0 gives −π
+    got = getattr(qn, function)(from_complex(z))
+    expected = getattr(np, function)(z)
+    assert_array_equal(np.signbit(got[:40, 1]), np.signbit(expected[:40].imag))
+    assert_allclose(as_complex(got), expected, rtol=4 * EPS, atol=4 * EPS)
+    assert_array_equal(got[:, 2:], 0)
+
+
+def test_power_on_the_complex_plane_is_numpys_power(rng):
+    z = rng.normal(size=300) + 1j * rng.normal(size=300)
+    z[:20] = -np.abs(z[:20].real) + 0j
+    t = rng.uniform(-3, 3, 300)
+    got = qn.power(from_complex(z), t)
+    assert_allclose(as_complex(got), np.power(z, t), rtol=16 * EPS, atol=16 * EPS)
+
+
+@identity
+@given(nonzero_quaternions())
+def test_exp_of_log_is_q(q):
+    close(qn.exp(qn.log(q)), q, size(q))
+
+
+@identity
+@given(quaternions())
+def test_log_of_exp_is_p_for_a_vector_part_shorter_than_pi(p):
+    p = p / 1e3 * np.array([5, 1, 1, 1])  # w in [−5, 5], ‖u‖ < √3
+    close(qn.log(qn.exp(p)), p, 8)
+
+
+@identity
+@given(quaternions())
+def test_power_two_is_the_square_exactly(q):
+    assert_array_equal(qn.power(q, 2), qn.mul(q, q))  # as pow(x, 2) = x x
+    assert_array_equal(qn.power([0, 1, 0, 0], 2), [-1, 0, 0, 0])  # i² = −1
+
+
+@identity
+@given(quaternions(), st.integers(3, 6))
+def test_integer_powers_are_repeated_products(q, n):
+    q = q / max(1.0, float(np.abs(q).max()))  # |q| ≤ 2: q^6 stays moderate
+    product = q
+    for _ in range(n - 1):
+        product = qn.mul(product, q)
+    close(qn.power(q, n), product, size(q) ** n, ulps=16 * n)
+
+
+@identity
+@given(nonzero_quaternions())
+def test_power_minus_one_is_the_inverse(q):
+    close(qn.power(q, -1), qn.inv(q), 1 / float(np.linalg.norm(q)))
+
+
+@identity
+@given(nonzero_quaternions())
+def test_the_square_root_squared_is_q(q):
+    root = qn.power(q, 0.5)
+    assert root[0] >= 0  # the principal root
+    close(qn.mul(root, root), q, size(q))
+
+
+@identity
+@given(nonzero_quaternions(), st.floats(-3, 3), st.floats(-3, 3))
+def test_powers_of_one_quaternion_add_their_exponents(q, s, t):
+    # q^s q^t = q^(s + t): all lie in one complex plane, so they commute.
+    q = q / np.linalg.norm(q)  # |q|^t of a unit q is 1: the angles alone are tested
+    close(qn.mul(qn.power(q, s), qn.power(q, t)), qn.power(q, s + t), 8, ulps=64)
+
+
+@identity
+@given(quaternions())
+def test_power_zero_is_the_identity_and_power_one_is_q_exactly(q):
+    assert_array_equal(qn.power(q, 0), [1, 0, 0, 0])
+    assert_array_equal(qn.power(q, 1), q)
+
+
+def test_power_zero_and_one_of_special_quaternions():
+    special = [[0, 0, 0, 0], [np.nan, 1, 2, 3], [np.inf, 0, 0, 0], [1, np.inf, 0, 0]]
+    with np.errstate(all="raise"):  # as np.power(x, 0) = 1 for every x, quietly
+        assert_array_equal(qn.power(special, 0), np.tile([1.0, 0, 0, 0], (4, 1)))
+        assert_array_equal(qn.power(special, 1), special)
+    assert float(np.power(np.nan, 0)) == 1.0
+
+
+def test_power_is_the_rotation_by_t_times_the_angle(rng):
+    axis, angle = random_axes(rng, 500), rng.uniform(0, 2 * np.pi, 500)
+    t = rng.uniform(-3, 3, 500)
+    got = qn.power(qn.from_axis_angle(axis, angle), t)
+    assert_allclose(got, qn.from_axis_angle(axis, t * angle), rtol=0, atol=32 * EPS)
+
+
+def test_power_matches_scipys_rotation_power(rng):
+    rotation = pytest.importorskip("scipy.spatial.transform").Rotation
+    q = qn.canonical(random_unit_quaternions(rng, 2000))  # SciPy takes the shorter way
+    r = rotation.from_quat(qn.to_xyzw(q))
+    for t in (-2.5, -1, -0.3, 0.5, 2, 3.7):
+        expected = qn.from_xyzw((r**t).as_quat())
+        assert same_rotation_distance(qn.power(q, t), expected).max() < 1e-13, t
+    # integer powers are the same rotation from q and −q
+    expected = qn.from_xyzw(r.__pow__(3).as_quat())
+    assert same_rotation_distance(qn.power(-q, 3), expected).max() < 1e-13
+
+
+def test_exp_log_power_against_the_oracle_at_extremes():
+    # Tiny and huge vector parts, quaternions near overflow and underflow, ln ‖q‖
+    # tiny near the unit sphere: no overflow, no lost digits.
+    cases = [
+        [1.0, 1e-300, -2e-300, 0.0],
+        [1.0, 1e-10, 0.0, 0.0],  # ln ‖q‖ = 5e-21, beside 1e-10
+        [1e300, 1e300, -1e300, 1e300],
+        [1e-300, -3e-300, 2e-300, 1e-300],
+        [-1e308, 1e308, 1e308, 1e308],
+        [-1.0, 1e-200, 0.0, 0.0],  # near the negative real axis
+    ]
+    with np.errstate(all="raise", under="ignore"):  # tiny squares underflow harmlessly
+        for q in cases:
+            log_q = qn.log(q)
+            assert oracle.ulp_error(log_q, oracle.log(q), np.float64) <= 3, q
+            assert oracle.ulp_error(log_q[1:], oracle.log(q)[1:], np.float64, each=True) <= 3, q
+            for t in (0.5, -0.75):  # ‖q‖ᵗ stays in range
+                got = qn.power(q, t)
+                assert oracle.ulp_error(got, oracle.power(q, t), np.float64) <= 6, (q, t)
+        for q in [[0.5, 1e-300, 0, -2e-300], [2.0, 0, 3e-310, 0], [-1.0, 1e-160, 3e-160, 0]]:
+            assert oracle.ulp_error(qn.exp(q), oracle.exp(q), np.float64) <= 4, q
+            assert oracle.ulp_error(qn.exp(q)[1:], oracle.exp(q)[1:], np.float64, each=True) <= 4
+        # A huge vector part: its length is not known to a period of sin, so only
+        # ‖exp q‖ = e^w and the direction of u are promised (no overflow, no NaN).
+        huge = qn.exp([-3.0, 1e300, 1e300, 0])
+        assert_allclose(np.linalg.norm(huge), np.exp(-3.0), rtol=4 * EPS)
+        assert huge[1] == huge[2]
+        assert huge[3] == 0
+
+
+def test_exp_of_a_real_is_np_exp_also_where_it_overflows():
+    assert_array_equal(
+        qn.exp([[1.0, 0, 0, 0], [-2.0, 0, -0.0, 0]]), [[np.e, 0, 0, 0], [np.exp(-2), 0, 0, 0]]
+    )
+    with pytest.warns(RuntimeWarning, match="overflow"):
+        big = qn.exp([1000.0, 0, 0, 0])
+    assert_array_equal(big, [np.inf, 0, 0, 0])
+    with pytest.warns(RuntimeWarning, match="overflow"):
+        assert np.isinf(qn.exp([1000.0, 1, 0, 0])[:2]).all()
+    with np.errstate(all="raise", under="ignore"):  # e^-1000 underflows, as in np.exp
+        assert_array_equal(qn.exp([-1000.0, 1, 2, 3]), 0)
+
+
+def test_exp_keeps_zero_components_of_the_vector_part():
+    got = qn.exp([0.5, 0.0, -0.0, 2.0])
+    assert_array_equal(np.signbit(got[1:3]), [False, True])
+    assert_array_equal(got[1:3], 0)
+
+
+def test_log_of_zero_is_minus_infinity_with_divide_by_zero():
+    with pytest.warns(RuntimeWarning, match="divide by zero"):
+        got = qn.log([0.0, 0, 0, 0])
+    assert_array_equal(got, [-np.inf, 0, 0, 0])
+    with np.errstate(divide="raise"), pytest.raises(FloatingPointError):
+        qn.log([0.0, 0, 0, 0])
+    with np.errstate(divide="raise"), pytest.raises(FloatingPointError):
+        np.log(0.0)  # the same condition NumPy reports
+
+
+def test_log_of_a_negative_real_takes_the_i_axis_with_the_sign_of_x():
+    with np.errstate(all="raise", under="ignore"):  # (1e-300)² underflows harmlessly
+        assert_allclose(qn.log([-2.0, 0, 0, 0]), [np.log(2), np.pi, 0, 0], rtol=EPS)
+        assert_allclose(qn.log([-2.0, -0.0, 0, 0]), [np.log(2), -np.pi, 0, 0], rtol=EPS)
+        # the limit from nearby quaternions with a small x
+        assert_allclose(qn.log([-2.0, 1e-300, 0, 0]), qn.log([-2.0, 0, 0, 0]), rtol=EPS)
+        assert_allclose(qn.exp(qn.log([-2.0, 0, 0, 0])), [-2, 0, 0, 0], rtol=0, atol=4 * EPS)
+        # and its square root is 2^½ i, as np.sqrt(-2 + 0j)
+        assert_allclose(qn.power([-2.0, 0, 0, 0], 0.5), [0, np.sqrt(2), 0, 0], atol=4 * EPS)
+
+
+def test_power_of_zero():
+    with np.errstate(all="raise"):
+        assert_array_equal(qn.power([0.0, 0, 0, 0], 2.5), 0)
+    with pytest.warns(RuntimeWarning, match="divide by zero"):
+        assert_array_equal(qn.power([0.0, 0, 0, 0], -1), [np.inf, 0, 0, 0])
+
+
+def test_infinite_and_nan_input():
+    with np.errstate(all="raise"):
+        assert_array_equal(qn.log([np.inf, 1, 0, 0]), [np.inf, 0, 0, 0])
+        assert_allclose(qn.log([-np.inf, 1, 0, 0]), [np.inf, np.pi, 0, 0])
+        for function in (qn.exp, qn.log):
+            assert np.isnan(function([np.nan, 1, 2, 3])).all()
+            assert np.isnan(function([1, np.nan, 2, 3])).all()
+        assert np.isnan(qn.power([1, 2, 3, 4], np.nan)).all()
+    with pytest.warns(RuntimeWarning, match="invalid"):
+        assert np.isnan(qn.log([1, np.inf, 1, 0])[1:]).all()
+    with pytest.warns(RuntimeWarning, match="invalid"):
+        assert np.isnan(qn.exp([0, np.inf, 0, 0])[:2]).all()
+
+
+def test_float32_stays_float32():
+    q = np.array([0.5, -1, 2, 0.25], dtype=np.float32)
+    for got in (qn.exp(q), qn.log(q), qn.power(q, np.float32(0.5)), qn.power(q, 0.5)):
+        assert got.dtype == np.float32
+    assert qn.power(q, np.float64(0.5)).dtype == np.float64  # as any float64 operand
+    assert_allclose(qn.exp(qn.log(q)), q, rtol=4e-7, atol=4e-7)

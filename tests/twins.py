@@ -340,3 +340,71 @@ def from_xyzw(a: Array) -> Array:
 
 def to_xyzw(q: Array) -> Array:
     return q[..., [1, 2, 3, 0]]
+
+
+# ---------------------------------------------------------------- exp, log, power
+
+
+def exp(q: Array) -> Array:
+    """e^w (cos a, (sin a / a) u), a = ‖u‖ taken without overflow; zero components of u stay."""
+    w, *u = _parts(q)
+    scaled, e = _rescaled(u)
+    a = np.ldexp(np.sqrt(_dot(scaled, scaled)), e)
+    k = np.where(a == 0, _constant(a, 1), np.sin(a) / np.where(a == 0, 1, a))
+    m = np.exp(w)
+    return _stack([m * np.cos(a), *(np.where(c == 0, c, m * (k * c)) for c in u)])
+
+
+def polar(q: Array) -> tuple[list[Array], Array, Array, list[Array]]:
+    """The rescaled copy s of q with its exponent e, θ = atan2(‖u‖, w) and the unit n.
+
+    For u = 0: n = u (its signed zeros), and for w < 0 n = (±1, ±0, ±0) with the
+    sign of x's zero; an infinite component of u gives n = NaN.
+    """
+    s, e = _rescaled(_parts(q))
+    w = s[0]
+    u, eu = _rescaled(s[1:])
+    n = np.sqrt(_dot(u, u))
+    theta = np.arctan2(np.ldexp(n, eu), w)
+    none = n == 0
+    negative_real = none & np.signbit(w) & (w != 0)
+    limit = [np.where(negative_real, np.copysign(_constant(w, 1), s[1]), s[1]), s[2], s[3]]
+    nan = _constant(n, np.nan)
+    direction = [
+        np.where(none, zero, np.where(np.isinf(n), nan, c / np.where(none, 1, n)))
+        for zero, c in zip(limit, u, strict=True)
+    ]
+    return s, e, theta, direction
+
+
+def log(q: Array) -> Array:
+    """(ln ‖q‖, θ n), ln ‖q‖ of the rescaled copy: ½ ln ‖s‖² + e ln 2."""
+    s, e, theta, direction = polar(q)
+    ln2 = _constant(theta, np.log(2))
+    ln_norm = (
+        _constant(theta, 0.5) * np.log(_sum_of_squares(s)) + np.asarray(e).astype(ln2.dtype) * ln2
+    )
+    return _stack([ln_norm, *(theta * c for c in direction)])
+
+
+def power(q: Array, t: Array) -> Array:
+    """‖q‖ᵗ (cos tθ, sin tθ n), ‖q‖ᵗ = (‖s‖²)^(t/2) (2^e)ᵗ; q⁰ = 1, q¹ = q, q² = q q exactly.
+
+    tθ = 0 where θ = 0; where sin tθ = 0, and where n has a zero component, the
+    result's vector component is zero.
+    """
+    s, e, theta, direction = polar(q)
+    one = _constant(theta, 1)
+    m = np.power(_sum_of_squares(s), t / 2) * np.power(np.ldexp(one, e), t)
+    angle = np.where(theta == 0, theta, t * theta)
+    sin, cos = np.sin(angle), np.cos(angle)
+    k = np.where(sin == 0, sin, m * sin)
+    general = [m * cos, *(np.where(c == 0, c, k * c) for c in direction)]
+    identity = [one, 0 * one, 0 * one, 0 * one]
+    square = _parts(mul(q, q))
+    return _stack(
+        [
+            np.where(t == 0, i, np.where(t == 1, c, np.where(t == 2, sq, g)))
+            for i, c, sq, g in zip(identity, _parts(q), square, general, strict=True)
+        ]
+    )

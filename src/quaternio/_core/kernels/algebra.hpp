@@ -1,5 +1,6 @@
 // Kernels of the algebra family: the Hamilton product, conjugate, norm,
-// normalization, inverse and the canonical sign (gufunc table: algebra.cpp;
+// normalization, inverse, the canonical sign, and the exponential, logarithm
+// and real power of a general quaternion (gufunc table: algebra.cpp;
 // Python: quaternio._algebra; tests: tests/test_algebra.py).
 #pragma once
 
@@ -63,6 +64,128 @@ template <class T> inline void canonical(const Quat<T>& q, Quat<T>& r)
     // Negation, not a product with -1: exact, and it flips a NaN's sign too, as
     // it does every other component's.
     r = select(negative, Quat<T>{-q.w, -q.x, -q.y, -q.z}, q);
+}
+
+// ---------------------------------------------------------------- exp, log, power
+//
+// A quaternion q = (w, u) with a = ||u|| > 0 lies in the complex plane spanned
+// by 1 and the unit vector n = u / a, where it is w + a n with n^2 = -1, so exp
+// and log are the complex ones in that plane (the lecture's polar form
+// q = ||q|| (cos theta, sin theta n), theta = atan2(a, w) in [0, pi]):
+//   exp(q) = e^w (cos a, sin a n),   log(q) = (ln ||q||, theta n),
+//   q^t = exp(t log q) = ||q||^t (cos t theta, sin t theta n).
+// On a quaternion with y = z = 0 they are NumPy's complex exp, log and power of
+// w + xi, signed zeros included.
+
+// The polar form of q: the angle theta = atan2(||u||, w) in [0, pi] and the unit
+// vector n of u, with q rescaled as a whole (so that no square overflows; the
+// copy s and its norm^2 are returned with the factor) and u on its own (so
+// that a tiny u keeps its direction). Where u = 0 any n would do but one is
+// chosen so that theta n is the limit from the side of u's signed zeros: for
+// w > 0, theta = 0 and n = u itself (theta n keeps u's zeros); for w < 0, theta = pi and
+// n = (+-1, +-0, +-0), the sign of x's zero, which is C's clog(w +- 0i) =
+// ln|w| +- pi i. An infinite component of u has no direction: n is NaN, with
+// the invalid flag (0/0, below). NaN stays NaN quietly.
+template <class T> struct Polar {
+    Quat<T> s;              // q * scaling.factor
+    Rescaling<T> scaling;   // of q as a whole
+    T norm2;                // ||s||^2
+    T angle;                // theta = atan2(||u||, w), in [0, pi]
+    Vec3<T> direction;      // n
+};
+template <class T> inline Polar<T> polar(const Quat<T>& q)
+{
+    Polar<T> p;
+    p.s = rescaled(q, p.scaling);
+    p.norm2 = sum_of_squares(p.s);
+    Vec3<T> u = vector_part(p.s);
+    Rescaling<T> scaling_u;
+    const T n = direction_length(u, scaling_u);  // of u rescaled again
+    p.angle = std::atan2(n * scaling_u.undo, p.s.w);
+    const bool no_vector = is_zero(n);
+    const bool infinite = !is_finite(n) && !is_nan(n);
+    // 1 / n where u has a direction; 0/0 = NaN (invalid) where it is infinite.
+    const T k = select(infinite, T(0), T(1)) / select(infinite, T(0), select(no_vector, T(1), n));
+    const bool negative_real = no_vector && std::signbit(p.s.w) && !is_zero(p.s.w);
+    const Vec3<T> zero_limit = {select(negative_real, std::copysign(T(1), p.s.x), p.s.x), p.s.y, p.s.z};
+    p.direction = select(no_vector, zero_limit, scale(u, k));
+    return p;
+}
+
+// exp(q) = e^w (cos a, (sin a / a) u), a = ||u|| taken without overflow, and
+// sin a / a = 1 at a = 0. Multiplying u itself by sin a / a (not its rounded
+// direction by sin a) keeps tiny vector parts exact. A zero component of u
+// stays the same zero, as C's cexp(w + 0i) = e^w + 0i, so exp of a real w is
+// (e^w, 0, 0, 0) even where e^w overflows (inf, with the overflow flag, as
+// np.exp). ||u|| beyond the largest float or an infinite u has no sine: NaN
+// with the invalid flag. NaN stays NaN quietly (u's zeros stay).
+template <class T> inline void exp(const Quat<T>& q, Quat<T>& r)
+{
+    Vec3<T> u = vector_part(q);
+    Rescaling<T> scaling;
+    const T a = direction_length(u, scaling) * scaling.undo;
+    T s, c;
+    sin_cos(a, s, c);
+    const bool real = is_zero(a);
+    const T k = select(real, T(1), s / select(real, T(1), a));  // no 0/0 at a = 0
+    const T m = std::exp(q.w);
+    r = {m * c, select(is_zero(q.x), q.x, m * (k * q.x)), select(is_zero(q.y), q.y, m * (k * q.y)),
+         select(is_zero(q.z), q.z, m * (k * q.z))};
+}
+
+// log(q) = (ln ||q||, theta n), the principal logarithm: theta in [0, pi], so
+// exp(log q) = q and log(exp p) = p for ||vector part of p|| < pi. Near ||q|| = 1
+// ln ||q|| is ln ||s|| - ln(factor) of the rescaled copy s (so no square
+// overflows), and ln ||s|| near 1 (||s||^2 in [1/2, 2]) is
+// (1/2) log1p((w - 1)(w + 1) + x^2 + y^2 + z^2), which keeps its accuracy where
+// it is tiny ((w - 1) is exact there, Sterbenz), elsewhere (1/2) ln ||s||^2. log(0) = (-inf, 0, 0, 0) with the divide-by-zero flag, as
+// np.log(0); for a negative real q = (w < 0, 0, 0, 0), (ln |w|, +-pi, 0, 0) (see
+// polar). An infinite w with a finite u gives (inf, theta n), theta = 0 or pi;
+// infinite components of u give NaN in the vector part (invalid).
+template <class T> inline void log(const Quat<T>& q, Quat<T>& r)
+{
+    const Polar<T> p = polar(q);
+    const bool near_one = magnitude(p.norm2) >= magnitude(T(0.5)) && magnitude(p.norm2) <= magnitude(T(2));
+    // Both sides are computed: the near-one side gets the identity elsewhere,
+    // so that (w - 1)(w + 1) neither overflows nor raises a flag.
+    const Quat<T> t = select(near_one, p.s, Quat<T>{T(1), T(0), T(0), T(0)});
+    const T d = (t.w - T(1)) * (t.w + T(1)) + (t.x * t.x + t.y * t.y + t.z * t.z);
+    const T ln_norm = select(near_one, T(0.5) * std::log1p(d), T(0.5) * std::log(p.norm2)) + std::log(p.scaling.undo);
+    r = {ln_norm, p.angle * p.direction.x, p.angle * p.direction.y, p.angle * p.direction.z};
+}
+
+// q^t = exp(t log q) = ||q||^t (cos t theta, sin t theta n) for a real
+// exponent t, with ||q||^t from pow, not from exp(t ln ||q||) (whose error
+// grows with t ln ||q||): pow(||s||^2, t/2) pow(1/factor, t) of the rescaled
+// copy, the second a power of two to the t. The angle t theta is 0 where theta
+// is (a positive real q, whose powers stay real even for an infinite t). As
+// pow: q^0 = (1, 0, 0, 0) for every q (NaN included), q^1 = q and q^2 = q q
+// exactly (the Hamilton product, so that i^2 = -1 and q ** 2 == q * q); 0^t
+// is 0 for t > 0 and (inf, 0, 0, 0) with the divide-by-zero flag for t < 0. A
+// zero component of n gives a zero component (as exp), and so does every one
+// where sin t theta = 0. For a unit q this is the rotation by t times q's
+// angle about q's axis, q's sign deciding which way round (q and -q give
+// different powers unless t is an integer).
+template <class T> inline void power(const Quat<T>& q, const T& t, Quat<T>& r)
+{
+    const bool zero = is_zero(t), one = order_key(t) == order_key(T(1)), two = order_key(t) == order_key(T(2));
+    const Quat<T> identity = {T(1), T(0), T(0), T(0)};
+    // Each way is computed; the ones not used get the identity, so raise no flag.
+    const Polar<T> p = polar(select(zero || one || two, identity, q));
+    const Quat<T> square_of = select(two, q, identity);
+    Quat<T> square;
+    mul(square_of, square_of, square);
+    const T m = std::pow(p.norm2, t / T(2)) * std::pow(p.scaling.undo, t);
+    const T angle = select(is_zero(p.angle), p.angle, t * p.angle);
+    T s, c;
+    sin_cos(angle, s, c);
+    // Where sin t theta = 0 the vector part is 0, also where ||q||^t is
+    // infinite (0^t for t < 0, an infinite w): not inf * 0.
+    const T k = select(is_zero(s), T(1), m) * s;
+    const Vec3<T>& n = p.direction;
+    const Quat<T> general = {m * c, select(is_zero(n.x), n.x, k * n.x), select(is_zero(n.y), n.y, k * n.y),
+                             select(is_zero(n.z), n.z, k * n.z)};
+    r = select(zero, identity, select(one, q, select(two, square, general)));
 }
 
 }  // namespace qio
