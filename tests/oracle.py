@@ -384,3 +384,28 @@ def power(q: Any, t: Any) -> Mp:
     if t == 0:
         return [mpmath.mpf(1), mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)]
     return _from_plane(mpmath.power(z, t), n)
+
+
+# ---------------------------------------------------------------- modified Rodrigues parameters
+
+
+@at_high_precision
+def from_mrp(p: Any) -> Mp:
+    """p = n̂ tan(θ/4): the rotation by θ = 4 atan ‖p‖ about n̂, (cos θ/2, sin θ/2 n̂)."""
+    p = exact(p)
+    length = _length(p)
+    if length == 0:
+        return [mpmath.mpf(1), mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)]
+    # For a large ‖p‖, θ/2 = 2 atan ‖p‖ lies within about 2/‖p‖ of π, whose sine
+    # loses the digits of ‖p‖²: work with that many more.
+    extra = 2 * max(0, int(mpmath.log10(length)))
+    with mpmath.workdps(DPS + extra):
+        theta = 4 * mpmath.atan(length)
+        return [mpmath.cos(theta / 2), *_scaled(p, mpmath.sin(theta / 2) / length)]
+
+
+@at_high_precision
+def to_mrp(q: Any) -> Mp:
+    """n̂ tan(θ/4) with the axis n̂ and angle θ in [0, π] of to_axis_angle."""
+    axis, angle = to_axis_angle(q)
+    return _scaled(axis, mpmath.tan(angle / 4))

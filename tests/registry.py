@@ -341,10 +341,12 @@ ROWS: dict[str, Row] = {
         ),
         Row(qn.from_xyzw, _gufuncs.from_xyzw, twins.from_xyzw, bound=None),
         Row(qn.to_xyzw, _gufuncs.to_xyzw, twins.to_xyzw, bound=None),
-        # exp, log, power of general quaternions
+        # exp, log, power of general quaternions; modified Rodrigues parameters
         Row(qn.exp, _gufuncs.exp, twins.exp, bound=_exp_bound),
         Row(qn.log, _gufuncs.log, twins.log, bound=_log_bound),
         Row(qn.power, _gufuncs.power, twins.power, bound=_power_bound),
+        Row(qn.from_mrp, _gufuncs.from_mrp, twins.from_mrp),
+        Row(qn.to_mrp, _gufuncs.to_mrp, twins.to_mrp),
     ]
 }
 NAMES = sorted(ROWS)

@@ -47,6 +47,9 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     log, vector part            1.75 /  3.33          2.32 /  3.44        4
     power, |t| ≤ 1              1.95 /  4.46          2.50 /  4.09        6
     power, |t| ≤ 8              11.54 / 25.02         13.60 / 30.60       36
+    from_mrp                    2.41 /  3.12          2.63 /  2.85        4
+    from_mrp, vector part       3.89 /  4.42          3.15 /  4.80        5.5
+    to_mrp                      1.91 /  2.80          1.99 /  2.87        3.5
 """
 
 from __future__ import annotations
@@ -453,7 +456,7 @@ CASES = [
 ]
 
 
-# ---------------------------------------------------------------- exp, log, power
+# ---------------------------------------------------------------- exp, log, power, MRPs
 
 
 def sample_exp(rng, n, dtype, longest=np.pi):
@@ -557,6 +560,37 @@ CASES += [
         {F64: 36, F32: 36},
         "as power, but for |t| ≤ 8 the angle tθ reaches 8π and its rounding (a few "
         "ULPs of tθ) grows with it, as in from_rotvec beyond π",
+    ),
+    Case(
+        "from_mrp",
+        lambda rng, n, d: (vectors(rng, n, d),),
+        qn.from_mrp,
+        oracle.from_mrp,
+        False,
+        {F64: 4, F32: 4},
+        "(1 − g²)/(1 + g²) and 2g/(1 + g²) for g = min(‖p‖, 1/‖p‖) ≤ 1: no "
+        "cancellation but in 1 − g², whose error is small against the vector part "
+        "near ‖p‖ = 1",
+    ),
+    Case(
+        "from_mrp vector part",
+        lambda rng, n, d: (vectors(rng, n, d),),
+        lambda p: qn.from_mrp(p)[..., 1:],
+        lambda p: oracle.from_mrp(p)[1:],
+        True,
+        {F64: 5.5, F32: 5.5},
+        "2p/(1 + ‖p‖²) per component (for ‖p‖ > 1 in 1/‖p‖): products and "
+        "quotients of positive terms",
+    ),
+    Case(
+        "to_mrp",
+        lambda rng, n, d: (rotation_quaternions(rng, n, d),),
+        qn.to_mrp,
+        oracle.to_mrp,
+        True,
+        {F64: 3.5, F32: 3.5},
+        "u_i / (‖q‖ + |w|): a norm (up to ~1.5 ULPs) plus a non-negative term, and "
+        "one quotient per component",
     ),
 ]
 BY_NAME = {case.name: case for case in CASES}

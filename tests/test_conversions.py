@@ -401,3 +401,114 @@ def test_from_matrix_of_an_np_matrix_is_a_plain_array():
     assert type(q) is np.ndarray
     assert q.shape == (4,)
     assert_array_equal(q, [1.0, 0.0, 0.0, 0.0])
+
+
+# ---------------------------------------------------------------- modified Rodrigues parameters
+# p = n̂ tan(θ/4); SciPy's from_mrp / as_mrp are the reference (scalar last there).
+
+
+def _scipy_rotation():
+    return pytest.importorskip("scipy.spatial.transform").Rotation
+
+
+def test_from_mrp_matches_scipy(rng):
+    rotation = _scipy_rotation()
+    p = rng.normal(size=(4000, 3)) * 10.0 ** rng.uniform(-3, 3, (4000, 1))
+    expected = qn.from_xyzw(rotation.from_mrp(p).as_quat(canonical=False))
+    assert_allclose(qn.from_mrp(p), expected, rtol=0, atol=4 * EPS)
+
+
+def test_to_mrp_matches_scipy(rng):
+    rotation = _scipy_rotation()
+    q = rng.normal(size=(4000, 4)) * 10.0 ** rng.uniform(-3, 3, (4000, 1))
+    expected = rotation.from_quat(qn.to_xyzw(q)).as_mrp()  # SciPy normalizes first
+    assert_allclose(qn.to_mrp(q), expected, rtol=0, atol=4 * EPS)
+
+
+def test_mrp_of_an_axis_and_angle_is_the_axis_times_tan_quarter_angle(rng):
+    axis, angle = random_axes(rng, 1000), rng.uniform(0, np.pi, 1000)
+    p = axis * np.tan(angle / 4)[:, None]
+    assert_allclose(qn.to_mrp(qn.from_axis_angle(axis, angle)), p, rtol=0, atol=4 * EPS)
+    assert_allclose(qn.from_mrp(p), qn.from_axis_angle(axis, angle), rtol=0, atol=4 * EPS)
+
+
+@identity
+@given(nonzero_quaternions())
+def test_to_mrp_is_the_shorter_set_and_the_same_for_minus_q_and_any_scale(q):
+    p = qn.to_mrp(q)
+    assert np.linalg.norm(p) <= 1 + 2 * EPS
+    assert_array_equal(qn.to_mrp(-q), p)  # the canonical sign: the same arithmetic
+    assert_allclose(qn.to_mrp(3.5 * q), p, rtol=0, atol=4 * EPS)
+
+
+@identity
+@given(nonzero_quaternions())
+def test_from_mrp_inverts_to_mrp_up_to_sign(q):
+    back = qn.from_mrp(qn.to_mrp(q))
+    assert back[0] >= -4 * EPS  # ‖p‖ ≤ 1: a rotation by at most π, w ≥ 0 (to rounding)
+    assert same_rotation_distance(back, qn.normalize(q)) < 8 * EPS
+
+
+@identity
+@given(unit_axes, st.floats(0.01, 100))
+def test_the_shadow_set_is_the_same_rotation_the_other_way_round(axis, length):
+    p = axis / np.linalg.norm(axis) * length
+    shadow = -p / length**2
+    q, q_shadow = qn.from_mrp(p), qn.from_mrp(shadow)
+    assert_allclose(q_shadow, -q, rtol=0, atol=8 * EPS)  # the same rotation, other sign
+    assert (q[0] >= 0) == (length <= 1)
+
+
+def test_half_turns_have_unit_mrps_with_the_canonical_sign():
+    for q, expected in [
+        ([0.0, 0, 0, -1], [0, 0, 1]),
+        ([0.0, -3, 4, 0], [0.6, -0.8, 0]),
+        ([-0.0, 0, -2, 5], [0, 2 / np.sqrt(29), -5 / np.sqrt(29)]),
+    ]:
+        p = qn.to_mrp(q)
+        assert_allclose(p, expected, rtol=0, atol=2 * EPS)
+        assert_array_equal(qn.to_mrp(-np.array(q)), p)
+        assert_allclose(qn.from_mrp(p), qn.canonical(qn.normalize(q)), rtol=0, atol=2 * EPS)
+
+
+def test_from_mrp_of_huge_and_infinite_parameters_tends_to_the_full_turn():
+    with np.errstate(all="raise", under="ignore"):  # 2/‖p‖ may be subnormal
+        for length in (1e10, 1e200, 1e300, 1e308):
+            p = np.array([1.0, -2.0, 2.0]) / 3 * length
+            got = qn.from_mrp(p)
+            exact = oracle.from_mrp(p)
+            assert oracle.ulp_error(got, exact, np.float64) <= 3, length
+            assert oracle.ulp_error(got[1:], exact[1:], np.float64, each=True) <= 5, length
+        assert_array_equal(qn.from_mrp([np.inf, 0, 0]), [-1, 0, 0, 0])
+        assert_array_equal(qn.from_mrp([1.0, -np.inf, 2.0]), [-1, 0, 0, 0])
+        largest = np.full(3, np.finfo(np.float64).max)  # ‖p‖ itself beyond the largest float
+        exact = np.array(oracle.from_mrp(largest), dtype=float)  # a subnormal vector part
+        assert_allclose(qn.from_mrp(largest), exact, rtol=4 * EPS, atol=4 * 5e-324)
+
+
+def test_mrps_of_tiny_rotations_keep_their_digits():
+    with np.errstate(all="raise", under="ignore"):
+        p = np.array([1e-300, -3e-300, 2e-305])
+        assert (
+            oracle.ulp_error(qn.from_mrp(p)[1:], oracle.from_mrp(p)[1:], np.float64, each=True) <= 2
+        )
+        q = np.array([1.0, 1e-300, -3e-300, 2e-305])
+        assert oracle.ulp_error(qn.to_mrp(q), oracle.to_mrp(q), np.float64, each=True) <= 2
+        q = np.array([1e300, 1e300, -1e300, 1e-300])
+        assert oracle.ulp_error(qn.to_mrp(q), oracle.to_mrp(q), np.float64, each=True) <= 3
+
+
+def test_to_mrp_of_zero_and_infinite_quaternions_is_nan_with_invalid():
+    for q in ([0.0, 0, 0, 0], [np.inf, 0, 0, 0], [1, 0, -np.inf, 0]):
+        with pytest.warns(RuntimeWarning, match="invalid"):
+            assert np.isnan(qn.to_mrp(q)).all(), q
+    with np.errstate(all="raise"):  # NaN stays quiet
+        assert np.isnan(qn.to_mrp([np.nan, 1, 0, 0])).all()
+        assert np.isnan(qn.from_mrp([np.nan, 1, 0])).all()
+
+
+def test_mrp_float32_stays_float32():
+    p = np.array([0.5, -0.25, 2], dtype=np.float32)
+    assert qn.from_mrp(p).dtype == np.float32
+    assert qn.to_mrp(qn.from_mrp(p)).dtype == np.float32
+    assert_allclose(qn.to_mrp(qn.from_mrp(p)), -p / np.sum(p * p), rtol=1e-6)  # the shorter set

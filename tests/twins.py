@@ -408,3 +408,39 @@ def power(q: Array, t: Array) -> Array:
             for i, c, sq, g in zip(identity, _parts(q), square, general, strict=True)
         ]
     )
+
+
+# ---------------------------------------------------------------- modified Rodrigues parameters
+
+
+def from_mrp(p: Array) -> Array:
+    """(1 − ‖p‖², 2p) / (1 + ‖p‖²), for ‖p‖ > 1 in g = 1/‖p‖: (g² − 1, 2g p̂) / (1 + g²).
+
+    ‖p‖ and 1/‖p‖ are taken without overflow; an infinite p gives the limit (−1, 0, 0, 0).
+    """
+    parts = _parts(p)
+    scaled, e = _rescaled(parts)
+    length = np.sqrt(_dot(scaled, scaled))
+    n = np.ldexp(length, e)  # may overflow: only compared with 1
+    shadow = n > 1
+    one = _constant(n, 1)
+    g = np.where(shadow, np.ldexp(one / length, -e), n)
+    g2 = g * g
+    w = (one - g2) / (one + g2)
+    vector = [
+        np.where(
+            shadow,
+            np.where(np.isinf(length), 0 * one, 2 * g * c / ((one + g2) * length)),
+            2 * pc / (one + g2),
+        )
+        for c, pc in zip(scaled, parts, strict=True)
+    ]
+    return _stack([np.where(shadow, -w, w), *vector])
+
+
+def to_mrp(q: Array) -> Array:
+    """u / (‖q‖ + w) of canonical(q), rescaled; zero or infinite q: NaN."""
+    s, _ = _rescaled(_parts(canonical(q)))
+    den = np.sqrt(_sum_of_squares(s)) + s[0]
+    undefined = np.isinf(den) | (den == 0)
+    return _stack([np.where(undefined, _constant(den, np.nan), c / den) for c in s[1:]])

@@ -1,5 +1,5 @@
 """The conversions family: axis-angle, rotation vectors, 3x3 and 4x4 matrices,
-scalar-last storage (kernels: ``_core/kernels/conversions.hpp``; gufunc table:
+modified Rodrigues parameters, scalar-last storage (kernels: ``_core/kernels/conversions.hpp``; gufunc table:
 ``_core/conversions.cpp``; tests: ``tests/test_conversions.py``).
 """
 
@@ -15,11 +15,13 @@ from ._validation import MATRIX3, MATRIX4, FloatArray, as_array, call
 __all__ = [
     "from_axis_angle",
     "from_matrix",
+    "from_mrp",
     "from_rotvec",
     "from_xyzw",
     "to_axis_angle",
     "to_homogeneous",
     "to_matrix",
+    "to_mrp",
     "to_rotvec",
     "to_xyzw",
 ]
@@ -323,3 +325,68 @@ def to_xyzw(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     array([1., 2., 3., 4.])
     """
     return call(_gufuncs.to_xyzw, out, ("q", q))
+
+
+@fill(_gufuncs.from_mrp)
+def from_mrp(p: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """The unit quaternion of modified Rodrigues parameters ``p = n̂ tan(θ/4)``.
+
+    ``q = (1 − ‖p‖², 2p) / (1 + ‖p‖²)``, SciPy's ``Rotation.from_mrp`` (in
+    scalar-first order): the rotation by θ about the unit axis ``n̂``. ``‖p‖ ≤
+    1`` is a rotation by at most π and gives ``w ≥ 0``; ``‖p‖ > 1`` (the
+    "shadow" set ``−p/‖p‖²`` of the same rotation) gives ``w < 0``. No square
+    of a large ``‖p‖`` is formed (the formula is evaluated in ``1/‖p‖``
+    there), so huge parameters do not overflow; as ``‖p‖ → ∞`` the result
+    tends to ``(−1, 0, 0, 0)``, the rotation by 2π, which is also what an
+    infinite ``p`` gives. NaN stays NaN.
+
+    Parameters
+    ----------
+    p : array_like, shape (..., 3)
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from_mrp([0, 0, 1])  # tan(π/4) = 1: 180° about z
+    array([0., 0., 0., 1.])
+    """
+    return call(_gufuncs.from_mrp, out, ("p", p))
+
+
+@fill(_gufuncs.to_mrp)
+def to_mrp(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """The modified Rodrigues parameters ``n̂ tan(θ/4)`` of ``q / ‖q‖``, with ``‖p‖ ≤ 1``.
+
+    Of the two sets of a rotation this returns the shorter one, as SciPy's
+    ``Rotation.as_mrp``: ``p = u / (‖q‖ + w)`` for the sign of ``q`` with
+    ``w ≥ 0`` (for a unit quaternion ``u / (1 + w)``), so θ is in [0, π],
+    ``to_mrp(q) == to_mrp(−q)`` and ``to_mrp(c q) == to_mrp(q)`` for any
+    ``c ≠ 0``. At a half-turn (``w = 0``, ``‖p‖ = 1``) both ``±p`` are as
+    short; the one of :func:`canonical` (first non-zero of ``x, y, z``
+    positive) is returned, where SciPy returns ``u / ‖u‖`` whatever its sign.
+    Both terms of the denominator are non-negative (no cancellation) and ``q``
+    is rescaled first (no overflow). The zero quaternion and infinite
+    components are not a rotation: NaN, with a "invalid value"
+    ``RuntimeWarning``. NaN stays NaN, quietly.
+
+    Parameters
+    ----------
+    {q}
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> to_mrp([0, 0, 0, -1])  # 180° about z, either sign
+    array([-0., -0.,  1.])
+    >>> to_mrp(from_axis_angle([1, 0, 0], np.pi / 2)).round(12)  # tan(π/8)
+    array([0.41421356, 0.        , 0.        ])
+    """
+    return call(_gufuncs.to_mrp, out, ("q", q))

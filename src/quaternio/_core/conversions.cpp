@@ -1,5 +1,6 @@
 // Gufunc table of the conversions family (kernels/conversions.hpp): axis-angle,
-// rotation vectors, 3x3 and 4x4 matrices, scalar-last storage.
+// rotation vectors, 3x3 and 4x4 matrices, modified Rodrigues parameters,
+// scalar-last storage.
 #include "registry.hpp"
 // (after Python.h, which registry.hpp includes first)
 #include "kernels/conversions.hpp"
@@ -14,6 +15,8 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC(to_matrix, "to_matrix(q): 3x3 rotation matrix of q/||q||. See quaternio.to_matrix."),
     QIO_GUFUNC(to_homogeneous, "to_homogeneous(q, t): 4x4 homogeneous transform. See quaternio.to_homogeneous."),
     QIO_GUFUNC(from_matrix, "from_matrix(m): unit quaternion, w >= 0. See quaternio.from_matrix."),
+    QIO_GUFUNC(from_mrp, "from_mrp(p): modified Rodrigues parameters to unit quaternion. See quaternio.from_mrp."),
+    QIO_GUFUNC(to_mrp, "to_mrp(q): modified Rodrigues parameters, |p| <= 1. See quaternio.to_mrp."),
     QIO_GUFUNC(from_xyzw, "from_xyzw(a): (x, y, z, w) -> (w, x, y, z). See quaternio.from_xyzw."),
     QIO_GUFUNC(to_xyzw, "to_xyzw(q): (w, x, y, z) -> (x, y, z, w). See quaternio.to_xyzw."),
 };

@@ -1,8 +1,9 @@
 // Kernels of the conversions family: axis-angle, rotation vectors, 3x3 and 4x4
-// matrices, scalar-last storage (gufunc table: conversions.cpp; Python:
+// matrices, modified Rodrigues parameters, scalar-last storage (gufunc table: conversions.cpp; Python:
 // quaternio._conversions; tests: tests/test_conversions.py).
 #pragma once
 
+#include "algebra.hpp"  // canonical, for to_mrp
 #include "common.hpp"
 
 namespace qio {
@@ -144,6 +145,58 @@ template <class T> inline void from_matrix(const Mat3<T>& a, Quat<T>& r)
     r = {unit.w * k, unit.x * k, unit.y * k, unit.z * k};
 }
 
+
+// Modified Rodrigues parameters p = n tan(t/4) of the rotation by t about the
+// unit axis n (Schaub and Junkins, Analytical Mechanics of Space Systems, 3.6):
+//   q = (1 - |p|^2, 2p) / (1 + |p|^2),
+// as SciPy's from_mrp. |p| <= 1 is a rotation by at most pi and gives w >= 0;
+// |p| > 1 is the "shadow" set of the same rotation by the other way round,
+// -p / |p|^2, and gives w < 0. With g = min(|p|, 1/|p|) <= 1 the same formula
+// is, for |p| > 1, (g^2 - 1, 2 g n) / (1 + g^2), so no square of a large |p|
+// is formed, nor |p| beyond the largest float, and for |p| <= 1 p itself (not
+// its rounded direction) is scaled. As |p| -> inf, q -> (-1, 0, 0, 0), the
+// rotation by 2 pi, which is also what an infinite p gives. NaN stays NaN.
+template <class T> inline void from_mrp(const Vec3<T>& p, Quat<T>& r)
+{
+    Vec3<T> d = p;
+    Rescaling<T> scaling;
+    const T n_scaled = direction_length(d, scaling);  // |p| = n_scaled / factor
+    const bool shadow = order_key(n_scaled) > order_key(scaling.factor);  // |p| > 1
+    const bool infinite = !is_finite(n_scaled) && !is_nan(n_scaled);
+    // Both sides of each select are computed: where a side is not used it gets
+    // operands that raise no flag (no 1/0 for p = 0, no inf * 0 for an infinite
+    // p). 1/|p| is factor / n_scaled, which does not overflow even where |p|
+    // would (an infinite p gives 0, the limit); NaN stays NaN.
+    const T g = select(shadow, scaling.factor / select(shadow, n_scaled, T(1)), n_scaled * scaling.undo);
+    // g^2 is negligible against 1 below 2^(emin/2): 0 there, without the underflow flag.
+    const bool negligible = magnitude(g) < magnitude(power_of_two<T>(std::numeric_limits<T>::min_exponent / 2));
+    const T g2 = g * select(negligible, T(0), g), den = T(1) + g2;
+    const T w = (T(1) - g2) / den;
+    // 2p / (1 + |p|^2), and for |p| > 1 the same as 2 g (d / |d|) / (1 + g^2);
+    // an infinite p (d = p, n_scaled = inf) has g = 0 and the limit 0 there.
+    const T k_shadow = T(2) * g / (den * select(shadow && !infinite, n_scaled, T(1)));
+    const Vec3<T> zero = {T(0), T(0), T(0)};
+    const Vec3<T> v = select(shadow, scale(select(infinite, zero, d), k_shadow), scale(p, T(2) / den));
+    r = {select(shadow, -w, w), v.x, v.y, v.z};
+}
+
+// The inverse of from_mrp, the shorter of the two sets (|p| <= 1, as SciPy's
+// as_mrp): p = u / (||q|| + w) for the canonical c = (w >= 0, u) of q (see
+// canonical: at w = 0, a half-turn with |p| = 1, the first non-zero of x, y, z
+// is made positive, so q and -q give the same p). For a unit q this is
+// u / (1 + w); the form divided by ||q|| serves any non-zero q, so
+// to_mrp(k q) = to_mrp(q), with no cancellation (both terms >= 0) and, after
+// rescaling q, no overflow. The zero quaternion and infinite components are
+// not a rotation: NaN with the invalid flag (0/0). NaN gives NaN quietly.
+template <class T> inline void to_mrp(const Quat<T>& q, Vec3<T>& r)
+{
+    Quat<T> s;
+    canonical(q, s);
+    const T den = std::sqrt(direction_norm2(s)) + s.w;
+    const bool infinite = !is_finite(den) && !is_nan(den);
+    const T k = reciprocal_of_norm(select(infinite, T(0), den));  // 0/0 for zero or infinite q
+    r = {s.x * k, s.y * k, s.z * k};
+}
 
 // Scalar-last (x, y, z, w), as SciPy, ROS, Unity, three.js and Eigen's coeffs()
 // store it, to scalar-first (w, x, y, z), and back. The operand of from_xyzw is
