@@ -1338,3 +1338,96 @@ def test_isclose_nan_is_never_close():
     nan = Quaternion(np.nan, 0, 0, 0)
     assert not nan.isclose(nan)
     assert not nan.isclose(nan, rotation=True)
+
+
+# ---------------------------------------------------------------- exp, log, power; MRPs
+
+
+@given(quadruple)
+def test_exp_log_and_power_are_the_module_functions(c):
+    q = Quaternion(c)
+    with np.errstate(all="ignore"):  # the zero quaternion's log is −inf, as it should be
+        np.testing.assert_array_equal(q.exp().array, qn.exp(q.array))
+        np.testing.assert_array_equal(q.log().array, qn.log(q.array))
+        np.testing.assert_array_equal(q.power(0.3).array, qn.power(q.array, 0.3))
+        np.testing.assert_array_equal((q**0.3).array, qn.power(q.array, 0.3))
+        np.testing.assert_array_equal((q**-2).array, qn.power(q.array, -2))
+
+
+def test_exp_and_log_closed_forms():
+    # exp(kπ/2) = k; log of the unit quaternion (cos θ, sin θ n) is (0, θ n); exp of a
+    # real is the real exponential, the complex plane's (w + xi) is NumPy's.
+    assert Quaternion(0, 0, 0, math.pi / 2).exp().isclose(Quaternion(0, 0, 0, 1), atol=1e-15)
+    theta = 0.7
+    unit = Quaternion(math.cos(theta), 0, math.sin(theta), 0)
+    assert unit.log().isclose(Quaternion(0, 0, theta, 0), rtol=0, atol=1e-15)
+    assert Quaternion(2.0).exp() == Quaternion(math.exp(2.0))
+    z = complex(-1.5, 0.25)
+    expected = np.log(z)
+    assert (
+        Quaternion(z.real, z.imag, 0, 0)
+        .log()
+        .isclose(Quaternion(expected.real, expected.imag, 0, 0), rtol=1e-15)
+    )
+
+
+@given(quadruple)
+def test_integer_power_two_is_the_product(c):
+    q = Quaternion(c)
+    assert q**2 == q * q  # exactly, as pow(x, 2) = x x
+
+
+def test_power_operator():
+    assert qn.i**2 == -1
+    assert qn.j**2 == qn.k**2 == Quaternion(-1.0)
+    q = Quaternion(1, 2, 3, 4)
+    assert q**1 == q
+    assert q**0 == 1
+    assert (q**0.5 * q**0.5).isclose(q, rtol=1e-14)
+    assert (q**-1).isclose(q.inverse(), rtol=1e-14)
+    assert (q ** Fraction(1, 2)) == q**0.5
+    assert (q ** np.float32(0.5)).array.dtype == np.float64  # NumPy's promotion, as `*`
+    small = Quaternion(1, 2, 3, 4, dtype=np.float32)
+    assert (small**0.5).array.dtype == np.float32
+    assert (small**2).array.dtype == np.float32
+
+
+def test_power_of_a_batch_takes_an_array_of_exponents():
+    q = Quaternion(np.tile([0.0, 0, 0, 1], (3, 1)))  # k: kᵗ = (cos tπ/2, 0, 0, sin tπ/2)
+    t = np.array([0.0, 1.0, 0.5])
+    expected = np.stack([np.cos(t * np.pi / 2), 0 * t, 0 * t, np.sin(t * np.pi / 2)], axis=-1)
+    result = q.power(t)
+    assert result.shape == (3,)
+    np.testing.assert_allclose(result.array, expected, rtol=0, atol=1e-15)
+    assert (q**0.5).shape == (3,)
+
+
+@pytest.mark.parametrize("other", [*UNSUPPORTED, 1j, np.array([2.0, 3.0])], ids=repr)
+def test_power_operator_refuses_what_is_not_a_real_scalar(other):
+    with pytest.raises(TypeError):
+        Quaternion(1, 2, 3, 4) ** other
+    with pytest.raises(TypeError):
+        other ** Quaternion(1, 2, 3, 4)
+
+
+def test_from_mrp_and_to_mrp():
+    # p = n̂ tan(θ/4): a quarter turn about x has p = (tan π/8, 0, 0).
+    p = [math.tan(math.pi / 8), 0, 0]
+    q = Quaternion.from_mrp(p)
+    assert q.isclose(Quaternion(math.cos(math.pi / 4), math.sin(math.pi / 4), 0, 0), atol=1e-15)
+    np.testing.assert_array_equal(q.array, qn.from_mrp(p))
+    np.testing.assert_array_equal(q.to_mrp(), qn.to_mrp(q.array))
+    np.testing.assert_allclose(q.to_mrp(), p, rtol=0, atol=1e-16)
+    np.testing.assert_array_equal((-q).to_mrp(), q.to_mrp())
+    batch = Quaternion.from_mrp(np.zeros((2, 3)))
+    assert batch.shape == (2,)
+    assert (batch == Quaternion.identity(2)).all()
+    assert batch.to_mrp().shape == (2, 3)
+    assert isinstance(Quaternion.from_mrp(p), Quaternion)
+
+
+def test_exp_log_power_mrp_on_float32():
+    q = Quaternion(0.5, 1, -2, 0.25, dtype=np.float32)
+    for result in (q.exp(), q.log(), q.power(0.5), Quaternion.from_mrp(q.array[1:])):
+        assert result.array.dtype == np.float32
+    assert q.to_mrp().dtype == np.float32

@@ -567,6 +567,94 @@ class Quaternion(QuaternionBase):
         """
         return _conversions.to_axis_angle(self._q, degrees=degrees)
 
+    # ---------------------------------------------------------------- exp, log, power; MRPs
+
+    def exp(self) -> Quaternion:
+        """The exponential ``e^w (cos ‖u‖, sin ‖u‖ u/‖u‖)``; see :func:`quaternio.exp`.
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> (Quaternion(0, 0, 0, np.pi) / 2).exp().isclose(Quaternion(0, 0, 0, 1))
+        True
+        """
+        return Quaternion._wrap(_algebra.exp(self._q))
+
+    def log(self) -> Quaternion:
+        """The principal logarithm ``(ln ‖q‖, θ u/‖u‖)``; see :func:`quaternio.log`.
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> Quaternion(0, 0, 0, 1).log().isclose(Quaternion(0, 0, 0, np.pi / 2))
+        True
+        """
+        return Quaternion._wrap(_algebra.log(self._q))
+
+    def power(self, t: ArrayLike) -> Quaternion:
+        """The real power ``qᵗ = exp(t log q)``; see :func:`quaternio.power`.
+
+        ``q ** t`` is the same for a real scalar ``t``; this also takes an array
+        of exponents, broadcast against the batch.
+
+        Parameters
+        ----------
+        t : array_like, shape (...)
+            Real exponents.
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
+        >>> q.power(0.5).isclose(Quaternion.from_axis_angle([0, 0, 1], np.pi / 4))
+        True
+        """
+        return Quaternion._wrap(_algebra.power(self._q, t))
+
+    def __pow__(self, t: object) -> Quaternion:
+        """``q ** t``: :meth:`power` for a real scalar ``t`` (``q ** 2 == q * q`` exactly)."""
+        if (real := _real(t)) is not None:
+            return self.power(real)
+        return NotImplemented
+
+    @classmethod
+    def from_mrp(cls, p: ArrayLike) -> Quaternion:
+        """The rotation of modified Rodrigues parameters; see :func:`quaternio.from_mrp`.
+
+        Parameters
+        ----------
+        p : array_like, shape (..., 3)
+            ``n̂ tan(θ/4)`` for the rotation by θ about the unit axis ``n̂``.
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> Quaternion.from_mrp([0, 0, 1])
+        Quaternion(0 + 0i + 0j + 1k)
+        """
+        return cls._wrap(_conversions.from_mrp(p))
+
+    def to_mrp(self) -> FloatArray:
+        """The modified Rodrigues parameters, ``‖p‖ ≤ 1``; see :func:`quaternio.to_mrp`.
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+        """
+        return _conversions.to_mrp(self._q)
+
 
 def _indexed_axes(key: object) -> int:
     """How many array axes one entry of an index tuple consumes."""
