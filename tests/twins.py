@@ -465,3 +465,107 @@ def to_davenport(q: Array, axes: Array, order: str, degrees: bool = False) -> Ar
 def to_euler(q: Array, seq: str, degrees: bool = False) -> Array:
     order = "extrinsic" if seq.islower() else "intrinsic"
     return to_davenport(q, _basis_axes(seq, q.dtype), order, degrees)
+
+
+# ---------------------------------------------------------------- exp, log, power
+
+
+def exp(q: Array) -> Array:
+    """e^w (cos a, (sin a / a) u), a = ‖u‖ taken without overflow; zero components of u stay."""
+    w, *u = _parts(q)
+    scaled, e = _rescaled(u)
+    a = np.ldexp(np.sqrt(_dot(scaled, scaled)), e)
+    k = np.where(a == 0, _constant(a, 1), np.sin(a) / np.where(a == 0, 1, a))
+    m = np.exp(w)
+    return _stack([m * np.cos(a), *(np.where(c == 0, c, m * (k * c)) for c in u)])
+
+
+def polar(q: Array) -> tuple[list[Array], Array, Array, list[Array]]:
+    """The rescaled copy s of q with its exponent e, θ = atan2(‖u‖, w) and the unit n.
+
+    For u = 0: n = u (its signed zeros), and for w < 0 n = (±1, ±0, ±0) with the
+    sign of x's zero; an infinite component of u gives n = NaN.
+    """
+    s, e = _rescaled(_parts(q))
+    w = s[0]
+    u, eu = _rescaled(s[1:])
+    n = np.sqrt(_dot(u, u))
+    theta = np.arctan2(np.ldexp(n, eu), w)
+    none = n == 0
+    negative_real = none & np.signbit(w) & (w != 0)
+    limit = [np.where(negative_real, np.copysign(_constant(w, 1), s[1]), s[1]), s[2], s[3]]
+    nan = _constant(n, np.nan)
+    direction = [
+        np.where(none, zero, np.where(np.isinf(n), nan, c / np.where(none, 1, n)))
+        for zero, c in zip(limit, u, strict=True)
+    ]
+    return s, e, theta, direction
+
+
+def log(q: Array) -> Array:
+    """(ln ‖q‖, θ n), ln ‖q‖ of the rescaled copy: ½ ln ‖s‖² + e ln 2."""
+    s, e, theta, direction = polar(q)
+    ln2 = _constant(theta, np.log(2))
+    ln_norm = (
+        _constant(theta, 0.5) * np.log(_sum_of_squares(s)) + np.asarray(e).astype(ln2.dtype) * ln2
+    )
+    return _stack([ln_norm, *(theta * c for c in direction)])
+
+
+def power(q: Array, t: Array) -> Array:
+    """‖q‖ᵗ (cos tθ, sin tθ n), ‖q‖ᵗ = (‖s‖²)^(t/2) (2^e)ᵗ; q⁰ = 1, q¹ = q, q² = q q exactly.
+
+    tθ = 0 where θ = 0; where sin tθ = 0, and where n has a zero component, the
+    result's vector component is zero.
+    """
+    s, e, theta, direction = polar(q)
+    one = _constant(theta, 1)
+    m = np.power(_sum_of_squares(s), t / 2) * np.power(np.ldexp(one, e), t)
+    angle = np.where(theta == 0, theta, t * theta)
+    sin, cos = np.sin(angle), np.cos(angle)
+    k = np.where(sin == 0, sin, m * sin)
+    general = [m * cos, *(np.where(c == 0, c, k * c) for c in direction)]
+    identity = [one, 0 * one, 0 * one, 0 * one]
+    square = _parts(mul(q, q))
+    return _stack(
+        [
+            np.where(t == 0, i, np.where(t == 1, c, np.where(t == 2, sq, g)))
+            for i, c, sq, g in zip(identity, _parts(q), square, general, strict=True)
+        ]
+    )
+
+
+# ---------------------------------------------------------------- modified Rodrigues parameters
+
+
+def from_mrp(p: Array) -> Array:
+    """(1 − ‖p‖², 2p) / (1 + ‖p‖²), for ‖p‖ > 1 in g = 1/‖p‖: (g² − 1, 2g p̂) / (1 + g²).
+
+    ‖p‖ and 1/‖p‖ are taken without overflow; an infinite p gives the limit (−1, 0, 0, 0).
+    """
+    parts = _parts(p)
+    scaled, e = _rescaled(parts)
+    length = np.sqrt(_dot(scaled, scaled))
+    n = np.ldexp(length, e)  # may overflow: only compared with 1
+    shadow = n > 1
+    one = _constant(n, 1)
+    g = np.where(shadow, np.ldexp(one / length, -e), n)
+    g2 = g * g
+    w = (one - g2) / (one + g2)
+    vector = [
+        np.where(
+            shadow,
+            np.where(np.isinf(length), 0 * one, 2 * g * c / ((one + g2) * length)),
+            2 * pc / (one + g2),
+        )
+        for c, pc in zip(scaled, parts, strict=True)
+    ]
+    return _stack([np.where(shadow, -w, w), *vector])
+
+
+def to_mrp(q: Array) -> Array:
+    """u / (‖q‖ + w) of canonical(q), rescaled; zero or infinite q: NaN."""
+    s, _ = _rescaled(_parts(canonical(q)))
+    den = np.sqrt(_sum_of_squares(s)) + s[0]
+    undefined = np.isinf(den) | (den == 0)
+    return _stack([np.where(undefined, _constant(den, np.nan), c / den) for c in s[1:]])
