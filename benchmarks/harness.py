@@ -97,6 +97,7 @@ class Op:
     tolerance: Mapping[np.dtype[Any], tuple[float, float]] = field(
         default_factory=lambda: TOLERANCE
     )
+    label: str = ""  # how the call reads where it is not qn.<function>(<args>, out=)
 
 
 @dataclass(frozen=True)
@@ -165,7 +166,8 @@ def quaternio_cell(op: Op, data: Inputs, out: Array | None) -> Cell:
     """quaternio's call of ``op``, going through a lambda as the peers' calls do."""
     held = SimpleNamespace(args=tuple(getattr(data, name) for name in op.args), out=out)
     function = op.function
-    label = f"qn.{function.__name__}({', '.join(op.args)}{', out=' if out is not None else ''})"
+    label = op.label or f"qn.{function.__name__}({', '.join(op.args)})"
+    label = label[:-1] + (", out=)" if out is not None else ")")
     return Cell("quaternio", label, functools.partial(lambda h: function(*h.args, out=h.out), held))
 
 

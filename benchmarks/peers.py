@@ -67,6 +67,15 @@ QUATERNION = Peer(
                 lambda h: qn.Quaternion.from_axis_angle(h.axis, h.angle),
             ),
         ),
+        "exp": (Call("q.exp()", lambda h: h.half_rotvec.exp()),),
+        "log": (Call("q.log()", lambda h: h.q.log()),),
+        "from_euler": (
+            Call(
+                "Quaternion.from_euler('ZYX', angles)",
+                lambda h: qn.Quaternion.from_euler("ZYX", h.euler),
+            ),
+        ),
+        "to_euler": (Call("q.to_euler('ZYX')", lambda h: h.q.to_euler("ZYX")),),
     },
     lacks={"from_rotvec": "no rotation-vector constructor", "slerp": "no slerp method"},
 )
@@ -139,8 +148,18 @@ SCIPY = Peer(
             Call("Slerp(key_times, keys)(at)", lambda s: Slerp(s.key_times, s.keys)(s.at)),
             Call("rp * (rp.inv() * rq) ** t", lambda s: s.rp * (s.rp.inv() * s.rq_near) ** s.t),
         ),
+        "from_euler": (
+            Call(
+                "Rotation.from_euler('ZYX', angles)", lambda s: Rotation.from_euler("ZYX", s.euler)
+            ),
+        ),
+        "to_euler": (Call("rq.as_euler('ZYX')", lambda s: s.rq.as_euler("ZYX")),),
     },
-    lacks={"conj": "no conjugate; a Rotation's inverse is one (see inv)"},
+    lacks={
+        "conj": "no conjugate; a Rotation's inverse is one (see inv)",
+        "exp": "no quaternion exponential (from_rotvec is exp(r/2) of rotations)",
+        "log": "no quaternion logarithm (as_rotvec is 2 log q of rotations)",
+    },
 )
 
 
@@ -216,6 +235,12 @@ NUMPY_QUATERNION = Peer(
                 lambda h: quaternion.slerp(h.p, h.q_near, 0.0, 1.0, h.t),
             ),
         ),
+        "exp": (Call("np.exp(q)", lambda h: np.exp(h.half_rotvec)),),
+        "log": (Call("np.log(q)", lambda h: np.log(h.q)),),
+    },
+    lacks={
+        "from_euler": "Euler angles in the z-y-z convention only",
+        "to_euler": "Euler angles in the z-y-z convention only",
     },
 )
 
@@ -273,6 +298,8 @@ QUATERNIONIC = Peer(
         "slerp": (
             Call("quaternionic.slerp(p, q, t)", lambda h: quaternionic.slerp(h.p, h.q_near, h.t)),
         ),
+        "exp": (Call("np.exp(q)", lambda h: np.exp(h.half_rotvec)),),
+        "log": (Call("np.log(q)", lambda h: np.log(h.q)),),
     },
 )
 
@@ -313,6 +340,20 @@ ROWAN = Peer(
             Call(
                 "rowan.interpolate.slerp(p, q, t)",
                 lambda d: rowan.interpolate.slerp(d.p, d.q_near, d.t),
+            ),
+        ),
+        "exp": (Call("rowan.exp(q)", lambda d: rowan.exp(d.half_rotvec)),),
+        "log": (Call("rowan.log(q)", lambda d: rowan.log(d.q)),),
+        "from_euler": (
+            Call(
+                "rowan.from_euler(*angles.T, 'zyx', 'intrinsic')",
+                lambda d: rowan.from_euler(*d.euler.T, convention="zyx", axis_type="intrinsic"),
+            ),
+        ),
+        "to_euler": (
+            Call(
+                "rowan.to_euler(q, 'zyx', 'intrinsic')",
+                lambda d: rowan.to_euler(d.q, convention="zyx", axis_type="intrinsic"),
             ),
         ),
     },

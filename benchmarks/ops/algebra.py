@@ -13,4 +13,7 @@ OPS = (
     # Unit inputs: a SciPy Rotation holds unit quaternions, so its inv() is a conjugate
     # while the others divide by ‖q‖²; all return the same numbers.
     Op("inv", qn.inv, ("q",), reads=4, writes=4, quaternion_result=True),
+    # exp of a pure quaternion (the rotation of twice its vector); log of a unit one.
+    Op("exp", qn.exp, ("half_rotvec",), reads=4, writes=4, quaternion_result=False),
+    Op("log", qn.log, ("q",), reads=4, writes=4, quaternion_result=False),
 )

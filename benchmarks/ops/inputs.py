@@ -21,7 +21,7 @@ SEED = 20240601
 # gets t back exactly; 0.3 would lose ~N × 1e-16 to rounding there.
 SLERP_T = 0.375
 
-QUATERNIONS = ("p", "q", "q_raw", "q_near", "q1")  # the fields that are quaternions
+QUATERNIONS = ("p", "q", "q_raw", "q_near", "q1", "half_rotvec")  # the fields that are quaternions
 
 
 @dataclass(frozen=True)
@@ -39,6 +39,8 @@ class Data:
     axis: Array  # unit axes (N, 3)
     angle: Array  # angles in (−π, π) (N,)
     rotvec: Array  # axis × angle (N, 3)
+    half_rotvec: Array  # (0, rotvec / 2) (N, 4): the pure quaternion exp turns into q
+    euler: Array  # intrinsic z-y'-x'' angles (yaw, pitch, roll) of q (N, 3)
     t: float  # slerp's parameter, one for all pairs
 
     @property
@@ -90,5 +92,7 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
         axis=cast(axis),
         angle=cast(angle),
         rotvec=cast(axis * angle[:, None]),
+        half_rotvec=cast(np.concatenate([np.zeros((n, 1)), axis * angle[:, None] / 2], axis=-1)),
+        euler=qn.to_euler(cast(q), "ZYX"),
         t=SLERP_T,
     )

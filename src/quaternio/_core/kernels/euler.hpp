@@ -28,7 +28,7 @@ constexpr Order intrinsic_order{{}, false};
 template <class T> constexpr T perpendicular_tolerance = T(1e-7);
 template <> constexpr float perpendicular_tolerance<float> = 4e-6f;
 
-template <class T> inline bool perpendicular(const Vec3<T>& a, const Vec3<T>& b)
+template <class T> inline bool perpendicular_axes(const Vec3<T>& a, const Vec3<T>& b)
 {
     return magnitude(dot(a, b)) <= magnitude(perpendicular_tolerance<T>);
 }
@@ -60,7 +60,7 @@ inline void from_davenport(const Order& order, const Rows<Vec3<T>, 'n'>& axes, c
     for (npy_intp i = 0; i < axes.size(); ++i) {
         const T angle = angles[i];
         const Vec3<T> u = unit_axis(axes[i], angle);
-        valid = valid && (i == 0 || is_nan(u.x) || perpendicular(previous, u));
+        valid = valid && (i == 0 || is_nan(u.x) || perpendicular_axes(previous, u));
         const Quat<T> e = versor(u, angle);
         q = order.extrinsic ? product(e, q) : product(q, e);
         previous = u;
@@ -138,8 +138,8 @@ template <class T> inline void to_davenport(const Order& order, const Quat<T>& q
 
     const bool finite = is_finite(s.w) && is_finite(s.x) && is_finite(s.y) && is_finite(s.z);
     const bool zero = is_zero(s.w) && is_zero(s.x) && is_zero(s.y) && is_zero(s.z);
-    const bool valid_axes = !is_nan(n[0].x) && !is_nan(n[1].x) && !is_nan(n[2].x) && perpendicular(n[0], n[1]) &&
-                            perpendicular(n[1], n[2]);
+    const bool valid_axes = !is_nan(n[0].x) && !is_nan(n[1].x) && !is_nan(n[2].x) && perpendicular_axes(n[0], n[1]) &&
+                            perpendicular_axes(n[1], n[2]);
     const bool valid = finite && !zero && valid_axes;
     report(locked && valid, condition_gimbal_lock);
     // Rare cases, so a branch: undefined() raises the flag only when taken.
