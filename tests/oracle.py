@@ -333,3 +333,70 @@ def ulp_error(got: Any, exact_values: Mp, dtype: Any, *, each: bool = False) -> 
             unit = ulp(max(abs(e) for e in flat_exact), dtype)
             errors = [abs(g - e) / unit for g, e in zip(flat_got, flat_exact, strict=True)]
     return float(max(errors))
+
+
+# ---------------------------------------------------------------- rotations from vectors, angles
+
+
+def _perpendicular(a: Sequence[Mp]) -> list[Mp]:
+    """The documented axis of a half-turn from a to −a: ±a × e_k / ‖a × e_k‖, e_k along
+    a's smallest |component| (the first of equal ones), first non-zero component positive."""
+    k = min(range(3), key=lambda i: (abs(a[i]), i))
+    e = [mpmath.mpf(int(i == k)) for i in range(3)]
+    p = cross(a, e)
+    lead = next(c for c in p if c != 0)
+    return _scaled(p, (1 if lead > 0 else -1) / _length(p))
+
+
+@at_high_precision
+def from_two_vectors(a: Any, b: Any) -> Mp:
+    """(cos θ/2, sin θ/2 n̂): θ = atan2(‖a × b‖, a·b) the angle between a and b, n̂ the unit
+    normal a × b / ‖a × b‖ of their plane (the rotation about it by θ takes â to b̂ and
+    is the shortest); parallel: the identity, antiparallel: the documented half-turn."""
+    a, b = exact(a), exact(b)
+    n = cross(a, b)
+    s = _length(n)
+    if s == 0:  # θ = 0 or π exactly (cos π/2 of a rounded π would not be 0)
+        if dot(a, b) < 0:
+            return [mpmath.mpf(0), *_perpendicular(a)]
+        return [mpmath.mpf(1), mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)]
+    theta = mpmath.atan2(s, dot(a, b))
+    return [mpmath.cos(theta / 2), *_scaled(n, mpmath.sin(theta / 2) / s)]
+
+
+def _gram_schmidt(forward: Sequence[Mp], up: Sequence[Mp]) -> list[list[Mp]]:
+    """Columns f̂, û' (up's part perpendicular to f̂, normalized) and f̂ × û', as rows."""
+    f = _scaled(forward, 1 / _length(forward))
+    u = [up[i] - dot(up, f) * f[i] for i in range(3)]
+    u = _scaled(u, 1 / _length(u))
+    s = cross(f, u)
+    return [[f[i], u[i], s[i]] for i in range(3)]
+
+
+@at_high_precision
+def look_at(forward: Any, up: Any, forward_axis: Any, up_axis: Any) -> Mp:
+    """The quaternion (w ≥ 0) of R = W Bᵀ, W and B the Gram–Schmidt frames of
+    (forward, up) and (forward_axis, up_axis): R takes B's axes to W's."""
+    w = _gram_schmidt(exact(forward), exact(up))
+    b = _gram_schmidt(exact(forward_axis), exact(up_axis))
+    m = [[mpmath.fsum(w[i][k] * b[j][k] for k in range(3)) for j in range(3)] for i in range(3)]
+    return from_matrix(m)
+
+
+@at_high_precision
+def angle(q: Any) -> Mp:
+    """θ in [0, π] with (cos θ/2, sin θ/2) ∝ (|w|, ‖u‖): the polar angle of that point."""
+    q = exact(q)
+    return 2 * mpmath.atan2(_length(q[1:]), abs(q[0]))
+
+
+@at_high_precision
+def angle_between(p: Any, q: Any) -> Mp:
+    """The angle of the rotation p⁻¹ q, exactly: the Hamilton product at 60 digits."""
+    return angle(_product(_inverse(exact(p)), exact(q)))
+
+
+@at_high_precision
+def approx_equal(p: Any, q: Any, atol: Any) -> Mp:
+    """angle_between(p, q) < atol, as 1 or 0."""
+    return mpmath.mpf(int(angle_between(p, q) < exact(atol)))

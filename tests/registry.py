@@ -273,11 +273,91 @@ class Row:
                 values.append(domain.make(rng.normal(size=(*b, *domain.source)), shape))
         return values
 
+    def result_dtypes(self, dtype: Any) -> tuple[np.dtype[Any], ...]:
+        """Each result's dtype when the call computes in ``dtype``: that dtype, but
+        bool for a result the gufunc's loops declare bool (``approx_equal``)."""
+        char = np.dtype(dtype).char
+        loop = next(t for t in self.gufunc.types if char in t.split("->")[0])
+        return tuple(np.dtype(dtype if c in "fd" else c) for c in loop.split("->")[1])
+
     def accepted_shapes(self, operand: str) -> str:
         """How the library's messages name the shapes ``operand`` may have."""
         cores = [dict(self.form)[operand], *([self.also[operand]] if operand in self.also else [])]
         return " or ".join(shape_text(c) for c in cores)
 
+
+# ---------------------------------------------------------------- rotations from vectors, angles
+
+
+def _unit_result_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # A unit quaternion from accurately computed parts: rounding of 1 in each component.
+    return [np.ones_like(largest(r)) * 2 for r in results]
+
+
+def _sine_of_angle(a: Array, b: Array) -> Any:
+    """|â × b̂| in float64, 0 where either has no direction."""
+    with np.errstate(all="ignore"):
+        u = a / np.linalg.norm(a, axis=-1, keepdims=True)
+        v = b / np.linalg.norm(b, axis=-1, keepdims=True)
+        return np.nan_to_num(np.linalg.norm(np.cross(u, v), axis=-1), nan=0.0)
+
+
+def _look_at_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The roll is as well determined as up is from forward: rounding of the unit
+    # vectors (a few eps) turns the side by that over sin∠(forward, up), and the same
+    # for the body's axes; where up is parallel to forward it is undefined (anything
+    # goes). Near a half-turn (w within rounding of 0) w >= 0 does not fix the sign
+    # of the result, which may be either of ±q: anything goes there too.
+    forward_axis = args.get("forward_axis", np.array([0.0, 0.0, -1.0]))
+    up_axis = args.get("up_axis", np.array([0.0, 1.0, 0.0]))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = 4 + 4 / _sine_of_angle(args["forward"], args["up"])
+        scale = scale + 4 / _sine_of_angle(forward_axis, up_axis)
+    half_turn = np.abs(results[0][..., 0]) < 1e-4
+    scale = np.where(half_turn, np.inf, np.nan_to_num(scale, nan=np.inf, posinf=np.inf))
+    return [scale[..., None]]
+
+
+def _angle_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # An angle in [0, π] whose rounding is absolute (of ‖p‖‖q‖ in the product the twin
+    # forms): relative accuracy of small angles is the accuracy tests' (mpmath) to judge.
+    return [np.full((*np.shape(r)[:-1], 1), 2 * np.pi) for r in results]
+
+
+def _approx_equal_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # A comparison is exact, but the angle compared is rounded (in float32 up to a few
+    # 1e-7, relative near 0 and absolute up to π): where the angle lies that close to
+    # atol either answer is right, so anything goes. The bound does not know whether
+    # atol is in degrees: within reach of either reading counts.
+    with np.errstate(all="ignore"):
+        theta = twins.angle_between(args["p"], args["q"])
+        atol = np.asarray(args.get("atol", 1e-8), dtype=np.float64)
+        near = np.zeros(np.broadcast_shapes(theta.shape, atol.shape), dtype=bool)
+        for limit in (atol, np.deg2rad(atol)):
+            near |= np.abs(theta - limit) <= 1e-5 * np.abs(theta) + 1e-6
+    return [np.where(near, np.inf, 0.0)[..., None]]
+
+
+_TOLERANCES = Domain((), lambda a, core: np.abs(a) * 2)  # a mix of True and False
+
+GEOMETRY_ROWS = [
+    Row(
+        qn.from_two_vectors,
+        _gufuncs.from_two_vectors,
+        twins.from_two_vectors,
+        bound=_unit_result_bound,
+    ),
+    Row(qn.look_at, _gufuncs.look_at, twins.look_at, bound=_look_at_bound),
+    Row(qn.angle, _gufuncs.angle, twins.angle, bound=_angle_bound),
+    Row(qn.angle_between, _gufuncs.angle_between, twins.angle_between, bound=_angle_bound),
+    Row(
+        qn.approx_equal,
+        _gufuncs.approx_equal,
+        twins.approx_equal,
+        bound=_approx_equal_bound,
+        domain={"atol": _TOLERANCES},
+    ),
+]
 
 ROWS: dict[str, Row] = {
     row.name: row
@@ -312,14 +392,20 @@ ROWS: dict[str, Row] = {
         ),
         Row(qn.from_xyzw, _gufuncs.from_xyzw, twins.from_xyzw, bound=None),
         Row(qn.to_xyzw, _gufuncs.to_xyzw, twins.to_xyzw, bound=None),
+        *GEOMETRY_ROWS,
     ]
 }
 NAMES = sorted(ROWS)
 BY_GUFUNC = {row.gufunc: row for row in ROWS.values()}
 
 
+# Public functions that are constructors, not element-wise gufuncs (they take a
+# shape, not operands): no row; tests/test_rotation.py tests them on their own.
+NOT_ELEMENTWISE = frozenset({"random", "identity"})
+
+
 def public_functions() -> set[str]:
-    return set(qn.__all__) - NOT_FUNCTIONS
+    return set(qn.__all__) - NOT_FUNCTIONS - NOT_ELEMENTWISE
 
 
 # ---------------------------------------------------------------- the single-item path

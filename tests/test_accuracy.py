@@ -41,6 +41,11 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     to_matrix                   3.20 /  4.56          3.05 /  4.32        6
     to_homogeneous (block)      3.22 /  4.30          3.28 /  4.49        6
     from_matrix                 1.73 /  2.41          1.87 /  2.24        3.5
+    from_two_vectors            2.43 /  4.91          2.70 /  4.99        7
+    look_at                     2.10 /  2.56          1.80 /  2.78        4
+    angle                       1.25 /  2.00          1.42 /  2.01        3
+    angle_between               1.94 /  4.09          2.27 /  3.54        6
+    approx_equal                0                     0                   0
 """
 
 from __future__ import annotations
@@ -445,6 +450,149 @@ CASES = [
         "a permutation is exact",
     ),
 ]
+
+
+# ---------------------------------------------------------------- rotations from vectors, angles
+
+
+def _unit_rows(v):
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def sample_two_vectors(rng, n, dtype):
+    """a and b of independent magnitudes (10^±300, float32 10^±30): a third unrelated,
+    a third nearly antiparallel (b = −a turned by 10^-1 .. 10^-13), a third nearly
+    parallel (turned as little), and a few exactly antiparallel and parallel."""
+    a = vectors(rng, n, dtype)
+    ua = directions(a)
+    ub = directions(vectors(rng, n, dtype, wide=False))
+    third = n // 3
+    turn = _unit_rows(np.cross(ua, rng.normal(size=(n, 3)))) * 10.0 ** -rng.uniform(1, 13, (n, 1))
+    ub[:third] = -ua[:third] + turn[:third]
+    ub[third : 2 * third] = ua[third : 2 * third] + turn[third : 2 * third]
+    b = (ub * scales(rng, n, dtype, True)[:, None]).astype(dtype)
+    b[:4] = -a[:4] * dtype.type(4)  # exactly antiparallel (a power of two keeps it exact)
+    b[third : third + 4] = a[third : third + 4] / dtype.type(8)  # exactly parallel
+    return a, b
+
+
+def sample_look_at(rng, n, dtype):
+    """forward and up of any magnitudes, at least ~6° apart (the roll's condition
+    number is 1 / sin of that angle); body axes: OpenGL's in half, the +z convention in
+    a quarter, any pair at least ~6° apart in a quarter; away from half-turns, where the
+    sign of the quaternion is not determined by w >= 0."""
+    k = 4 * n
+    forward, up = vectors(rng, k, dtype), vectors(rng, k, dtype)
+    fa = np.tile(np.array([0.0, 0.0, -1.0]), (k, 1))
+    ua = np.tile(np.array([0.0, 1.0, 0.0]), (k, 1))
+    quarter = k // 4
+    fa[:quarter], ua[:quarter] = [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]
+    fa[quarter : 2 * quarter] = rng.normal(size=(quarter, 3))
+    ua[quarter : 2 * quarter] = rng.normal(size=(quarter, 3))
+    fa, ua = fa.astype(dtype), ua.astype(dtype)
+
+    def frame(f, u):
+        f = _unit_rows(directions(f))
+        u = directions(u)
+        u = _unit_rows(u - np.sum(u * f, axis=-1, keepdims=True) * f)
+        return np.stack([f, u, np.cross(f, u)], axis=-1)
+
+    def sine(x, y):
+        return np.linalg.norm(
+            np.cross(_unit_rows(directions(x)), _unit_rows(directions(y))), axis=-1
+        )
+
+    r = frame(forward, up) @ np.swapaxes(frame(fa, ua), -1, -2)
+    w = np.sqrt(np.maximum(0, 1 + np.trace(r, axis1=-2, axis2=-1))) / 2
+    keep = (sine(forward, up) > 0.1) & (sine(fa, ua) > 0.1) & (w > 1e-3)
+    index = np.flatnonzero(keep)[:n]
+    return forward[index], up[index], fa[index], ua[index]
+
+
+def sample_angle_between(rng, n, dtype):
+    """p of any magnitude; q = p d (rescaled): d random in a third, a rotation by
+    10^-1 .. 10^-14 (float32 10^-6) in a third, within as little of a half-turn in a third."""
+    p = quaternions(rng, n, dtype).astype(F64)
+    third = n // 3
+    e = {F64: 14, F32: 6}[np.dtype(dtype)]
+    d = rng.normal(size=(n, 4))
+    small = 10.0 ** -rng.uniform(1, e, third)
+    d[:third] = versors(rng.normal(size=(third, 3)), small)
+    d[third : 2 * third] = versors(rng.normal(size=(third, 3)), np.pi - small)
+    q = hamilton(p, d) * 10.0 ** rng.uniform(-3, 3, (n, 1))
+    return p.astype(dtype), q.astype(dtype)
+
+
+def sample_approx_equal(rng, n, dtype):
+    """The pairs of sample_angle_between and atol within 10^-7 .. 10^-10 (float32
+    10^-3 .. 10^-5) of their exact angle, on either side: the decision at the edge."""
+    p, q = sample_angle_between(rng, n, dtype)
+    theta = np.array([float(oracle.angle_between(a, b)) for a, b in zip(p, q, strict=True)])
+    low, high = {F64: (7, 10), F32: (3, 5)}[np.dtype(dtype)]
+    margin = rng.choice([-1, 1], n) * 10.0 ** -rng.uniform(low, high, n)
+    return p, q, (theta * (1 + margin)).astype(dtype)
+
+
+def _approx_equal_as_float(p, q, atol):
+    return qn.approx_equal(p, q, atol).astype(p.dtype)  # 1 or 0, for measure()
+
+
+GEOMETRY_CASES = [
+    Case(
+        "from_two_vectors",
+        sample_two_vectors,
+        qn.from_two_vectors,
+        oracle.from_two_vectors,
+        True,
+        {F64: 7, F32: 7},
+        "a × b with every component to about one rounding (fused multiply-adds), a·b "
+        "and ‖a‖‖b‖ without cancellation in the pair chosen for (cos θ/2, sin θ/2), "
+        "one normalization of each: every component keeps its relative accuracy, w "
+        "of a nearly antiparallel pair included",
+    ),
+    Case(
+        "look_at",
+        sample_look_at,
+        qn.look_at,
+        oracle.look_at,
+        False,
+        {F64: 4, F32: 4},
+        "two frames of three rounded unit vectors, their product (sums of three "
+        "products) and Shepperd's method; the roll's rounding grows as 1 / sin of the "
+        "angle between forward and up (sampled at least ~6° apart)",
+    ),
+    Case(
+        "angle",
+        lambda rng, n, d: (rotation_quaternions(rng, n, d),),
+        qn.angle,
+        oracle.angle,
+        True,
+        {F64: 3, F32: 3},
+        "the angle of to_axis_angle: 2 atan2(‖u‖, |w|), relative condition at most 1",
+    ),
+    Case(
+        "angle_between",
+        sample_angle_between,
+        qn.angle_between,
+        oracle.angle_between,
+        True,
+        {F64: 6, F32: 6},
+        "the vector part of conj(p) q from differences of products to one rounding "
+        "each (so small angles keep relative accuracy), its dot product cancelling "
+        "only near π, then atan2",
+    ),
+    Case(
+        "approx_equal",
+        sample_approx_equal,
+        _approx_equal_as_float,
+        oracle.approx_equal,
+        True,
+        {F64: 0, F32: 0},
+        "the decision is exact for atol within 10^-7 (float32 10^-3) of the exact angle, "
+        "relative: the angle is that accurate",
+    ),
+]
+CASES += GEOMETRY_CASES
 BY_NAME = {case.name: case for case in CASES}
 
 

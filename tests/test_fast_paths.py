@@ -119,7 +119,7 @@ def test_scalar_operands_keep_numpys_promotion(rng, name, dtype, scalar):
     assert_identical(row.function(*args), expected)
     # ... whose dtype is the one the validating path picks for the same inputs.
     operands = [(n, a, core) for a, (n, core) in zip(args, row.form, strict=True)]
-    assert expected.dtype == prepare(*operands).dtype
+    assert expected.dtype == row.result_dtypes(prepare(*operands).dtype)[0]
 
 
 def test_module_function_single_path_declines_what_it_does_not_cover():

@@ -379,8 +379,9 @@ def _check_agreement(call: Call, got: tuple[Any, ...], expected: tuple[np.ndarra
             scales = row.bound(args, [_flat(call, e) for e in expected])
     for k, (g, e) in enumerate(zip(got, expected, strict=True)):
         g = np.asarray(g)
-        assert e.dtype == dtype, "the twin must compute in the computation dtype"
-        assert g.dtype == dtype
+        want = row.result_dtypes(dtype)[k]  # the computation dtype, or bool
+        assert e.dtype == want, "the twin must compute in the computation dtype"
+        assert g.dtype == want
         assert g.shape == e.shape
         if row.bound is None:  # a copy or a sign change: every bit, NaN's sign included
             assert_array_equal(np.isnan(g), np.isnan(e), err_msg=f"NaN pattern of result {k}")

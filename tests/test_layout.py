@@ -32,6 +32,8 @@ from registry import (
 
 import quaternio as qn
 
+F32, F64 = np.dtype(np.float32), np.dtype(np.float64)
+
 # ---------------------------------------------------------------- the registry
 
 
@@ -41,7 +43,9 @@ def test_every_public_function_has_a_row():
         assert row.function is getattr(qn, name)
         assert row.gufunc.nin == len(row.operands)
         assert row.gufunc.nout == len(row.result_cores)
-        assert row.takes_out == (row.gufunc.nout == 1)
+        # out= for a single float result (a bool one, approx_equal's, has none)
+        float_result = row.result_dtypes(np.float64) == (np.dtype(np.float64),)
+        assert row.takes_out == (row.gufunc.nout == 1 and float_result)
 
 
 def test_signatures_with_named_dimensions_are_parsed():
@@ -114,7 +118,7 @@ def test_broadcasting(rng, name):
     row = ROWS[name]
     for form in row.forms:
         for sizes in row.size_choices():
-            batches = [(5, 1), (3,), (1, 3)][: len(form)]
+            batches = [(5, 1), (3,), (1, 3), (1,)][: len(form)]
             args = row.sample(rng, batches, form=form, sizes=sizes)
             batch = np.broadcast_shapes(*batches)
             check_same(row.function(*args), item_by_item(row, form, args, batch))
@@ -303,8 +307,7 @@ def test_operands_of_every_kind_in_every_slot(rng, kind):
 def test_dtype_is_kept(rng, name, dtype):
     row = ROWS[name]
     args = [a.astype(dtype) for a in row.sample(rng, (3,))]
-    for r in as_tuple(row.function(*args)):
-        assert r.dtype == dtype
+    assert tuple(r.dtype for r in as_tuple(row.function(*args))) == row.result_dtypes(dtype)
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -323,7 +326,7 @@ def test_integers_and_bools_compute_in_float64(rng, dtype):
     for row in ROWS.values():
         args = [np.abs(np.round(a)).astype(dtype) for a in row.sample(rng, (2,))]
         with np.errstate(invalid="ignore", divide="ignore"):  # zeros are degenerate input
-            assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float64)}
+            assert {r.dtype for r in as_tuple(row.function(*args))} == {*row.result_dtypes(F64)}
 
 
 def test_lists_and_python_numbers_compute_in_float64():
@@ -334,7 +337,7 @@ def test_lists_and_python_numbers_compute_in_float64():
 def test_float16_computes_in_float32(rng):
     for row in ROWS.values():
         args = [a.astype(np.float16) for a in row.sample(rng, (2,))]
-        assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float32)}
+        assert {r.dtype for r in as_tuple(row.function(*args))} == {*row.result_dtypes(F32)}
 
 
 def test_mixed_float32_and_float64_compute_in_float64(rng):
@@ -342,7 +345,7 @@ def test_mixed_float32_and_float64_compute_in_float64(rng):
         for k in range(len(row.form)):
             args = [a.astype(np.float32) for a in row.sample(rng, (2,))]
             args[k] = args[k].astype(np.float64)
-            assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float64)}
+            assert {r.dtype for r in as_tuple(row.function(*args))} == {*row.result_dtypes(F64)}
 
 
 def test_python_scalars_do_not_promote_float32(rng):
@@ -353,10 +356,11 @@ def test_python_scalars_do_not_promote_float32(rng):
             args: list[Any] = [a.astype(np.float32) for a in row.sample(rng, ())]
             for scalar in (0.5, 2):
                 args[k] = scalar
-                assert {r.dtype for r in as_tuple(row.function(*args))} == {np.dtype(np.float32)}
+                float32 = {*row.result_dtypes(F32)}
+                assert {r.dtype for r in as_tuple(row.function(*args))} == float32
                 if row.takes_degrees:
                     results = as_tuple(row.function(*args, degrees=True))
-                    assert {r.dtype for r in results} == {np.dtype(np.float32)}
+                    assert {r.dtype for r in results} == float32
 
 
 def test_float64_result_into_float32_out():

@@ -1338,3 +1338,69 @@ def test_isclose_nan_is_never_close():
     nan = Quaternion(np.nan, 0, 0, 0)
     assert not nan.isclose(nan)
     assert not nan.isclose(nan, rotation=True)
+
+
+# ---------------------------------------------------------------- rotations from vectors, angles
+# Each method returns what its module function returns (their mathematics is
+# tested in test_rotation.py); here: the wrapping, single items and batches.
+
+
+def test_from_two_vectors_and_look_at_are_the_module_functions(rng):
+    a, b = rng.normal(size=(2, 5, 3))
+    q = Quaternion.from_two_vectors(a, b)
+    assert isinstance(q, Quaternion)
+    assert q.shape == (5,)
+    np.testing.assert_array_equal(q.array, qn.from_two_vectors(a, b))
+    single = Quaternion.from_two_vectors(a[0], b[0])
+    assert single.shape == ()
+    np.testing.assert_array_equal(single.array, qn.from_two_vectors(a[0], b[0]))
+    np.testing.assert_array_equal(Quaternion.look_at(a, b).array, qn.look_at(a, b))
+    z_forward = Quaternion.look_at(a, b, [0, 0, 1], up_axis=[0, -1, 0])
+    np.testing.assert_array_equal(z_forward.array, qn.look_at(a, b, [0, 0, 1], [0, -1, 0]))
+    assert not z_forward.array.flags.writeable
+
+
+def test_random_and_identity_constructors():
+    q = Quaternion.random((2, 3), rng=5, dtype=np.float32)
+    assert q.shape == (2, 3)
+    assert q.array.dtype == np.float32
+    np.testing.assert_array_equal(q.array, qn.random((2, 3), rng=5, dtype=np.float32))
+    assert Quaternion.random(rng=5).shape == ()
+    assert not q.array.flags.writeable
+    assert Quaternion.identity(2, dtype=np.float32).array.dtype == np.float32
+    with pytest.raises(ValueError, match=r"^dtype must be float32 or float64"):
+        Quaternion.identity(dtype=np.int32)
+    with pytest.raises(TypeError, match=r"^rng must be"):
+        Quaternion.random(rng="seed")
+
+
+def test_angle_and_angle_between(rng):
+    p = Quaternion(rng.normal(size=(4, 4)))
+    q = Quaternion(rng.normal(size=(4, 4)))
+    np.testing.assert_array_equal(p.angle(), qn.angle(p.array))
+    np.testing.assert_array_equal(p.angle(degrees=True), qn.angle(p.array, degrees=True))
+    np.testing.assert_array_equal(p.angle_between(q), qn.angle_between(p.array, q.array))
+    np.testing.assert_array_equal(p.angle_between(q.array), qn.angle_between(p.array, q.array))
+    np.testing.assert_array_equal(
+        p.angle_between(q, degrees=True), qn.angle_between(p.array, q.array, degrees=True)
+    )
+    single = Quaternion.from_axis_angle([0, 0, 1], 0.5)
+    assert type(single.angle()) is float
+    assert single.angle() == float(qn.angle(single.array))
+    assert type(single.angle_between(Quaternion.identity())) is float
+    assert p[0].angle_between([1, 0, 0, 0]) == p[0].angle()
+
+
+def test_approx_equal(rng):
+    p = Quaternion(rng.normal(size=(3, 4)))
+    q = Quaternion(-2 * p.array)
+    np.testing.assert_array_equal(p.approx_equal(q), [True, True, True])
+    for atol, degrees in [(None, False), (0.1, False), (30.0, True)]:
+        other = Quaternion(rng.normal(size=(3, 4)))
+        np.testing.assert_array_equal(
+            p.approx_equal(other, atol, degrees=degrees),
+            qn.approx_equal(p.array, other.array, atol, degrees=degrees),
+        )
+    single = Quaternion.from_axis_angle([1, 0, 0], 1e-9)
+    assert single.approx_equal(Quaternion.identity()) is True
+    assert single.approx_equal([1, 0, 0, 0], 1e-10) is False

@@ -260,12 +260,10 @@ def test_batches_that_do_not_broadcast_are_named(rng, name):
     shapes = re.escape(", ".join(str(a.shape) for a in args))
     pattern = rf"^{names} do not broadcast together: shapes {shapes}$"
     out = np.full(np.shape(row.function(*[a[:1] for a in args])), 7.0)
-    check_all(
-        [
-            ("no out=", lambda: row.function(*args), ValueError, pattern),
-            ("out=", lambda: row.function(*args, out=out), ValueError, pattern),
-        ]
-    )
+    cases = [("no out=", lambda: row.function(*args), ValueError, pattern)]
+    if row.takes_out:
+        cases.append(("out=", lambda: row.function(*args, out=out), ValueError, pattern))
+    check_all(cases)
     assert (out == 7.0).all()
 
 

@@ -340,3 +340,157 @@ def from_xyzw(a: Array) -> Array:
 
 def to_xyzw(q: Array) -> Array:
     return q[..., [1, 2, 3, 0]]
+
+
+# ---------------------------------------------------------------- rotations from vectors, angles
+
+
+def _split(a: Array) -> tuple[Array, Array]:
+    """a = hi + lo exactly, each half of a's significand (Veltkamp's splitting)."""
+    splitter = a.dtype.type(2.0 ** ((np.finfo(a.dtype).nmant + 2) // 2) + 1)
+    c = splitter * a
+    hi = c - (c - a)
+    return hi, a - hi
+
+
+def _difference_of_products(a: Array, b: Array, c: Array, d: Array) -> Array:
+    """a b − c d to within a few roundings of the result: each product as an exact sum
+    of two floats (Dekker's product), the two leading terms subtracted first (exact
+    where they cancel). The kernels' documented accuracy, reached another way."""
+
+    def product(x: Array, y: Array) -> tuple[Array, Array]:
+        p = x * y
+        (xh, xl), (yh, yl) = _split(x), _split(y)
+        return p, ((xh * yh - p) + xh * yl + xl * yh) + xl * yl
+
+    (p1, e1), (p2, e2) = product(a, b), product(c, d)
+    return (p1 - p2) + (e1 - e2)
+
+
+def _accurate_cross(a: list[Array], b: list[Array]) -> list[Array]:
+    return [
+        _difference_of_products(a[1], b[2], a[2], b[1]),
+        _difference_of_products(a[2], b[0], a[0], b[2]),
+        _difference_of_products(a[0], b[1], a[1], b[0]),
+    ]
+
+
+def _unit_binade(parts: list[Array]) -> list[Array]:
+    """``parts`` times the power of two that brings the largest magnitude to [1, 2)
+    (zero, infinite and NaN values as they are): then products of two such vectors
+    neither overflow nor underflow."""
+    largest = functools.reduce(np.fmax, [np.abs(c) for c in parts])
+    usable = np.isfinite(largest) & (largest != 0)
+    e = np.where(usable, np.frexp(np.where(usable, largest, 1))[1] - 1, 0)
+    return [np.ldexp(c, -e) for c in parts]
+
+
+def _no_direction(length: Array) -> Array:
+    """A vector of this (rescaled) length has no direction: zero or infinite."""
+    return (length == 0) | np.isinf(length)
+
+
+def _direction(v: list[Array]) -> list[Array]:
+    """v / ‖v‖ without overflow; NaN for a zero or infinite v."""
+    u, _ = _rescaled(v)
+    n = np.sqrt(_dot(u, u))
+    bad = _no_direction(n)
+    divisor = np.where(bad, _constant(n, np.nan), n)
+    return [c / divisor for c in u]
+
+
+def _perpendicular(u: list[Array]) -> list[Array]:
+    """±u × e_k / ‖u × e_k‖, e_k along u's smallest |component| (the first of equal
+    ones), the sign making the first non-zero component positive."""
+    x, y, z = u
+    zero = np.zeros_like(x)
+    k = np.argmin(np.abs(_stack(u)), axis=-1)  # the first of equal ones
+    p = [
+        np.where(k == 0, zero, np.where(k == 1, -z, y)),
+        np.where(k == 0, z, np.where(k == 1, zero, -x)),
+        np.where(k == 0, -y, np.where(k == 1, x, zero)),
+    ]
+    lead = np.where(p[0] != 0, p[0], np.where(p[1] != 0, p[1], p[2]))
+    p = [np.where(np.signbit(lead), -c, c) for c in p]
+    n = np.sqrt(_dot(p, p))
+    n = np.where(n == 0, _constant(n, 1), n)
+    return [c / n for c in p]
+
+
+def from_two_vectors(a: Array, b: Array) -> Array:
+    """(cos θ/2, sin θ/2 n̂), n̂ = a × b / ‖a × b‖, (cos θ/2, sin θ/2) the direction of
+    (‖a‖‖b‖ + a·b, ‖a × b‖) or, for a·b < 0, of (‖a × b‖, ‖a‖‖b‖ − a·b).
+
+    Parallel: the identity; antiparallel: (0, p̂) about the documented
+    perpendicular; a zero or infinite vector: NaN.
+    """
+    u, v = _unit_binade(_parts(a)), _unit_binade(_parts(b))
+    uu, vv = _dot(u, u), _dot(v, v)
+    lengths = np.sqrt(uu * vv)
+    c = _dot(u, v)
+    n = _accurate_cross(u, v)
+    scaled_n, e = _rescaled(n)
+    s_scaled = np.sqrt(_dot(scaled_n, scaled_n))
+    s = np.ldexp(s_scaled, e)
+    obtuse = np.signbit(c)
+    x = np.where(obtuse, s, lengths + c)
+    y = np.where(obtuse, lengths - c, s)
+    r = np.sqrt(x * x + y * y)
+    undefined = (r == 0) | np.isinf(uu) | np.isinf(vv)
+    r = np.where(undefined, _constant(r, np.nan), r)
+    collinear = s_scaled == 0
+    divisor = np.where(collinear, _constant(s, 1), s_scaled)
+    p = _perpendicular(u)
+    axis = [np.where(collinear, pi, ni / divisor) for pi, ni in zip(p, scaled_n, strict=True)]
+    cw, sw = x / r, y / r
+    return _stack([cw, *(sw * c for c in axis)])
+
+
+def _look_frame(forward: Array, up: Array) -> list[list[Array]]:
+    """The rows of the matrix whose columns are f̂, û' = ŝ × f̂ and ŝ = f̂ × û / ‖f̂ × û‖."""
+    f = _direction(_parts(forward))
+    side = _direction(_accurate_cross(f, _direction(_parts(up))))
+    u = _accurate_cross(side, f)
+    return [[f[i], u[i], side[i]] for i in range(3)]
+
+
+def look_at(
+    forward: Array, up: Array, forward_axis: Array | None = None, up_axis: Array | None = None
+) -> Array:
+    """from_matrix(W Bᵀ), W the frame of (forward, up), B that of (forward_axis, up_axis)."""
+    dtype = np.result_type(forward, up)
+    if forward_axis is None:
+        forward_axis = np.array([0, 0, -1], dtype=dtype)
+    if up_axis is None:
+        up_axis = np.array([0, 1, 0], dtype=dtype)
+    w, b = _look_frame(forward, up), _look_frame(forward_axis, up_axis)
+    rows = [
+        [w[i][0] * b[j][0] + w[i][1] * b[j][1] + w[i][2] * b[j][2] for j in range(3)]
+        for i in range(3)
+    ]
+    return from_matrix(_matrix(rows))
+
+
+def angle(q: Array, degrees: bool = False) -> Array:
+    """The angle of to_axis_angle."""
+    return to_axis_angle(q, degrees=degrees)[1]
+
+
+def angle_between(p: Array, q: Array, degrees: bool = False) -> Array:
+    """The angle of conj(p̂) q̂ (to the rounding of ‖p‖‖q‖: the fuzz's bound is absolute)."""
+    return angle(mul(conj(normalize(p)), normalize(q)), degrees=degrees)
+
+
+def approx_equal(p: Array, q: Array, atol: Array | None = None, degrees: bool = False) -> Array:
+    """angle_between(p, q) < atol (1e-8 radians if not given; then degrees is ignored).
+
+    The angle in float64 whatever the dtype: only the comparison is the result, and
+    the registry's bound lets the two sides differ where it is within rounding.
+    """
+    if atol is None:
+        atol, degrees = np.float64(1e-8), False
+    atol = np.asarray(atol, dtype=np.float64)
+    if degrees:
+        atol = np.deg2rad(atol)
+    theta = angle_between(p.astype(np.float64), q.astype(np.float64))
+    return np.asarray(theta < atol)

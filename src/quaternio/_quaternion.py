@@ -188,13 +188,21 @@ class Quaternion(QuaternionBase):
     # ---------------------------------------------------------------- constructors
 
     @classmethod
-    def identity(cls, shape: SupportsIndex | tuple[SupportsIndex, ...] = ()) -> Quaternion:
+    def identity(
+        cls,
+        shape: SupportsIndex | tuple[SupportsIndex, ...] = (),
+        dtype: DTypeLike = np.float64,
+    ) -> Quaternion:
         """The identity rotation ``1 + 0i + 0j + 0k``, or a batch of them of ``shape``.
+
+        See :func:`quaternio.identity`.
 
         Parameters
         ----------
         shape : int or tuple of int, optional
             The batch shape; ``()`` (the default) for a single quaternion.
+        dtype : {float64, float32}, optional
+            The dtype of the components.
 
         Returns
         -------
@@ -205,10 +213,90 @@ class Quaternion(QuaternionBase):
         >>> Quaternion.identity()
         Quaternion(1 + 0i + 0j + 0k)
         """
-        batch = (shape,) if isinstance(shape, SupportsIndex) else tuple(shape)
-        array = np.zeros((*batch, 4))
-        array[..., 0] = 1.0
-        return cls._wrap(array)
+        return cls._wrap(_rotation.identity(shape, dtype))
+
+    @classmethod
+    def random(
+        cls,
+        shape: SupportsIndex | tuple[SupportsIndex, ...] = (),
+        rng: int | np.random.Generator | None = None,
+        dtype: DTypeLike = np.float64,
+    ) -> Quaternion:
+        """Random rotations, uniform on SO(3); see :func:`quaternio.random`.
+
+        Parameters
+        ----------
+        shape : int or tuple of int, optional
+            The batch shape; ``()`` (the default) for a single quaternion.
+        rng : int, numpy.random.Generator or None, optional
+            A seed or a Generator; None for fresh entropy.
+        dtype : {float64, float32}, optional
+            The dtype of the components.
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> Quaternion.random(rng=3) == Quaternion.random(rng=3)
+        True
+        """
+        return cls._wrap(_rotation.random(shape, rng, dtype))
+
+    @classmethod
+    def from_two_vectors(cls, a: ArrayLike, b: ArrayLike) -> Quaternion:
+        """The shortest-arc rotation from ``a`` to ``b``; see :func:`quaternio.from_two_vectors`.
+
+        Parameters
+        ----------
+        a, b : array_like, shape (..., 3)
+            Non-zero vectors.
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> q = Quaternion.from_two_vectors([1, 0, 0], [0, 0, 5])
+        >>> bool(np.allclose(q.rotate([1, 0, 0]), [0, 0, 1]))
+        True
+        """
+        return cls._wrap(_rotation.from_two_vectors(a, b))
+
+    @classmethod
+    def look_at(
+        cls,
+        forward: ArrayLike,
+        up: ArrayLike,
+        forward_axis: ArrayLike | None = None,
+        up_axis: ArrayLike | None = None,
+    ) -> Quaternion:
+        """The rotation of a body looking along ``forward``; see :func:`quaternio.look_at`.
+
+        Parameters
+        ----------
+        forward : array_like, shape (..., 3)
+            The direction to look along.
+        up : array_like, shape (..., 3)
+            Not parallel to ``forward``.
+        forward_axis : array_like, shape (..., 3), optional
+            The body's forward direction; ``(0, 0, −1)`` (OpenGL's) by default.
+        up_axis : array_like, shape (..., 3), optional
+            The body's up direction; ``(0, 1, 0)`` by default.
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> q = Quaternion.look_at([0, 1, 0], [0, 0, 1])
+        >>> bool(np.allclose(q.rotate([0, 0, -1]), [0, 1, 0]))
+        True
+        """
+        return cls._wrap(_rotation.look_at(forward, up, forward_axis, up_axis))
 
     @classmethod
     def from_axis_angle(
@@ -524,6 +612,75 @@ class Quaternion(QuaternionBase):
         return bool(close) if close.ndim == 0 else close
 
     # ---------------------------------------------------------------- rotation
+
+    def angle(self, degrees: bool = False) -> float | FloatArray:
+        """The rotation angle in [0, π], a float for a single quaternion; see :func:`quaternio.angle`.
+
+        Parameters
+        ----------
+        degrees : bool, optional
+            Return the angle in degrees.
+
+        Returns
+        -------
+        float or ndarray, shape (...)
+        """
+        return _scalar_or_array(np.asarray(_rotation.angle(self._q, degrees=degrees)))
+
+    def angle_between(
+        self, other: Quaternion | ArrayLike, degrees: bool = False
+    ) -> float | FloatArray:
+        """The angle in [0, π] of the rotation from this one to ``other``.
+
+        See :func:`quaternio.angle_between`.
+
+        Parameters
+        ----------
+        other : Quaternion or array_like
+            Broadcasts against this batch.
+        degrees : bool, optional
+            Return the angle in degrees.
+
+        Returns
+        -------
+        float or ndarray, shape (...)
+        """
+        array = other._q if isinstance(other, Quaternion) else other
+        return _scalar_or_array(
+            np.asarray(_rotation.angle_between(self._q, array, degrees=degrees))
+        )
+
+    def approx_equal(
+        self, other: Quaternion | ArrayLike, atol: float | None = None, degrees: bool = False
+    ) -> Any:
+        """Whether ``other`` is the same rotation to within ``atol``, as SciPy's.
+
+        ``angle_between(other) < atol`` (1e-8 radians by default); see
+        :func:`quaternio.approx_equal`.
+
+        Parameters
+        ----------
+        other : Quaternion or array_like
+            Broadcasts against this batch.
+        atol : float, optional
+            The angular tolerance; radians unless ``degrees=True``.
+        degrees : bool, optional
+            ``atol`` is in degrees.
+
+        Returns
+        -------
+        bool or ndarray of bool, shape (...)
+            A bool for single quaternions, a bool array for batches.
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle([0, 1, 0], 1.0)
+        >>> q.approx_equal(-q), q.approx_equal(Quaternion.identity())
+        (True, False)
+        """
+        array = other._q if isinstance(other, Quaternion) else other
+        equal = np.asarray(_rotation.approx_equal(self._q, array, atol, degrees=degrees))
+        return bool(equal) if equal.ndim == 0 else equal
 
     def _rotate(self, v: ArrayLike) -> FloatArray:
         # rotate(v) is QuaternionBase's; this is its general case.

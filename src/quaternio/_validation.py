@@ -245,21 +245,50 @@ def _lazy_signature(signature: str) -> tuple[str, dict[str, int]]:
     return _LAZY_SIGNATURES[signature]
 
 
+_LOOPS: dict[tuple[np.ufunc, np.dtype[Any]], tuple[dict[str, Any], tuple[np.dtype[Any], ...]]] = {}
+
+
+def loop_for(
+    ufunc: np.ufunc, dtype: np.dtype[Any]
+) -> tuple[dict[str, Any], tuple[np.dtype[Any], ...]]:
+    """The keywords that select ``ufunc``'s loop for ``dtype``, and its results' dtypes.
+
+    ``dtype=`` names the results' dtype, which is the computation dtype for every
+    gufunc with float results; one with a bool result (``approx_equal``) is asked
+    for its loop by the whole type signature (``"ddd->?"``) instead.
+    """
+    key = (ufunc, dtype)
+    if key not in _LOOPS:
+        keywords: dict[str, Any] = {"dtype": dtype}
+        results = (dtype,) * ufunc.nout
+        for types in ufunc.types:
+            inputs, outputs = types.split("->")
+            if set(outputs) <= set("fd"):
+                break  # float results: dtype= selects the loop
+            if all(c == dtype.char for c in inputs if c in "fd"):
+                keywords = {"signature": types}
+                results = tuple(dtype if c in "fd" else np.dtype(c) for c in outputs)
+                break
+        _LOOPS[key] = keywords, results
+    return _LOOPS[key]
+
+
 def _apply_lazy(ufunc: np.ufunc, prepared: Prepared) -> Any:
     import dask.array as da
 
     signature, sizes = _lazy_signature(signature_of(ufunc))
-    dtypes: Any = (prepared.dtype,) * ufunc.nout if ufunc.nout > 1 else prepared.dtype
+    keywords, results = loop_for(ufunc, prepared.dtype)
+    dtypes: Any = results if ufunc.nout > 1 else results[0]
     return da.apply_gufunc(  # type: ignore[no-untyped-call]
         # Each chunk warns of its own conditions, and computes in the declared
         # dtype (apply_gufunc keeps its own dtype= for the meta).
-        functools.partial(reported, 1, ufunc, dtype=prepared.dtype),
+        functools.partial(reported, 1, ufunc, **keywords),
         signature,
         *prepared.arrays,
         output_dtypes=dtypes,
         output_sizes=sizes,
         allow_rechunk=True,  # core dimensions are 3 or 4 long: one chunk is cheap
-        dtype=prepared.dtype,
+        dtype=results[0],
     )
 
 
@@ -270,7 +299,7 @@ def apply(ufunc: np.ufunc, prepared: Prepared, out: object = None) -> Any:
             raise TypeError("out= is not supported with Dask arrays; the result is lazy")
         return _apply_lazy(ufunc, prepared)
     if out is None:
-        return ufunc(*prepared.arrays, dtype=prepared.dtype)
+        return ufunc(*prepared.arrays, **loop_for(ufunc, prepared.dtype)[0])
     out_core = core_shapes(signature_of(ufunc))[1][0]
     shape = None
     if prepared.batch is not None and all(

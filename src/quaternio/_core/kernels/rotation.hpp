@@ -1,10 +1,13 @@
 // Kernels of the rotation family: rotating vectors (the quaternion sandwich,
-// Rodrigues' formula) and interpolating rotations (gufunc table: rotation.cpp;
-// Python: quaternio._rotation; tests: tests/test_rotation.py).
+// Rodrigues' formula), interpolating rotations, rotations from vectors (the
+// shortest arc, a camera's look-at) and the angle of and between rotations
+// (gufunc table: rotation.cpp; Python: quaternio._rotation; tests:
+// tests/test_rotation.py).
 #pragma once
 
 #include "algebra.hpp"
 #include "common.hpp"
+#include "conversions.hpp"
 
 namespace qio {
 
@@ -61,6 +64,218 @@ template <class T> inline void slerp(const Quat<T>& p, const Quat<T>& q, const T
         kb = std::sin(t * omega) / sin_omega;
     }
     r = {ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z};
+}
+
+// ---------------------------------------------------------------- rotations from vectors
+
+// a b - c d to within about one rounding of the result (Kahan's algorithm:
+// Jeannerod, Louvet and Muller, Math. Comp. 82 (2013) 2245), however much the
+// two products cancel. c d is rounded, its rounding error recovered exactly by
+// a fused multiply-add, and the other product fused with the rounded one.
+template <class T> inline T difference_of_products(T a, T b, T c, T d)
+{
+    const T cd = c * d;
+    const T error = std::fma(-c, d, cd);  // cd - c d, exactly
+    return std::fma(a, b, -cd) + error;
+}
+
+// a x b with every component accurate relative to itself: the cross product of
+// two nearly parallel vectors is a difference of nearly equal products, which
+// the plain formula (cross() in common.hpp) gets only to rounding of |a||b|.
+template <class T> inline Vec3<T> accurate_cross(const Vec3<T>& a, const Vec3<T>& b)
+{
+    return {difference_of_products(a.y, b.z, a.z, b.y), difference_of_products(a.z, b.x, a.x, b.z),
+            difference_of_products(a.x, b.y, a.y, b.x)};
+}
+
+// 1, or NaN with the invalid flag where `mask` holds: 0/0 computed, not a
+// branch, for results that are undefined although no arithmetic raises.
+template <class T> inline T one_or_invalid(bool mask)
+{
+    const T z = select(mask, T(0), T(1));
+    return z / z;
+}
+
+template <class T> inline bool is_infinite(T x) { return !is_finite(x) && !is_nan(x); }
+
+// v / ||v||, from a power-of-two rescaled copy (no overflow, no harmful
+// underflow). Zero and infinite vectors have no direction: NaN with the invalid
+// flag. A NaN component gives NaN quietly.
+template <class T> inline Vec3<T> direction(const Vec3<T>& v)
+{
+    Vec3<T> u = v;
+    Rescaling<T> scaling;
+    const T n = direction_length(u, scaling);
+    return scale(u, one_or_invalid<T>(is_zero(n) || is_infinite(n)) / n);
+}
+
+// The power of two 2^-E, for E the exponent of the largest magnitude m of a
+// vector, as a factor (exact): afterwards m lies in [1, 2) (a subnormal m in
+// [2^-52, 2), an m in the last binade in [2, 4)). rescaled() leaves vectors in
+// its safe range as they are, and the products of two such vectors can still
+// overflow or underflow (1e150 times 1e150, or a tiny cross product of two
+// 1e-150 vectors); products of two vectors scaled so cannot. Zero, infinite and
+// NaN m keep the factor 1. Integer arithmetic and selects on the exponent bits,
+// as in rescaling_for (common.hpp).
+template <class T> inline T unit_binade_factor(Bits<T> m)
+{
+    constexpr int mantissa = std::numeric_limits<T>::digits - 1;                  // 52, 23
+    constexpr Bits<T> top = Bits<T>(2 * std::numeric_limits<T>::max_exponent - 2);  // 2046, 254
+    const Bits<T> e = m >> mantissa;  // biased exponent: 0 for zero and subnormals, top + 1 for inf, NaN
+    // 2^-E has biased exponent top - e, kept within the normal range [1, top - 1].
+    const Bits<T> f = select(e == 0, top - 1, select(e >= top, Bits<T>(1), top - e));
+    return select(e > top, T(1), from_bits<T>(f << mantissa));
+}
+template <class T> inline Vec3<T> to_unit_binade(const Vec3<T>& v)
+{
+    return scale(v, unit_binade_factor<T>(max_magnitude(v)));
+}
+template <class T> inline Quat<T> to_unit_binade(const Quat<T>& q)
+{
+    const T k = unit_binade_factor<T>(max_magnitude(q));
+    return {q.w * k, q.x * k, q.y * k, q.z * k};
+}
+
+// A unit vector perpendicular to u != 0: +-u x e_k / ||u x e_k||, with e_k the
+// coordinate axis along which |u| is smallest (the first of equal ones), so
+// that u x e_k is at least ||u|| / sqrt(2) long, and the sign that makes its
+// first non-zero component positive (the order canonical() uses for a
+// half-turn): x and -x give z, y and -y give z, z and -z give y. (0 - c
+// rather than -c, so that no component is -0.)
+template <class T> inline Vec3<T> perpendicular(const Vec3<T>& u)
+{
+    const auto mx = magnitude(u.x), my = magnitude(u.y), mz = magnitude(u.z);
+    const int k = select(mx <= my && mx <= mz, 0, select(my <= mz, 1, 2));
+    const Vec3<T> candidates[3] = {{T(0), u.z, T(0) - u.y}, {T(0) - u.z, T(0), u.x}, {u.y, T(0) - u.x, T(0)}};
+    Vec3<T> p = choose(k, candidates);
+    Rescaling<T> scaling;
+    const T n = direction_length(p, scaling);
+    const bool negative = std::signbit(select(!is_zero(p.x), p.x, select(!is_zero(p.y), p.y, p.z)));
+    p = select(negative, Vec3<T>{T(0) - p.x, T(0) - p.y, T(0) - p.z}, p);
+    return scale(p, T(1) / select(is_zero(n), T(1), n));
+}
+
+// The shortest-arc rotation taking the direction of a to that of b:
+// q = (cos θ/2, sin θ/2 n) with θ the angle between a and b and n = a x b / |a x b|.
+// tan θ/2 = |a x b| / (|a||b| + a.b) = (|a||b| - a.b) / |a x b|, so (cos θ/2,
+// sin θ/2) is the direction of the pair (|a||b| + a.b, |a x b|) for a.b >= 0 and
+// of (|a x b|, |a||b| - a.b) for a.b < 0: neither pair has a cancelling sum,
+// and with a x b accurate to each component's rounding (accurate_cross) every
+// component of q keeps its relative accuracy, also for b within 1e-12 of -a
+// (where 1 + a.b, the naive w, keeps none of its digits). a and b are scaled
+// by powers of two (exact, to_unit_binade) so that no product over- or underflows.
+// Parallel a, b (a x b = 0, a.b > 0): the identity. Antiparallel (a x b = 0,
+// a.b < 0): the half-turn (0, p) about p = perpendicular(a), in canonical form. A zero or infinite
+// vector has no direction: NaN with the invalid flag; NaN gives NaN quietly.
+template <class T> inline void from_two_vectors(const Vec3<T>& a, const Vec3<T>& b, Quat<T>& r)
+{
+    Rescaling<T> scaling_n;
+    const Vec3<T> u = to_unit_binade(a), v = to_unit_binade(b);
+    const T uu = dot(u, u), vv = dot(v, v);  // in [1, 12) unless a vector is zero or not finite
+    const T lengths = std::sqrt(uu * vv);    // |u||v|
+    const T c = dot(u, v);
+    Vec3<T> n = accurate_cross(u, v);
+    const T s_scaled = direction_length(n, scaling_n);  // n is rescaled too
+    const T s = s_scaled * scaling_n.undo;              // |u x v|
+    const bool obtuse = std::signbit(c);
+    const T x = select(obtuse, s, lengths + c);  // proportional to cos θ/2
+    const T y = select(obtuse, lengths - c, s);  // and to sin θ/2
+    // Divided, not multiplied by a reciprocal: for collinear vectors one of x, y
+    // is 0 and the other its own length, so the identity and the half-turn come
+    // out exact. x = y = 0 only for a zero vector: 0/0, NaN with the invalid flag.
+    const T length = std::sqrt(x * x + y * y) * one_or_invalid<T>(is_infinite(uu) || is_infinite(vv));
+    const bool collinear = is_zero(s_scaled);
+    const Vec3<T> axis = select(collinear, perpendicular(u), scale(n, T(1) / select(collinear, T(1), s_scaled)));
+    const T cw = x / length, sw = y / length;
+    r = {cw, sw * axis.x, sw * axis.y, sw * axis.z};
+}
+
+// The right-handed orthonormal frame (columns: forward, up, side) of a forward
+// direction and an up vector: f = forward / |forward|, side = f x up / |f x up|
+// and up' = side x f, the part of up perpendicular to f, normalized (as
+// gluLookAt builds it). An up parallel to forward (or zero) leaves the side
+// undefined: NaN with the invalid flag, as for a zero or infinite vector.
+template <class T> inline Mat3<T> look_frame(const Vec3<T>& forward, const Vec3<T>& up)
+{
+    const Vec3<T> f = direction(forward);
+    const Vec3<T> side = direction(accurate_cross(f, direction(up)));
+    const Vec3<T> u = accurate_cross(side, f);
+    return {{{f.x, u.x, side.x}, {f.y, u.y, side.y}, {f.z, u.z, side.z}}};
+}
+
+// The quaternion (w >= 0) of a matrix that is a rotation to rounding: the
+// one place this family reads a quaternion off a matrix (Shepperd's method in
+// conversions.hpp).
+template <class T> inline Quat<T> quaternion_of_rotation(const Mat3<T>& m)
+{
+    Quat<T> q;
+    from_matrix(m, q);
+    return q;
+}
+
+// The rotation taking forward_axis to the direction of forward and up_axis into
+// the half-plane of forward and up on up's side: R = W B^T with W the frame of
+// (forward, up) and B that of (forward_axis, up_axis) (look_frame, so a
+// non-perpendicular up_axis counts by its part perpendicular to forward_axis).
+// R B = W: R takes each axis of B to the same axis of W, and is a rotation
+// (det +1) since both frames are right-handed. Degenerate frames: NaN with
+// the invalid flag (look_frame).
+template <class T>
+inline void look_at(const Vec3<T>& forward, const Vec3<T>& up, const Vec3<T>& forward_axis, const Vec3<T>& up_axis,
+                    Quat<T>& r)
+{
+    const Mat3<T> w = look_frame(forward, up), b = look_frame(forward_axis, up_axis);
+    Mat3<T> m;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m.m[i][j] = w.m[i][0] * b.m[j][0] + w.m[i][1] * b.m[j][1] + w.m[i][2] * b.m[j][2];
+    r = quaternion_of_rotation(m);
+}
+
+// ---------------------------------------------------------------- angles
+
+// The rotation angle of q / ||q|| in [0, pi]: 2 atan2(||u||, |w|), SciPy's
+// magnitude(), as to_axis_angle computes it (the zero quaternion and infinite
+// components: NaN with the invalid flag; the identity: 0).
+template <class T> inline void angle(const Quat<T>& q, T& r)
+{
+    Vec3<T> axis;
+    to_axis_angle(q, axis, r);
+}
+
+// The angle in [0, pi] of the rotation d = conj(p) q (from p to q), the
+// geodesic distance of the rotations p / ||p|| and q / ||q||: 2 atan2(||d_v||,
+// |d_w|), which is the same for q and -q. d is not normalized (atan2 needs
+// only its direction) and p, q are scaled by powers of two (to_unit_binade),
+// so that no product over- or underflows. The vector part of d is a sum of differences of products that
+// nearly cancel for nearly equal rotations; each difference is taken with
+// difference_of_products, so a small angle keeps its relative accuracy (as
+// the Hamilton product, rounded to |p||q|, would not). d_w = p . q cancels
+// only near a half-turn, where the angle, near pi, needs no relative accuracy
+// from it. The zero quaternion and infinite components: NaN with the invalid
+// flag; NaN gives NaN quietly.
+template <class T> inline void angle_between(const Quat<T>& p, const Quat<T>& q, T& r)
+{
+    Rescaling<T> scaling_v;
+    const Quat<T> a = to_unit_binade(p), b = to_unit_binade(q);
+    const T w = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+    Vec3<T> v = {difference_of_products(a.w, b.x, a.x, b.w) - difference_of_products(a.y, b.z, a.z, b.y),
+                 difference_of_products(a.w, b.y, a.y, b.w) - difference_of_products(a.z, b.x, a.x, b.z),
+                 difference_of_products(a.w, b.z, a.z, b.w) - difference_of_products(a.x, b.y, a.y, b.x)};
+    const T n = direction_length(v, scaling_v) * scaling_v.undo;
+    const T aa = sum_of_squares(a), bb = sum_of_squares(b);
+    const bool not_rotations = is_zero(aa) || is_zero(bb) || is_infinite(aa) || is_infinite(bb);
+    r = T(2) * std::atan2(n, std::fabs(w)) * one_or_invalid<T>(not_rotations);
+}
+
+// angle_between(p, q) < atol, as SciPy's Rotation.approx_equal (a strict
+// comparison). NaN anywhere gives false, as a comparison with NaN does, read
+// from the bits so that it raises no flag; an undefined angle (a zero
+// quaternion) is NaN, so false, with the invalid flag angle_between raised.
+template <class T> inline void approx_equal(const Quat<T>& p, const Quat<T>& q, const T& atol, bool& r)
+{
+    T a;
+    angle_between(p, q, a);
+    r = !is_nan(a) && !is_nan(atol) && order_key(a) < order_key(atol);
 }
 
 }  // namespace qio
