@@ -98,6 +98,8 @@ class Op:
         default_factory=lambda: TOLERANCE
     )
     label: str = ""  # how the call reads where it is not qn.<function>(<args>, out=)
+    takes_out: bool = True  # False: the function allocates its result (random)
+    same_values: bool = True  # False: random draws, compared with quaternio's by shape only
 
 
 @dataclass(frozen=True)
@@ -164,6 +166,7 @@ def reference_result(op: Op, data: Inputs) -> Array:
 
 def quaternio_cell(op: Op, data: Inputs, out: Array | None) -> Cell:
     """quaternio's call of ``op``, going through a lambda as the peers' calls do."""
+    out = out if op.takes_out else None
     held = SimpleNamespace(args=tuple(getattr(data, name) for name in op.args), out=out)
     function = op.function
     label = op.label or f"qn.{function.__name__}({', '.join(op.args)})"
@@ -179,6 +182,8 @@ def disagreement(op: Op, peer: Peer, result: Any, reference: Array) -> tuple[str
     theirs = np.asarray(theirs, dtype=np.float64)
     if theirs.shape != ours.shape:
         return f"result shape {theirs.shape}, quaternio's {ours.shape}", note
+    if not op.same_values:
+        return "", note
     if op.quaternion_result:  # q and −q are one rotation: flip theirs into our hemisphere
         theirs = np.where(np.sum(ours * theirs, axis=-1, keepdims=True) < 0, -theirs, theirs)
     rtol, atol = op.tolerance[reference.dtype]

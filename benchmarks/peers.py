@@ -76,6 +76,9 @@ QUATERNION = Peer(
             ),
         ),
         "to_euler": (Call("q.to_euler('ZYX')", lambda h: h.q.to_euler("ZYX")),),
+        "random": (
+            Call("Quaternion.random(n, rng=seed)", lambda h: qn.Quaternion.random(h.n, rng=7)),
+        ),
     },
     lacks={"from_rotvec": "no rotation-vector constructor", "slerp": "no slerp method"},
 )
@@ -154,6 +157,7 @@ SCIPY = Peer(
             ),
         ),
         "to_euler": (Call("rq.as_euler('ZYX')", lambda s: s.rq.as_euler("ZYX")),),
+        "random": (Call("Rotation.random(n, seed)", lambda s: Rotation.random(s.n, 7)),),
     },
     lacks={
         "conj": "no conjugate; a Rotation's inverse is one (see inv)",
@@ -344,6 +348,7 @@ ROWAN = Peer(
         ),
         "exp": (Call("rowan.exp(q)", lambda d: rowan.exp(d.half_rotvec)),),
         "log": (Call("rowan.log(q)", lambda d: rowan.log(d.q)),),
+        "random": (Call("rowan.random.rand(n)", lambda d: rowan.random.rand(d.n)),),
         "from_euler": (
             Call(
                 "rowan.from_euler(*angles.T, 'zyx', 'intrinsic')",

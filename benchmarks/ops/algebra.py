@@ -14,6 +14,7 @@ OPS = (
     # while the others divide by ‖q‖²; all return the same numbers.
     Op("inv", qn.inv, ("q",), reads=4, writes=4, quaternion_result=True),
     # exp of a pure quaternion (the rotation of twice its vector); log of a unit one.
-    Op("exp", qn.exp, ("half_rotvec",), reads=4, writes=4, quaternion_result=False),
-    Op("log", qn.log, ("q",), reads=4, writes=4, quaternion_result=False),
+    # Quaternion results, read back through each peer's own type.
+    Op("exp", qn.exp, ("half_rotvec",), reads=4, writes=4, quaternion_result=True),
+    Op("log", qn.log, ("q",), reads=4, writes=4, quaternion_result=True),
 )

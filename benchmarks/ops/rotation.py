@@ -2,9 +2,20 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from harness import Op
 
 import quaternio as qn
+
+SEED = 7
+
+
+def random(n: int, out: None = None) -> Any:
+    """n uniform random rotations, drawn from a fresh seeded generator (as every
+    peer's call does), into a fresh array: random takes no out=."""
+    return qn.random(n, rng=SEED)
+
 
 OPS = (
     # Element-wise: vector k by quaternion k.
@@ -13,4 +24,16 @@ OPS = (
     Op("rotate1", qn.rotate, ("q1", "v"), reads=3, writes=3, quaternion_result=False, latency=True),
     # One t for all pairs: it counts no reads.
     Op("slerp", qn.slerp, ("p", "q_near", "t"), reads=8, writes=4, quaternion_result=True),
+    # Normal draws, normalized: its floor is writing the result.
+    Op(
+        "random",
+        random,
+        ("n",),
+        reads=0,
+        writes=4,
+        quaternion_result=True,
+        label="qn.random(n, rng=seed)",
+        takes_out=False,
+        same_values=False,
+    ),
 )

@@ -421,17 +421,29 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
         // change while the loop writes.
         const std::tuple<Value<Arg<I>>...> first{
             load<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), length[I])...};
+        // The parameters as a local copy: read through the loop data's pointer,
+        // they could (for all the compiler knows) change with every store to the
+        // outputs, and what the kernel derives from them could not leave the loop.
+        const auto parameters = loaded_parameters(data);
         for (npy_intp item = 0; item < n; ++item) {
             std::tuple<Value<Arg<I>>...> values{
                 (int(I) == Fixed ? std::get<I>(first)
                                  : load<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), length[I]))...};
             if constexpr (has_parameters)
-                Kernel(*static_cast<const ParameterType*>(data->parameters), std::get<I>(values)...);
+                Kernel(parameters, std::get<I>(values)...);
             else
                 Kernel(std::get<I>(values)...);
             (store<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), std::get<I>(values)), ...);
             ((ptr[I] += step[I]), ...);
         }
+    }
+
+    static auto loaded_parameters(const LoopData* data)
+    {
+        if constexpr (has_parameters)
+            return *static_cast<const ParameterType*>(data->parameters);
+        else
+            return 0;  // unused
     }
 
     template <bool PackedCore, class P> static Value<P> load(const char* p, const npy_intp* core, npy_intp length)

@@ -69,62 +69,77 @@ inline void from_davenport(const Order& order, const Rows<Vec3<T>, 'n'>& axes, c
     r = valid ? q : all_nan(undefined<T>());
 }
 
-// x reduced to [-pi, pi), as (x + pi) mod 2 pi - pi with the floored modulo
-// (Python's %), which is how SciPy states its angle ranges.
+// x in [-2 pi, 2 pi] reduced to [-pi, pi), the range SciPy states for the
+// angles, by adding or subtracting 2 pi once: exact for x in [-pi, pi).
 template <class T> inline T wrapped(T x)
 {
     const T pi = T(3.14159265358979323846), two_pi = T(2 * 3.14159265358979323846);
-    const T m = std::fmod(x + pi, two_pi);
-    return select(order_key(m) < 0, m + two_pi, m) - pi;
+    return select(order_key(x) >= order_key(pi), x - two_pi, select(order_key(x) < order_key(-pi), x + two_pi, x));
+}
+
+// What to_davenport derives from the axes and the order alone: computed once per
+// call where the axes are broadcast (the loop then reads them once, and the
+// compiler moves this out of the loop). For the extrinsic order n1, n2, n3 are
+// the unit axes (intrinsic: n1 and n3 swapped), nc = n1 x n2, and lambda =
+// atan2(n3 . nc, n3 . n1) >= 0, with n2 and nc negated (flip) where it was
+// negative; (cl, sl) = (cos, sin) of lambda / 2.
+template <class T> struct DavenportFrame {
+    Vec3<T> n1, n2, nc;
+    T lambda, cl, sl;
+    bool flip, valid;
+};
+template <class T> inline DavenportFrame<T> davenport_frame(const Mat3<T>& axes, bool extrinsic)
+{
+    Vec3<T> n[3];
+    for (int i = 0; i < 3; ++i) n[i] = unit_axis(Vec3<T>{axes.m[i][0], axes.m[i][1], axes.m[i][2]}, T(1));
+    const bool valid = !is_nan(n[0].x) && !is_nan(n[1].x) && !is_nan(n[2].x) && perpendicular_axes(n[0], n[1]) &&
+                       perpendicular_axes(n[1], n[2]);
+    const Vec3<T> n1 = extrinsic ? n[0] : n[2], n3 = extrinsic ? n[2] : n[0];
+    const Vec3<T> nc = cross(n1, n[1]);
+    const T lambda = std::atan2(dot(n3, nc), dot(n3, n1));
+    // For proper Euler axes (n3 = n1) lambda is 0 but for rounding, whose sign
+    // must not choose the other set of angles: below a few rounding errors of
+    // the triple product it counts as 0.
+    const bool flip = order_key(lambda) < 0 && magnitude(lambda) > magnitude(T(8) * std::numeric_limits<T>::epsilon());
+    const T half = std::fabs(lambda) / T(2);
+    return {n1, select(flip, scale(n[1], T(-1)), n[1]), select(flip, scale(nc, T(-1)), nc), std::fabs(lambda),
+            std::cos(half), std::sin(half), flip, valid};
 }
 
 // The three angles (a1, a2, a3) with q = the rotation of from_davenport(axes,
 // (a1, a2, a3)), after Bernardes and Viollet (2022, "Quaternion to Euler angles
 // conversion: a direct, general and computationally efficient method", PLoS ONE
-// 17(11)) in the general form SciPy uses for Davenport axes. For the extrinsic
-// order with unit axes n1, n2, n3 (intrinsic: n1 and n3 swapped) and
-// lambda = atan2(n3 . (n1 x n2), n3 . n1), the rotation by lambda about n2 turns
-// the sequence into a proper Euler one: with (a, b, c, d) the components of
-// (cos lambda/2, sin lambda/2 n2) q along 1, n1, n2, n1 x n2,
-//   middle = 2 atan2(hypot(c, d), hypot(a, b)),
+// 17(11)) in the general form SciPy uses for Davenport axes. With the frame
+// above, the rotation by lambda about n2 turns the sequence into a proper Euler
+// one: with (a, b, c, d) the components of (cos lambda/2, sin lambda/2 n2) q
+// along 1, n1, n2, nc,
+//   middle = 2 atan2(||(c, d)||, ||(a, b)||),
 //   a1, a3 = atan2(b, a) -+ atan2(d, c)  (a3, a1 for the intrinsic order),
-// and a2 = middle - lambda. lambda < 0 is folded into n2 -> -n2 and a2 -> -a2
-// (SciPy's choice between the two sets of angles).
+// and a2 = middle - lambda, negated where the frame was flipped (SciPy's choice
+// between the two sets of angles).
 // Ranges, as SciPy's: a1 and a3 in [-pi, pi), a2 in [0, pi] for proper Euler
 // axes (n1 = n3) and [-pi/2, pi/2] for Tait-Bryan ones (n1 x n2 = +-n3).
 // Gimbal lock (middle within 1e-7 of 0 or pi): a1 and a3 are not independent;
 // the third angle is set to zero, its share given to the first, and the
 // condition reported (a UserWarning). q need not be unit (every angle is a
-// ratio of its components) and is rescaled first, so none overflows. The zero
-// quaternion and infinite components: NaN with the invalid flag; NaN quietly;
-// axes not perpendicular to the next: NaN with the invalid flag.
+// ratio of its components) and is rescaled first, so none overflows; an angle
+// is accurate to rounding of pi (a small one is a difference of larger ones), so
+// the squares of (c, d) may underflow harmlessly. The zero quaternion and
+// infinite components: NaN with the invalid flag; NaN quietly; axes not
+// perpendicular to the next: NaN with the invalid flag.
 template <class T> inline void to_davenport(const Order& order, const Quat<T>& q, const Mat3<T>& axes, Vec3<T>& r)
 {
     const T pi = T(3.14159265358979323846);
-    Vec3<T> n[3];
-    for (int i = 0; i < 3; ++i) n[i] = unit_axis(Vec3<T>{axes.m[i][0], axes.m[i][1], axes.m[i][2]}, T(1));
-    const Vec3<T> n1 = order.extrinsic ? n[0] : n[2], n3 = order.extrinsic ? n[2] : n[0];
-    Vec3<T> n2 = n[1];
-    Vec3<T> nc = cross(n1, n2);
-    T lambda = std::atan2(dot(n3, nc), dot(n3, n1));
-    // For proper Euler axes (n3 = n1) lambda is 0 but for rounding, whose sign
-    // must not choose the other set of angles: below a few rounding errors of
-    // the triple product it counts as 0.
-    const bool flip = order_key(lambda) < 0 && magnitude(lambda) > magnitude(T(8) * std::numeric_limits<T>::epsilon());
-    n2 = select(flip, scale(n2, T(-1)), n2);
-    nc = select(flip, scale(nc, T(-1)), nc);
-    lambda = std::fabs(lambda);
-    T sl, cl;
-    sin_cos(lambda / T(2), sl, cl);
+    const DavenportFrame<T> f = davenport_frame(axes, order.extrinsic);
 
     Rescaling<T> scaling;
     const Quat<T> s = rescaled(q, scaling);
-    const Quat<T> t = product(Quat<T>{cl, sl * n2.x, sl * n2.y, sl * n2.z}, s);
+    const Quat<T> t = product(Quat<T>{f.cl, f.sl * f.n2.x, f.sl * f.n2.y, f.sl * f.n2.z}, s);
     const Vec3<T> tv = vector_part(t);
-    const T a = t.w, b = dot(tv, n1), c = dot(tv, n2), d = dot(tv, nc);
+    const T a = t.w, b = dot(tv, f.n1), c = dot(tv, f.n2), d = dot(tv, f.nc);
 
     const T half_sum = std::atan2(b, a), half_diff = std::atan2(d, c);
-    const T middle = T(2) * std::atan2(std::hypot(c, d), std::hypot(a, b));
+    const T middle = T(2) * std::atan2(std::sqrt(c * c + d * d), std::sqrt(a * a + b * b));
     const bool near_zero = magnitude(middle) <= magnitude(lock_tolerance<T>);
     const bool near_pi = magnitude(middle - pi) <= magnitude(lock_tolerance<T>);
     const bool locked = near_zero || near_pi;
@@ -132,19 +147,17 @@ template <class T> inline void to_davenport(const Order& order, const Quat<T>& q
     const T locked_first = select(near_zero, T(2) * half_sum, T(2) * (order.extrinsic ? -half_diff : half_diff));
     const T outer_first = order.extrinsic ? half_sum - half_diff : half_sum + half_diff;
     const T outer_third = order.extrinsic ? half_sum + half_diff : half_sum - half_diff;
-    const T second = wrapped(middle - lambda);
-    r = {wrapped(select(locked, locked_first, outer_first)), select(flip, -second, second),
+    const T second = wrapped(middle - f.lambda);
+    r = {wrapped(select(locked, locked_first, outer_first)), select(f.flip, -second, second),
          wrapped(select(locked, T(0), outer_third))};
 
     const bool finite = is_finite(s.w) && is_finite(s.x) && is_finite(s.y) && is_finite(s.z);
     const bool zero = is_zero(s.w) && is_zero(s.x) && is_zero(s.y) && is_zero(s.z);
-    const bool valid_axes = !is_nan(n[0].x) && !is_nan(n[1].x) && !is_nan(n[2].x) && perpendicular_axes(n[0], n[1]) &&
-                            perpendicular_axes(n[1], n[2]);
-    const bool valid = finite && !zero && valid_axes;
+    const bool valid = finite && !zero && f.valid;
     report(locked && valid, condition_gimbal_lock);
     // Rare cases, so a branch: undefined() raises the flag only when taken.
     if (!valid) {
-        const bool quiet = valid_axes && (is_nan(s.w) || is_nan(s.x) || is_nan(s.y) || is_nan(s.z));
+        const bool quiet = f.valid && (is_nan(s.w) || is_nan(s.x) || is_nan(s.y) || is_nan(s.z));
         const T nan = quiet ? std::numeric_limits<T>::quiet_NaN() : undefined<T>();
         r = {nan, nan, nan};
     }
