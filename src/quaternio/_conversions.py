@@ -238,24 +238,49 @@ def to_homogeneous(
 
 
 @fill(_gufuncs.from_matrix)
-def from_matrix(m: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
-    """The unit quaternion, with ``w ≥ 0``, of a rotation matrix.
+def from_matrix(
+    m: ArrayLike, *, assume_valid: bool = False, out: FloatArray | None = None
+) -> FloatArray:
+    """The unit quaternion, with ``w ≥ 0``, of a rotation matrix, or of the rotation nearest to ``m``.
 
     ``m`` is ``(..., 3, 3)``, or ``(..., 4, 4)`` of which the upper-left 3x3
-    rotation block is used (the rest is ignored). The method is Shepperd's (1978)
-    as written by Markley (2008): of the four ways to read q off the matrix, the
-    one with the largest divisor is taken, which is accurate for every angle,
-    including π where the plain trace formula divides by zero.
+    rotation block is used (the rest is ignored). Each matrix is checked, as
+    SciPy's ``Rotation.from_matrix`` does:
 
-    Input that is not a rotation is not checked (values are never inspected):
-    for a nearly orthogonal matrix the result is close to its nearest rotation;
-    for anything else (a reflection, a scaled or singular matrix) it is a unit
-    quaternion without a meaning. Orthonormalize such input first. A NaN or
-    infinite entry gives all NaN.
+    * orthogonal to within 1e-12 (every entry of ``m mᵀ − I`` at most 1e-12 in
+      magnitude, SciPy's test; in float32 2⁻¹⁹ ≈ 1.9e-6, 16 ε, as 1e-12 would
+      reject every float32 matrix): read as it is by Shepperd's method (1978) as
+      written by Markley (2008): of the four ways to read q off the matrix, the
+      one with the largest divisor is taken, which is accurate for every angle,
+      including π where the plain trace formula divides by zero;
+    * any other matrix with ``det m > 0`` is replaced by the rotation nearest to
+      it in the Frobenius norm, its orthogonal polar factor ``U Vᵀ`` for
+      ``m = U S Vᵀ`` (SciPy's SVD result, and the rotation of Bar-Itzhack's
+      optimal quaternion), found by Newton's scaled polar iteration: a scaled
+      rotation ``c R`` gives R, a noisy or sheared matrix its nearest rotation,
+      with an error of about ε s₁ / (s₂ + s₃) for singular values s₁ ≥ s₂ ≥ s₃
+      (its condition number). A nearly singular matrix still gives a rotation;
+      where its determinant is within rounding of 0 its sign, and so the
+      result, is decided by rounding;
+    * ``det m ≤ 0`` (a reflection, a singular matrix, or a determinant that
+      underflows even after an exact rescaling) is not a rotation: all NaN,
+      with a ``RuntimeWarning`` (invalid value), or ``FloatingPointError`` under
+      ``np.errstate(invalid="raise")``. SciPy raises ``ValueError``; quaternio
+      never inspects values in Python (Dask arrays stay lazy, data is read
+      once), so the rest of a batch is converted and the item is flagged;
+    * a NaN or infinite entry gives all NaN (quietly for NaN).
+
+    The checks cost a few ns per matrix; the nearest rotation is computed only
+    for the matrices that need it.
 
     Parameters
     ----------
     m : array_like, shape (..., 3, 3) or (..., 4, 4)
+    assume_valid : bool, optional
+        Skip the checks and read every matrix with Shepperd's formula, as SciPy's
+        ``assume_valid=True``. The same result for a rotation matrix; for any
+        other a unit quaternion without a meaning (a scaled rotation gets a
+        wrong angle, a reflection some rotation).
     {out}
 
     Returns
@@ -266,6 +291,11 @@ def from_matrix(m: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     --------
     >>> from_matrix(np.diag([-1, -1, 1]))  # 180° about z
     array([0., 0., 0., 1.])
+    >>> from_matrix(0.5 * np.diag([-1, -1, 1]))  # scaled: the same rotation
+    array([0., 0., 0., 1.])
+    >>> with np.errstate(invalid="ignore"):
+    ...     from_matrix(np.diag([-1, 1, 1]))  # a reflection
+    array([nan, nan, nan, nan])
     """
     array = as_array("m", m)
     trailing = tuple(array.shape[-2:])
@@ -275,7 +305,8 @@ def from_matrix(m: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
         raise ValueError(
             f"m must have shape (..., 3, 3) or (..., 4, 4); got shape {tuple(array.shape)}"
         )
-    return call(_gufuncs.from_matrix, out, ("m", array))
+    gufunc = _gufuncs.from_matrix_assume_valid if assume_valid else _gufuncs.from_matrix
+    return call(gufunc, out, ("m", array))
 
 
 @fill(_gufuncs.from_xyzw)

@@ -237,12 +237,15 @@ class Quaternion(QuaternionBase):
         return cls._wrap(_conversions.from_axis_angle(axis, angle, degrees=degrees))
 
     @classmethod
-    def from_matrix(cls, m: ArrayLike) -> Quaternion:
-        """The unit quaternion of a rotation matrix; see :func:`quaternio.from_matrix`.
+    def from_matrix(cls, m: ArrayLike, *, assume_valid: bool = False) -> Quaternion:
+        """The unit quaternion of a rotation matrix, or of the rotation nearest to
+        ``m``; see :func:`quaternio.from_matrix`.
 
         Parameters
         ----------
         m : array_like, shape (..., 3, 3) or (..., 4, 4)
+        assume_valid : bool, optional
+            Skip the checks (orthogonality, ``det m > 0``), as SciPy's ``assume_valid=True``.
 
         Returns
         -------
@@ -253,7 +256,7 @@ class Quaternion(QuaternionBase):
         >>> Quaternion.from_matrix(np.eye(3))
         Quaternion(1 + 0i + 0j + 0k)
         """
-        return cls._wrap(_conversions.from_matrix(m))
+        return cls._wrap(_conversions.from_matrix(m, assume_valid=assume_valid))
 
     # ---------------------------------------------------------------- views
 

@@ -13,7 +13,12 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC(to_rotvec, "to_rotvec(q): rotation vector, angle in [0, pi]. See quaternio.to_rotvec."),
     QIO_GUFUNC(to_matrix, "to_matrix(q): 3x3 rotation matrix of q/||q||. See quaternio.to_matrix."),
     QIO_GUFUNC(to_homogeneous, "to_homogeneous(q, t): 4x4 homogeneous transform. See quaternio.to_homogeneous."),
-    QIO_GUFUNC(from_matrix, "from_matrix(m): unit quaternion, w >= 0. See quaternio.from_matrix."),
+    QIO_GUFUNC_WITH("from_matrix", from_matrix, validated_matrices,
+                    "from_matrix(m): unit quaternion, w >= 0, of m or of its nearest rotation; NaN where "
+                    "det m <= 0. See quaternio.from_matrix."),
+    QIO_GUFUNC_WITH("from_matrix_assume_valid", from_matrix, valid_matrices,
+                    "from_matrix_assume_valid(m): unit quaternion, w >= 0, of a rotation matrix, unchecked. "
+                    "See quaternio.from_matrix."),
     QIO_GUFUNC(from_xyzw, "from_xyzw(a): (x, y, z, w) -> (w, x, y, z). See quaternio.from_xyzw."),
     QIO_GUFUNC(to_xyzw, "to_xyzw(q): (w, x, y, z) -> (x, y, z, w). See quaternio.to_xyzw."),
 };

@@ -56,8 +56,7 @@ namespace qio {
 // The same type as NumPy's PyUFuncGenericFunction; module.cpp checks that.
 using LoopFunction = void (*)(char** args, npy_intp const* dimensions, npy_intp const* steps, void* data);
 
-// Per-gufunc constants a kernel may take as its first parameter: derive from this.
-struct Parameters {};
+// Per-gufunc constants a kernel may take as its first parameter: Parameters, in kernels/common.hpp.
 
 constexpr int max_args = 6;
 

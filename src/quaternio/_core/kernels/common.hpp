@@ -31,6 +31,10 @@
 
 namespace qio {
 
+// Per-gufunc constants a kernel may take as its first parameter derive from
+// this (gufunc.hpp passes them through NumPy's loop data).
+struct Parameters {};
+
 template <class T> struct Quat { T w, x, y, z; };
 template <class T> struct Vec3 { T x, y, z; };
 template <class T> struct Mat3 { T m[3][3]; };  // m[row][col]

@@ -115,9 +115,10 @@ template <class T> inline void to_homogeneous(const Quat<T>& q, const Vec3<T>& t
 // Using the one with the largest diagonal term (1 + trace, or 1 + 2 m_kk - trace)
 // keeps the divisor at least 1/2 of its largest possible value, so no angle
 // (including pi, where the trace formula divides by ~0) loses accuracy.
-// For a matrix that is not orthogonal this is still a unit quaternion, close to
-// the nearest rotation when the matrix is close to one; it is not a projection.
-template <class T> inline void from_matrix(const Mat3<T>& a, Quat<T>& r)
+// `one` is the matrix's scale: 1 for a rotation, c for c times a rotation (the
+// four vectors are then c times 4 q_k q). The vectors are the rows of
+// Bar-Itzhack's K plus c I (see nearest_rotation).
+template <class T> inline Quat<T> shepperd(const Mat3<T>& a, T one)
 {
     const auto& m = a.m;
     const T tr = m[0][0] + m[1][1] + m[2][2];
@@ -127,8 +128,8 @@ template <class T> inline void from_matrix(const Mat3<T>& a, Quat<T>& r)
     // candidate uses all six off-diagonal entries, so NaN anywhere gives NaN).
     const T a0 = m[2][1] - m[1][2], a1 = m[0][2] - m[2][0], a2 = m[1][0] - m[0][1];
     const T s0 = m[0][1] + m[1][0], s1 = m[0][2] + m[2][0], s2 = m[1][2] + m[2][1];
-    const T t0 = T(1) + tr, t1 = T(1) + m[0][0] - m[1][1] - m[2][2];
-    const T t2 = T(1) - m[0][0] + m[1][1] - m[2][2], t3 = T(1) - m[0][0] - m[1][1] + m[2][2];
+    const T t0 = one + tr, t1 = one + m[0][0] - m[1][1] - m[2][2];
+    const T t2 = one - m[0][0] + m[1][1] - m[2][2], t3 = one - m[0][0] - m[1][1] + m[2][2];
     const auto kt = order_key(tr), k0 = order_key(m[0][0]), k1 = order_key(m[1][1]), k2 = order_key(m[2][2]);
     const bool use_trace = kt >= k0 && kt >= k1 && kt >= k2;
     const bool use_x = k0 >= k1 && k0 >= k2;
@@ -141,7 +142,144 @@ template <class T> inline void from_matrix(const Mat3<T>& a, Quat<T>& r)
     // every component, w included (1 / inf = 0 would make w zero).
     const T k = select(is_finite(len), std::copysign(reciprocal_of_norm(len), unit.w),
                        std::numeric_limits<T>::quiet_NaN());
-    r = {unit.w * k, unit.x * k, unit.y * k, unit.z * k};
+    return {unit.w * k, unit.x * k, unit.y * k, unit.z * k};
+}
+
+// How far a matrix may be from a rotation for from_matrix to read it as it
+// is: the sum of |r1.r1 - 1|, |r2.r2 - 1|, |r1.r2| and |r0 - r1 x r2| (rows r0,
+// r1, r2; the last summed over its components). float64: SciPy's 1e-12 (about
+// 4500 eps), which Shepperd's formula turns into an error of that order against
+// the nearest rotation. float32: 2^-18, 32 eps: the float32 roundings of
+// rotation matrices measured lie within 12 eps, while SciPy's ratio to eps
+// would admit errors of 5e-4.
+template <class T> constexpr T rotation_tolerance()
+{
+    return std::is_same_v<T, float> ? power_of_two<T>(-18) : T(1e-12);
+}
+
+#if defined(__GNUC__) || defined(__clang__)
+#define QIO_RARE_PATH __attribute__((noinline, cold))
+#else
+#define QIO_RARE_PATH
+#endif
+
+// The unit quaternion, w >= 0, of the rotation nearest to a matrix a that is
+// not one; all NaN with the invalid flag if det a <= 0 (a reflection, or a
+// singular matrix, or one whose determinant underflows even after the
+// rescaling below), which is not a rotation; Shepperd's formula on a itself
+// (NaN, quietly for NaN) if an entry is not finite.
+//
+// The nearest rotation in the Frobenius norm, for det a > 0, is the orthogonal
+// polar factor U V^T of a = U S V^T (which SciPy computes by SVD), also the
+// rotation of Bar-Itzhack's optimal quaternion. Here it comes from Newton's
+// iteration with Frobenius-norm scaling (Higham 1986, SIAM J. Sci. Stat.
+// Comput. 7(4), 1160), X <- (z X + X^-T / z) / 2, z = sqrt(|X^-1| / |X|),
+// written as X <- X / |X| + C / |C| with C the matrix of cofactors
+// (C = det X * X^-T, so for det X > 0 the two agree up to a positive factor,
+// which does not change the limit): every iterate has norm at most 2, so
+// nothing overflows, and no determinant is divided by. a is first scaled by a
+// power of two (exact) to a largest entry in [1/2, 1); its determinant, and so
+// the test det a > 0, is then free of overflow, and of underflow unless
+// s2 s3 < ~1e-308 s1^2 (float64; singular values s1 >= s2 >= s3).
+//
+// Each step maps the singular values s to s / |s| + (1/s) / |1/s|; once the two
+// terms differ by delta <= sqrt(eps), the singular values agree to about
+// delta^2 / 2 < eps, and the step's result is the polar factor times
+// c = |X| / sqrt(3) to rounding, which Shepperd's formula reads with one = c.
+// The number of steps grows with log log of the condition number: 1 for a
+// scaled rotation, 2 or 3 for noise of 1e-8 to 1e-4, at most 8 measured for
+// singular values from 1 down to 1e-300 in float64; the loop stops after 16
+// in any case. The cofactors (not the inverse) also keep a nearly singular
+// matrix on course: with signed singular values, the smallest, s3 (det's
+// sign), becomes s3 / |s| + s1 s2 / |C|, positive whatever rounding did to s3,
+// so the limit is a rotation. The error is about eps times the polar factor's
+// condition number s1 / (s2 + s3), as for the SVD; where det a is within
+// rounding of 0 its sign, and so the result (a rotation or NaN), is rounding's.
+//
+// This is the rare path of from_matrix, reached only for matrices that are not
+// within rotation_tolerance of a rotation, and kept out of line so that the
+// common path's loop stays small; in the lane model it is an `if` on a mask,
+// taken for the lanes that need it.
+template <class T> QIO_RARE_PATH Quat<T> nearest_rotation(const Mat3<T>& a)
+{
+    bool finite = true;
+    Bits<T> largest = 0;
+    for (const auto& row : a.m)
+        for (T x : row) {
+            finite = finite && is_finite(x);
+            largest = larger(largest, magnitude(x));
+        }
+    if (!finite) return shepperd(a, T(1));
+    int e;
+    std::frexp(from_bits<T>(largest), &e);
+    Vec3<T> x[3];
+    for (int i = 0; i < 3; ++i)
+        x[i] = {std::ldexp(a.m[i][0], -e), std::ldexp(a.m[i][1], -e), std::ldexp(a.m[i][2], -e)};
+    Vec3<T> c[3] = {cross(x[1], x[2]), cross(x[2], x[0]), cross(x[0], x[1])};
+    const T det = dot(x[0], c[0]);
+    if (!(order_key(det) > 0)) {
+        const T nan = undefined<T>();
+        return {nan, nan, nan, nan};
+    }
+    constexpr T converged = power_of_two<T>(-(std::numeric_limits<T>::digits / 2));  // ~sqrt(eps)
+    for (int step = 0; step < 16; ++step) {
+        const T kx = T(1) / std::sqrt(dot(x[0], x[0]) + dot(x[1], x[1]) + dot(x[2], x[2]));
+        const T kc = T(1) / std::sqrt(dot(c[0], c[0]) + dot(c[1], c[1]) + dot(c[2], c[2]));
+        T delta2 = T(0);
+        for (int i = 0; i < 3; ++i) {
+            const Vec3<T> p = scale(x[i], kx), q = scale(c[i], kc);
+            const Vec3<T> d = {p.x - q.x, p.y - q.y, p.z - q.z};
+            delta2 += dot(d, d);
+            x[i] = add(p, q);
+        }
+        if (delta2 <= converged * converged) break;
+        c[0] = cross(x[1], x[2]), c[1] = cross(x[2], x[0]), c[2] = cross(x[0], x[1]);
+    }
+    const Mat3<T> u = {{{x[0].x, x[0].y, x[0].z}, {x[1].x, x[1].y, x[1].z}, {x[2].x, x[2].y, x[2].z}}};
+    const T one = std::sqrt((dot(x[0], x[0]) + dot(x[1], x[1]) + dot(x[2], x[2])) / T(3));
+    return shepperd(u, one);
+}
+
+// from_matrix's two gufuncs: from_matrix (validate: true) checks each matrix
+// and replaces one that is not a rotation by its nearest rotation, as SciPy's
+// Rotation.from_matrix does; from_matrix_assume_valid (false) reads every
+// matrix with Shepperd's formula as it is, as SciPy's assume_valid=True.
+struct MatrixInput : Parameters {
+    bool validate;
+};
+constexpr MatrixInput validated_matrices{{}, true};
+constexpr MatrixInput valid_matrices{{}, false};
+
+// The unit quaternion, w >= 0, of a rotation matrix, or of the rotation
+// nearest to a matrix that is not one:
+//  * within rotation_tolerance of a rotation (rows r1, r2 orthonormal and
+//    r0 = r1 x r2, which also says det = +1): Shepperd's formula on the matrix
+//    itself, the common case, whose only extra cost is that test (about 30
+//    flops);
+//  * anything else: nearest_rotation, so a scaled, noisy or sheared rotation
+//    gives the rotation nearest to it, det <= 0 (a reflection, a singular
+//    matrix) NaN with the invalid flag (SciPy raises ValueError), and a NaN or
+//    infinite entry NaN (quietly for NaN).
+// Without validation, Shepperd's formula alone (a unit quaternion for any
+// finite input, meaningful for a rotation).
+template <class T> inline void from_matrix(const MatrixInput& p, const Mat3<T>& a, Quat<T>& r)
+{
+    if (!p.validate) {  // per gufunc, not per value
+        r = shepperd(a, T(1));
+        return;
+    }
+    const auto& m = a.m;
+    const Vec3<T> r0 = {m[0][0], m[0][1], m[0][2]}, r1 = {m[1][0], m[1][1], m[1][2]};
+    const Vec3<T> r2 = {m[2][0], m[2][1], m[2][2]};
+    const Vec3<T> c = cross(r1, r2);
+    // NaN (from NaN or infinite entries) is not within the tolerance: its bits
+    // lie above every number's, and reading them raises no flag.
+    const T deviation = std::fabs(dot(r1, r1) - T(1)) + std::fabs(dot(r2, r2) - T(1)) + std::fabs(dot(r1, r2)) +
+                        std::fabs(r0.x - c.x) + std::fabs(r0.y - c.y) + std::fabs(r0.z - c.z);
+    if (magnitude(deviation) <= magnitude(rotation_tolerance<T>()))
+        r = shepperd(a, T(1));
+    else  // the rare path: an `if` on a mask (see nearest_rotation)
+        r = nearest_rotation(a);
 }
 
 
