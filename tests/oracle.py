@@ -272,6 +272,16 @@ def from_matrix(m: Any) -> Mp:
 
 
 @at_high_precision
+def polar_factor(m: Any) -> Mp:
+    """U Vᵀ of m = U S Vᵀ (mpmath's SVD; upper-left 3x3 block): the rotation
+    nearest to m where det m > 0, independently of Bar-Itzhack's K."""
+    a = mpmath.matrix([[mpmath.mpf(x) for x in row[:3]] for row in exact(m)[:3]])
+    u, _, v = mpmath.svd_r(a)
+    r = u * v  # mpmath's svd_r returns V^T as its third result
+    return [[r[i, j] for j in range(3)] for i in range(3)]
+
+
+@at_high_precision
 def from_xyzw(a: Any) -> Mp:
     x, y, z, w = exact(a)
     return [w, x, y, z]

@@ -138,15 +138,30 @@ def _to_homogeneous_bound(args: Mapping[str, Array], results: Sequence[Array]) -
 
 
 def _from_matrix_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
-    # Each of Shepperd's components adds up to four entries (and 1) before it is
-    # divided by the length of the vector they make. Where finite entries sum
-    # past the overflow limit the largest divisor is undefined, and so is the
-    # result (an infinite bound: anything goes); an infinite or NaN entry must
-    # give all NaN (the bound is then immaterial: the NaN pattern is checked).
+    # Read as it is (within the tolerance of a rotation): each of Shepperd's
+    # components adds up to four entries (and 1) before it is divided by the
+    # length of the vector they make. Where finite entries sum past the
+    # overflow limit the largest divisor is undefined, and so is the result (an
+    # infinite bound: anything goes); an infinite or NaN entry must give all
+    # NaN (the bound is then immaterial: the NaN pattern is checked).
     m = args["m"][..., :3, :3]
     size = 1 + np.sum(np.abs(m), axis=(-2, -1))
     with np.errstate(invalid="ignore"):
         scale = np.where(np.isinf(size), np.inf, size / twins.norm(twins.shepperd_vector(m)))
+    # Replaced by the nearest rotation: the polar factor's condition number
+    # s1 / (s2 + s3) (singular values, largest first), as for any algorithm.
+    # Where det m is within rounding of 0 (s3 near s1's rounding; the dtype is
+    # not known here, float32's covers both) its sign, so NaN or a rotation, is
+    # rounding's; and near the tolerance either reading will do: anything goes.
+    deviation = twins.rotation_deviation(m)
+    _, s, _ = twins.nearest_rotation(m)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        conditioning = 4 * s[..., 0] / (s[..., 1] + s[..., 2])
+    undetermined = np.abs(s[..., 2]) <= 64 * np.finfo(np.float32).eps * s[..., 0]
+    tolerances = twins.ROTATION_TOLERANCE.values()
+    near_threshold = np.any([(deviation > t / 4) & (deviation < 4 * t) for t in tolerances], axis=0)
+    nearest = np.where(undetermined | near_threshold, np.inf, scale + conditioning)
+    scale = np.where(deviation <= min(tolerances), scale, nearest)
     scale = np.where(np.isfinite(m).all(axis=(-2, -1)), scale, 1.0)
     return [scale[..., None]]
 

@@ -202,6 +202,30 @@ def sample_from_rotvec(rng, n, dtype):
     return ((axis / np.linalg.norm(axis, axis=-1, keepdims=True)) * length[:, None]).astype(dtype)
 
 
+def sample_other_matrices(rng, n, dtype):
+    """Matrices that are not rotations, det > 0: a third rotations with noise of
+    10^-10 .. 10^-3 (float32 10^-4 .. 10^-2, beyond the tolerance), a third
+    scaled rotations (from 10^-300 to 10^300, float32 10^±30), a third sheared
+    (singular values in [1/2, 2]), at the scales of scales()."""
+    r = np.stack(
+        [np.array(oracle.rounded(oracle.to_matrix(q), F64)) for q in rotations(rng, n, F64)]
+    )
+    third = n // 3
+    low = -10 if dtype == F64 else -4
+    noise = 10.0 ** rng.uniform(low, -3 if dtype == F64 else -2, (third, 1, 1))
+    r[:third] += noise * rng.normal(size=(third, 3, 3))
+    e = WIDE[dtype]
+    r[third : 2 * third] *= 10.0 ** rng.uniform(-e, e, (third, 1, 1))
+    rest = n - 2 * third
+    u, _, vt = np.linalg.svd(rng.normal(size=(rest, 3, 3)))
+    u *= np.sign(np.linalg.det(u))[:, None, None]
+    vt *= np.sign(np.linalg.det(vt))[:, None, None]
+    r[2 * third :] = u @ (rng.uniform(0.5, 2, (rest, 3, 1)) * vt)
+    r[:third] *= scales(rng, third, dtype, True)[:, None, None]
+    r[2 * third :] *= scales(rng, rest, dtype, True)[:, None, None]
+    return r.astype(dtype)
+
+
 def sample_matrices(rng, n, dtype):
     """Rotation matrices correctly rounded from the oracle's matrix of a float64
     unit quaternion: orthogonal to rounding, at every angle (near 0 and π too)."""
@@ -427,6 +451,17 @@ CASES = [
         "amplified; against the quaternion of the nearest rotation",
     ),
     Case(
+        "from_matrix of other matrices",
+        lambda rng, n, d: (sample_other_matrices(rng, n, d),),
+        qn.from_matrix,
+        oracle.from_matrix,
+        False,
+        {F64: 4, F32: 4},
+        "the nearest rotation: Newton's polar iteration converges to rounding "
+        "(its error is that of the polar factor, whose condition number is at "
+        "most 2 here), then Shepperd's formula on it",
+    ),
+    Case(
         "from_xyzw",
         lambda rng, n, d: (quaternions(rng, n, d),),
         qn.from_xyzw,
@@ -459,7 +494,7 @@ def measure(case: Case, dtype: np.dtype[Any], n: int, seed: int = 0) -> tuple[fl
     for index in range(len(got)):
         item = tuple(x[index] for x in inputs)
         exact = case.exact(*item)
-        if case.name == "from_matrix":
+        if case.name.startswith("from_matrix"):
             # Near a half-turn w is within rounding of 0 and the matrix does not
             # determine the sign: compare with whichever of ±q is nearer (w ≥ 0 is
             # checked on its own below).
@@ -532,6 +567,10 @@ def test_the_oracle_inverts_itself(p, q, r):
         unit = oracle.normalize(q)
         w_positive = [-c for c in unit] if unit[0] < 0 else unit
         agree(oracle.from_matrix(oracle.to_matrix(q)), w_positive)
+        # For a matrix that is not a rotation, Bar-Itzhack's quaternion is that
+        # of the polar factor from mpmath's SVD.
+        m = np.array(oracle.rounded(oracle.to_matrix(q), F64)) + r[:3, None] * p[None, 1:]
+        agree(oracle.from_matrix(m), oracle.from_matrix(oracle.polar_factor(m)), 10)
         agree(oracle.from_rotvec(oracle.to_rotvec(q)), w_positive)
         axis, angle = oracle.to_axis_angle(q)
         agree(oracle.from_axis_angle(axis, angle), w_positive)

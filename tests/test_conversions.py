@@ -343,12 +343,236 @@ def test_from_matrix_reads_the_rotation_block_of_a_homogeneous_matrix(rng):
     assert same_rotation_distance(qn.from_matrix(h), q).max() <= 8 * EPS
 
 
-def test_from_matrix_of_nearly_orthogonal_input_is_close(rng):
-    q = random_unit_quaternions(rng, 200)
-    noisy = qn.to_matrix(q) + rng.normal(scale=1e-8, size=(200, 3, 3))
-    got = qn.from_matrix(noisy)
+# ---------------------------------------------------------------- from_matrix of other matrices
+
+
+def rotation_angle_between(p, q):
+    """The angle of the rotation taking unit quaternion q to p (accurate near 0)."""
+    p, q = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
+    minus, plus = np.linalg.norm(p - q, axis=-1), np.linalg.norm(p + q, axis=-1)
+    return 4 * np.arctan2(np.minimum(minus, plus), np.maximum(minus, plus))
+
+
+def scipy_from_matrix(m):
+    """SciPy's quaternion (scalar first) of m, or of its nearest rotation (SVD)."""
+    from scipy.spatial.transform import Rotation
+
+    return qn.from_xyzw(Rotation.from_matrix(np.asarray(m, dtype=float)).as_quat())
+
+
+def polar_reference(m):
+    """The rotation nearest to m from NumPy's SVD (U Vᵀ; m with det > 0), as a
+    quaternion by Bar-Itzhack's method in NumPy: the eigenvector of the largest
+    eigenvalue of his symmetric 4x4 K of U Vᵀ. Independent of the kernel's
+    Newton iteration and Shepperd's formula alike."""
+    u, _, vt = np.linalg.svd(np.asarray(m, dtype=float))
+    r = u @ vt
+    assert (np.linalg.det(r) > 0).all()
+    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = (
+        [r[..., i, j] for j in range(3)] for i in range(3)
+    )
+    k = np.stack(
+        [
+            np.stack([m00 + m11 + m22, m21 - m12, m02 - m20, m10 - m01], -1),
+            np.stack([m21 - m12, m00 - m11 - m22, m01 + m10, m02 + m20], -1),
+            np.stack([m02 - m20, m01 + m10, m11 - m00 - m22, m12 + m21], -1),
+            np.stack([m10 - m01, m02 + m20, m12 + m21, m22 - m00 - m11], -1),
+        ],
+        -2,
+    )
+    _, vectors = np.linalg.eigh(k)
+    return vectors[..., :, -1]
+
+
+def test_from_matrix_of_scipys_cases():
+    # SciPy's own tests of Rotation.from_matrix: a scaled rotation, a shear
+    # (nearest rotation 26.57° about z), a reflection and a singular matrix.
+    rz = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    assert_allclose(qn.from_matrix(0.5 * rz), [np.sqrt(0.5), 0, 0, np.sqrt(0.5)], atol=2 * EPS)
+    shear = np.array([[1.0, 1, 0], [0, 1, 0], [0, 0, 1]])
+    got = qn.from_matrix(shear)
+    assert rotation_angle_between(got, scipy_from_matrix(shear)) < 1e-15
+    # The nearest rotation to [[1, 1], [0, 1]] turns by atan(1/2) about z.
+    half = np.arctan(0.5) / 2
+    assert_allclose(got, [np.cos(half), 0, 0, -np.sin(half)], atol=2 * EPS)
+    for bad in (np.diag([-1.0, 1, 1]), np.diag([0.0, 1, 1])):
+        with pytest.warns(RuntimeWarning, match="invalid value"):
+            assert np.isnan(qn.from_matrix(bad)).all()
+
+
+def test_from_matrix_rejects_what_scipy_rejects():
+    # SciPy raises ValueError for det ≤ 0; quaternio gives NaN with the invalid
+    # flag instead (it never inspects values), an error under errstate.
+    from scipy.spatial.transform import Rotation
+
+    cases = [np.diag([-1.0, 1, 1]), np.diag([0.0, 1, 1]), -np.eye(3), np.zeros((3, 3))]
+    cases.append(np.array([[1.0, 2, 3], [4, 5, 6], [7, 8, 10]]))  # det −3
+    for m in cases:
+        with pytest.raises(ValueError, match="determinant"):
+            Rotation.from_matrix(m)
+        with np.errstate(invalid="raise"), pytest.raises(FloatingPointError, match="invalid"):
+            qn.from_matrix(m)
+        with np.errstate(invalid="ignore"):
+            assert np.isnan(qn.from_matrix(m)).all()
+
+
+def test_from_matrix_flags_only_the_items_that_are_not_rotations(rng):
+    m = qn.to_matrix(random_unit_quaternions(rng, 6))
+    m[2] = np.diag([1.0, -1, 1])
+    m[4] = 3 * m[4]
+    with pytest.warns(RuntimeWarning, match="invalid value"):
+        got = qn.from_matrix(m)
+    bad = np.isnan(got).any(axis=-1)
+    assert_array_equal(bad, [False, False, True, False, False, False])
+    assert np.isnan(got[2]).all()
+    assert rotation_angle_between(got[~bad], scipy_from_matrix(m[~bad])).max() < 1e-15
+
+
+@pytest.mark.parametrize(
+    "kind", ["noise 1e-4", "noise 1e-8", "noise 1e-12", "scaled 1.001", "scaled 0.5", "sheared"]
+)
+def test_from_matrix_gives_the_nearest_rotation(rng, kind):
+    n = 4000
+    m = qn.to_matrix(random_unit_quaternions(rng, n))
+    if kind.startswith("noise"):
+        m = m + rng.normal(scale=float(kind.split()[1]), size=m.shape)
+    elif kind.startswith("scaled"):
+        m = m * float(kind.split()[1])
+    else:  # singular values within [1/3, 3]: well conditioned
+        u, _, vt = np.linalg.svd(rng.normal(size=(n, 3, 3)))
+        u[..., 2] *= np.sign(np.linalg.det(u))[..., None]
+        vt[..., 2, :] *= np.sign(np.linalg.det(vt))[..., None]
+        m = u @ (rng.uniform(1 / 3, 3, size=(n, 3, 1)) * vt)
+    with np.errstate(all="raise"):  # no flag: these are all rotations, or near one
+        got = qn.from_matrix(m)
+    assert (got[:, 0] >= 0).all()
     assert_allclose(np.linalg.norm(got, axis=-1), 1, atol=4 * EPS)
-    assert same_rotation_distance(got, q).max() < 1e-7
+    # Within 1e-12 of a rotation a matrix is read as it is, by quaternio and
+    # SciPy alike (their tests differ by a small factor): an error of that order.
+    tolerance = 4e-12 if kind == "noise 1e-12" else 1e-13
+    assert rotation_angle_between(got, scipy_from_matrix(m)).max() < tolerance
+    assert rotation_angle_between(got, polar_reference(m)).max() < tolerance
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-100, 1e100, 1e300])
+def test_from_matrix_of_a_scaled_rotation_at_extreme_scales(rng, scale):
+    q = random_unit_quaternions(rng, 500)
+    got = qn.from_matrix(scale * qn.to_matrix(q))
+    assert rotation_angle_between(got, q).max() < 1e-14
+
+
+def test_from_matrix_of_a_noisy_homogeneous_matrix_uses_its_block(rng):
+    q = random_unit_quaternions(rng, 200)
+    h = qn.to_homogeneous(q, rng.normal(size=(200, 3)))
+    h[:, :3, :3] += rng.normal(scale=1e-6, size=(200, 3, 3))
+    h[:, 3, :] = rng.normal(size=(200, 4))
+    got = qn.from_matrix(h)
+    assert rotation_angle_between(got, polar_reference(h[:, :3, :3])).max() < 1e-13
+
+
+def test_from_matrix_of_rotations_takes_shepperds_formula_alone(rng):
+    # Within the tolerance (rotations orthogonal to rounding, at every angle) the
+    # check changes nothing: the result is that of assume_valid=True, bit for bit.
+    for dtype in (np.float64, np.float32):
+        m = qn.to_matrix(random_unit_quaternions(rng, 2000).astype(dtype))
+        assert_array_equal(qn.from_matrix(m), qn.from_matrix(m, assume_valid=True))
+        cast = qn.to_matrix(random_unit_quaternions(rng, 2000)).astype(dtype)
+        assert_array_equal(qn.from_matrix(cast), qn.from_matrix(cast, assume_valid=True))
+
+
+def test_from_matrix_tolerance_of_a_rotation():
+    # A rotation with 1e-13 added to one entry is read as it is (Shepperd's
+    # formula, as assume_valid=True), with 1e-11 replaced by its nearest
+    # rotation; in float32 (2^-18 of deviation) 1e-7 is within, 1e-4 is not.
+    # Either way the result is SciPy's nearest rotation to the path's accuracy.
+    theta = 0.3
+    c, s = np.cos(theta), np.sin(theta)
+    rz = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    for dtype, within, beyond in [(np.float64, 1e-13, 1e-11), (np.float32, 1e-7, 1e-4)]:
+        for size, shepperd in [(within, True), (beyond, False)]:
+            m = rz.copy()
+            m[0, 0] += size  # a stretch along the rotated x axis, mostly
+            m = m.astype(dtype)
+            got = qn.from_matrix(m)
+            same = np.array_equal(got, qn.from_matrix(m, assume_valid=True))
+            assert same == shepperd, (dtype, size)
+            assert got.dtype == dtype
+            tolerance = 1e-12 if dtype is np.float64 else 1e-6
+            assert rotation_angle_between(got, scipy_from_matrix(m)) < tolerance
+
+
+def test_from_matrix_float32_of_noisy_matrices(rng):
+    # float32 computes in float32: the nearest rotation to float32 rounding.
+    m = qn.to_matrix(random_unit_quaternions(rng, 2000))
+    m = (m + rng.normal(scale=1e-3, size=m.shape)).astype(np.float32)
+    got = qn.from_matrix(m)
+    assert got.dtype == np.float32
+    assert_allclose(np.linalg.norm(got, axis=-1), 1, atol=4 * np.finfo(np.float32).eps)
+    assert rotation_angle_between(got, polar_reference(m)).max() < 2e-6
+
+
+def test_from_matrix_assume_valid_reads_shepperds_formula(rng):
+    # As SciPy's assume_valid=True: no check, no repair, no flag; a unit
+    # quaternion whatever the matrix (without a meaning if it is no rotation).
+    from scipy.spatial.transform import Rotation
+
+    rz = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    shear = np.array([[1.0, 1, 0], [0, 1, 0], [0, 0, 1]])
+    for m in (0.5 * rz, shear, np.diag([-1.0, 1, 1]), np.zeros((3, 3)) + 1e-3):
+        with np.errstate(all="raise"):
+            got = qn.from_matrix(m, assume_valid=True)
+        assert_allclose(np.linalg.norm(got), 1, atol=2 * EPS)
+        assert got[0] >= 0
+    # 0.5 Rz(90°): the trace is the largest diagonal term, so the vector is
+    # (1 + tr, m21 − m12, m02 − m20, m10 − m01) = (1.5, 0, 0, 1), normalized: 67°.
+    assert_allclose(qn.from_matrix(0.5 * rz, assume_valid=True), [1.5, 0, 0, 1] / np.sqrt(3.25))
+    expected = qn.from_xyzw(Rotation.from_matrix(shear, assume_valid=True).as_quat())
+    assert rotation_angle_between(qn.from_matrix(shear, assume_valid=True), expected) < 1e-15
+    q = random_unit_quaternions(rng, 100)
+    got = qn.from_matrix(qn.to_matrix(q), assume_valid=True)
+    assert rotation_angle_between(got, q).max() < 1e-15
+    with np.errstate(invalid="ignore"):
+        assert np.isnan(qn.from_matrix(np.full((3, 3), np.nan), assume_valid=True)).all()
+
+
+def test_quaternion_from_matrix_passes_assume_valid_on():
+    from quaternio import Quaternion
+
+    rz = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    assert_array_equal(Quaternion.from_matrix(0.5 * rz).array, qn.from_matrix(0.5 * rz))
+    assert_array_equal(
+        Quaternion.from_matrix(0.5 * rz, assume_valid=True).array,
+        qn.from_matrix(0.5 * rz, assume_valid=True),
+    )
+    with pytest.warns(RuntimeWarning, match="invalid value"):
+        assert np.isnan(Quaternion.from_matrix(np.diag([1.0, 1, -1])).array).all()
+
+
+def test_from_matrix_nearly_singular_with_positive_determinant():
+    # Singular values 1, 1, 1e-300: det > 0, the nearest rotation is unique.
+    with np.errstate(all="raise", under="ignore"):  # tiny products underflow harmlessly
+        assert_allclose(qn.from_matrix(np.diag([1.0, 1, 1e-300])), [1, 0, 0, 0], atol=EPS)
+        rz = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+        got = qn.from_matrix(rz @ np.diag([1e-300, 1.0, 1.0]))
+        assert_allclose(got, [np.sqrt(0.5), 0, 0, np.sqrt(0.5)], atol=2 * EPS)
+    # A determinant that underflows even after rescaling (1e-400) is 0: NaN.
+    with np.errstate(invalid="ignore", under="ignore"):
+        assert np.isnan(qn.from_matrix(np.diag([1.0, 1e-200, 1e-200]))).all()
+
+
+def test_from_matrix_of_ill_conditioned_matrices_terminates(rng):
+    # Singular values down to 1e-250: the iteration stops (after a bounded number
+    # of steps) with a unit quaternion, or NaN where rounding made det ≤ 0.
+    u, _, vt = np.linalg.svd(rng.normal(size=(300, 3, 3)))
+    s = 10.0 ** -rng.uniform(0, 250, size=(300, 3))
+    s[:, 0] = 1
+    m = u @ (s[..., None] * vt)
+    with np.errstate(all="ignore"):
+        got = qn.from_matrix(m)
+    finite = np.isfinite(got).all(axis=-1)
+    assert (np.isnan(got[~finite])).all()
+    assert_allclose(np.linalg.norm(got[finite], axis=-1), 1, atol=4 * EPS)
+    assert finite.mean() > 0.3
 
 
 def test_from_matrix_nan_propagates_quietly():

@@ -318,7 +318,7 @@ def shepperd_vector(m: Array) -> Array:
     return np.take_along_axis(candidates, choice[..., None, None], axis=-2)[..., 0, :]
 
 
-def from_matrix(m: Array) -> Array:
+def _shepperd_unit(m: Array) -> Array:
     """Shepperd's vector normalized, its sign chosen so that w ≥ 0.
 
     A vector with an infinite component (from infinite entries, or finite ones
@@ -329,6 +329,47 @@ def from_matrix(m: Array) -> Array:
     n = np.where(np.signbit(c[0]), -length, length)
     n = np.where(np.isinf(length), _constant(length, np.nan), n)
     return _stack([ci / n for ci in c])
+
+
+# How far from a rotation from_matrix reads a matrix as it is (rotation_deviation):
+# SciPy's 1e-12 in float64, 2^-18 (32 ε) in float32.
+ROTATION_TOLERANCE = {np.dtype(np.float32): 2.0**-18, np.dtype(np.float64): 1e-12}
+
+
+def rotation_deviation(m: Array) -> Array:
+    """|r₁·r₁ − 1| + |r₂·r₂ − 1| + |r₁·r₂| + Σ|r₀ − r₁ × r₂| for the rows r₀, r₁, r₂:
+    0 exactly for a rotation, NaN for a NaN or infinite entry."""
+    r0, r1, r2 = (_parts(m[..., i, :]) for i in range(3))
+    one = _constant(m, 1)
+    deviations = [np.abs(_dot(r1, r1) - one), np.abs(_dot(r2, r2) - one), np.abs(_dot(r1, r2))]
+    deviations += [np.abs(a - b) for a, b in zip(r0, _cross(r1, r2), strict=True)]
+    return functools.reduce(np.add, deviations)
+
+
+def nearest_rotation(m: Array) -> tuple[Array, Array, Array]:
+    """The orthogonal polar factor U Vᵀ of m = U S Vᵀ (NumPy's SVD), the singular
+    values S and det m, both of m divided by the power of two that brings its
+    largest entry to [1/2, 1) (exact, and without effect on U Vᵀ). For det m > 0,
+    U Vᵀ is the rotation nearest to m. Non-finite matrices give zeros."""
+    finite = np.isfinite(m).all(axis=(-2, -1))
+    m = np.where(finite[..., None, None], m, _constant(m, 0))
+    e = np.frexp(np.abs(m).max(axis=(-2, -1), initial=0))[1]
+    scaled = np.ldexp(m, -e[..., None, None]).astype(m.dtype)
+    u, singular, vt = np.linalg.svd(scaled)
+    return u @ vt, singular, np.linalg.det(scaled)
+
+
+def from_matrix(m: Array) -> Array:
+    """Shepperd's unit vector of m if m is within ROTATION_TOLERANCE of a rotation
+    (or has a NaN or infinite entry: all NaN); else of its nearest rotation if
+    det m > 0; else (a reflection, a singular matrix) all NaN."""
+    m = m[..., :3, :3]
+    polar, _, det = nearest_rotation(m)
+    rotation = rotation_deviation(m) <= ROTATION_TOLERANCE[m.dtype]
+    finite = np.isfinite(m).all(axis=(-2, -1))
+    nan = _constant(m, np.nan)
+    nearest = np.where((det > 0)[..., None], _shepperd_unit(polar), nan)
+    return np.where((rotation | ~finite)[..., None], _shepperd_unit(m), nearest)
 
 
 # ---------------------------------------------------------------- layout

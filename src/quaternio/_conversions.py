@@ -247,11 +247,13 @@ def from_matrix(
     rotation block is used (the rest is ignored). Each matrix is checked, as
     SciPy's ``Rotation.from_matrix`` does:
 
-    * orthogonal to within 1e-12 (every entry of ``m mᵀ − I`` at most 1e-12 in
-      magnitude, SciPy's test; in float32 2⁻¹⁹ ≈ 1.9e-6, 16 ε, as 1e-12 would
-      reject every float32 matrix): read as it is by Shepperd's method (1978) as
-      written by Markley (2008): of the four ways to read q off the matrix, the
-      one with the largest divisor is taken, which is accurate for every angle,
+    * a rotation to within 1e-12 (rows ``r₀, r₁, r₂``: ``r₁`` and ``r₂``
+      orthonormal and ``r₀ = r₁ × r₂``, the six deviations summing to at most
+      1e-12; SciPy bounds each entry of ``m mᵀ − I`` by 1e-12, the same up to a
+      small factor; in float32 2⁻¹⁸ ≈ 3.8e-6, 32 ε, as 1e-12 would reject every
+      float32 matrix) is read as it is by Shepperd's method (1978) as written
+      by Markley (2008): of the four ways to read q off the matrix, the one
+      with the largest divisor is taken, which is accurate for every angle,
       including π where the plain trace formula divides by zero;
     * any other matrix with ``det m > 0`` is replaced by the rotation nearest to
       it in the Frobenius norm, its orthogonal polar factor ``U Vᵀ`` for
@@ -270,8 +272,8 @@ def from_matrix(
       once), so the rest of a batch is converted and the item is flagged;
     * a NaN or infinite entry gives all NaN (quietly for NaN).
 
-    The checks cost a few ns per matrix; the nearest rotation is computed only
-    for the matrices that need it.
+    The test costs a few ns per matrix; the nearest rotation is computed only
+    for the matrices that fail it.
 
     Parameters
     ----------

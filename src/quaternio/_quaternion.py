@@ -238,8 +238,10 @@ class Quaternion(QuaternionBase):
 
     @classmethod
     def from_matrix(cls, m: ArrayLike, *, assume_valid: bool = False) -> Quaternion:
-        """The unit quaternion of a rotation matrix, or of the rotation nearest to
-        ``m``; see :func:`quaternio.from_matrix`.
+        """The unit quaternion of a rotation matrix; see :func:`quaternio.from_matrix`.
+
+        A matrix that is not a rotation gives its nearest rotation, or NaN where
+        ``det m ≤ 0``.
 
         Parameters
         ----------

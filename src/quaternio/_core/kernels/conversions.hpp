@@ -254,8 +254,8 @@ constexpr MatrixInput valid_matrices{{}, false};
 // nearest to a matrix that is not one:
 //  * within rotation_tolerance of a rotation (rows r1, r2 orthonormal and
 //    r0 = r1 x r2, which also says det = +1): Shepperd's formula on the matrix
-//    itself, the common case, whose only extra cost is that test (about 30
-//    flops);
+//    itself, the common case, whose only extra cost is that test (an OR of
+//    the entries' bits and about 30 flops);
 //  * anything else: nearest_rotation, so a scaled, noisy or sheared rotation
 //    gives the rotation nearest to it, det <= 0 (a reflection, a singular
 //    matrix) NaN with the invalid flag (SciPy raises ValueError), and a NaN or
@@ -269,14 +269,24 @@ template <class T> inline void from_matrix(const MatrixInput& p, const Mat3<T>& 
         return;
     }
     const auto& m = a.m;
-    const Vec3<T> r0 = {m[0][0], m[0][1], m[0][2]}, r1 = {m[1][0], m[1][1], m[1][2]};
-    const Vec3<T> r2 = {m[2][0], m[2][1], m[2][2]};
-    const Vec3<T> c = cross(r1, r2);
-    // NaN (from NaN or infinite entries) is not within the tolerance: its bits
-    // lie above every number's, and reading them raises no flag.
-    const T deviation = std::fabs(dot(r1, r1) - T(1)) + std::fabs(dot(r2, r2) - T(1)) + std::fabs(dot(r1, r2)) +
-                        std::fabs(r0.x - c.x) + std::fabs(r0.y - c.y) + std::fabs(r0.z - c.z);
-    if (magnitude(deviation) <= magnitude(rotation_tolerance<T>()))
+    // Every |entry| < 2, as in a rotation, iff no entry has the top bit of its
+    // exponent set (which NaN and infinities have too): one OR of the bits.
+    // Only then is the test evaluated, so that its products cannot overflow
+    // and a huge matrix raises no overflow flag: a branch on a mask.
+    Bits<T> any = 0;
+    for (const auto& row : m)
+        for (T x : row) any |= magnitude(x);
+    bool rotation = false;
+    if ((any & magnitude(T(2))) == 0) {
+        const Vec3<T> r0 = {m[0][0], m[0][1], m[0][2]}, r1 = {m[1][0], m[1][1], m[1][2]};
+        const Vec3<T> r2 = {m[2][0], m[2][1], m[2][2]};
+        const Vec3<T> c = cross(r1, r2);
+        const T deviation = std::fabs(dot(r1, r1) - T(1)) + std::fabs(dot(r2, r2) - T(1)) +
+                            std::fabs(dot(r1, r2)) + std::fabs(r0.x - c.x) + std::fabs(r0.y - c.y) +
+                            std::fabs(r0.z - c.z);
+        rotation = magnitude(deviation) <= magnitude(rotation_tolerance<T>());
+    }
+    if (rotation)
         r = shepperd(a, T(1));
     else  // the rare path: an `if` on a mask (see nearest_rotation)
         r = nearest_rotation(a);
