@@ -41,6 +41,8 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     to_matrix                   3.20 /  4.56          3.05 /  4.32        6
     to_homogeneous (block)      3.22 /  4.30          3.28 /  4.49        6
     from_matrix                 1.73 /  2.41          1.87 /  2.24        3.5
+    from_matrix, other          1.71 /  2.81          2.06 /  2.59        4
+    matrices (nearest rotation)
 """
 
 from __future__ import annotations
@@ -567,9 +569,10 @@ def test_the_oracle_inverts_itself(p, q, r):
         unit = oracle.normalize(q)
         w_positive = [-c for c in unit] if unit[0] < 0 else unit
         agree(oracle.from_matrix(oracle.to_matrix(q)), w_positive)
-        # For a matrix that is not a rotation, Bar-Itzhack's quaternion is that
-        # of the polar factor from mpmath's SVD.
-        m = np.array(oracle.rounded(oracle.to_matrix(q), F64)) + r[:3, None] * p[None, 1:]
+        # For a matrix that is not a rotation (but near one: det > 0),
+        # Bar-Itzhack's quaternion is that of the polar factor from mpmath's SVD.
+        perturbation = 0.05 * np.tanh(r[:3, None] * p[None, 1:])  # entries below 0.05
+        m = np.array(oracle.rounded(oracle.to_matrix(q), F64)) + perturbation
         agree(oracle.from_matrix(m), oracle.from_matrix(oracle.polar_factor(m)), 10)
         agree(oracle.from_rotvec(oracle.to_rotvec(q)), w_positive)
         axis, angle = oracle.to_axis_angle(q)

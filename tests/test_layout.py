@@ -248,7 +248,8 @@ def kinds(value: np.ndarray, core: tuple[Any, ...], kind: str) -> list[tuple[Any
     arrays, an ndarray subclass for its plain view, a scalar for its 0-d array.
     """
     if kind == "list":
-        batch = np.stack([value, value[::-1] if value.ndim else -value])
+        # The reversed item (all axes: a rotation matrix stays one, det included).
+        batch = np.stack([value, np.flip(value) if value.ndim else -value])
         return [(batch.tolist(), batch)]
     if kind == "tuple":
         return [(tuple(value.tolist()), value)] if value.ndim else []
