@@ -44,6 +44,8 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     to_matrix                   3.20 /  4.56          3.05 /  4.32        6
     to_homogeneous (block)      3.22 /  4.30          3.28 /  4.49        6
     from_matrix                 1.73 /  2.41          1.87 /  2.24        3.5
+    from_matrix, other          1.71 /  2.81          2.06 /  2.59        4
+    matrices (nearest rotation)
     from_euler                  1.99 /  2.34*         1.77 /  2.63*       3.5
     from_davenport              3.06 /  3.46*         2.97 /  2.28*       4.5
     to_euler (ULPs of π)        2.09 /  2.93*         1.86 /  2.28*       4
@@ -224,6 +226,30 @@ def sample_from_rotvec(rng, n, dtype):
     third = n // 3
     length[:third] = 10.0 ** rng.uniform(-WIDE[dtype], -1, third)
     return ((axis / np.linalg.norm(axis, axis=-1, keepdims=True)) * length[:, None]).astype(dtype)
+
+
+def sample_other_matrices(rng, n, dtype):
+    """Matrices that are not rotations, det > 0: a third rotations with noise of
+    10^-10 .. 10^-3 (float32 10^-4 .. 10^-2, beyond the tolerance), a third
+    scaled rotations (from 10^-300 to 10^300, float32 10^±30), a third sheared
+    (singular values in [1/2, 2]), at the scales of scales()."""
+    r = np.stack(
+        [np.array(oracle.rounded(oracle.to_matrix(q), F64)) for q in rotations(rng, n, F64)]
+    )
+    third = n // 3
+    low = -10 if dtype == F64 else -4
+    noise = 10.0 ** rng.uniform(low, -3 if dtype == F64 else -2, (third, 1, 1))
+    r[:third] += noise * rng.normal(size=(third, 3, 3))
+    e = WIDE[dtype]
+    r[third : 2 * third] *= 10.0 ** rng.uniform(-e, e, (third, 1, 1))
+    rest = n - 2 * third
+    u, _, vt = np.linalg.svd(rng.normal(size=(rest, 3, 3)))
+    u *= np.sign(np.linalg.det(u))[:, None, None]
+    vt *= np.sign(np.linalg.det(vt))[:, None, None]
+    r[2 * third :] = u @ (rng.uniform(0.5, 2, (rest, 3, 1)) * vt)
+    r[:third] *= scales(rng, third, dtype, True)[:, None, None]
+    r[2 * third :] *= scales(rng, rest, dtype, True)[:, None, None]
+    return r.astype(dtype)
 
 
 def sample_matrices(rng, n, dtype):
@@ -490,6 +516,17 @@ CASES = [
         "Shepperd's largest divisor is at least 1/2 of its largest possible value, "
         "so the matrix's own rounding (it is orthogonal only to rounding) is not "
         "amplified; against the quaternion of the nearest rotation",
+    ),
+    Case(
+        "from_matrix of other matrices",
+        lambda rng, n, d: (sample_other_matrices(rng, n, d),),
+        qn.from_matrix,
+        oracle.from_matrix,
+        False,
+        {F64: 4, F32: 4},
+        "the nearest rotation: Newton's polar iteration converges to rounding "
+        "(its error is that of the polar factor, whose condition number is at "
+        "most 2 here), then Shepperd's formula on it",
     ),
     Case(
         "from_euler",
@@ -858,7 +895,7 @@ def measure(case: Case, dtype: np.dtype[Any], n: int, seed: int = 0) -> tuple[fl
     for index in range(len(got)):
         item = tuple(x[index] for x in inputs)
         exact = case.exact(*item)
-        if case.name == "from_matrix":
+        if case.name.startswith("from_matrix"):
             # Near a half-turn w is within rounding of 0 and the matrix does not
             # determine the sign: compare with whichever of ±q is nearer (w ≥ 0 is
             # checked on its own below).
@@ -931,6 +968,11 @@ def test_the_oracle_inverts_itself(p, q, r):
         unit = oracle.normalize(q)
         w_positive = [-c for c in unit] if unit[0] < 0 else unit
         agree(oracle.from_matrix(oracle.to_matrix(q)), w_positive)
+        # For a matrix that is not a rotation (but near one: det > 0),
+        # Bar-Itzhack's quaternion is that of the polar factor from mpmath's SVD.
+        perturbation = 0.05 * np.tanh(r[:3, None] * p[None, 1:])  # entries below 0.05
+        m = np.array(oracle.rounded(oracle.to_matrix(q), F64)) + perturbation
+        agree(oracle.from_matrix(m), oracle.from_matrix(oracle.polar_factor(m)), 10)
         agree(oracle.from_rotvec(oracle.to_rotvec(q)), w_positive)
         axis, angle = oracle.to_axis_angle(q)
         agree(oracle.from_axis_angle(axis, angle), w_positive)

@@ -14,7 +14,12 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC(to_rotvec, "to_rotvec(q): rotation vector, angle in [0, pi]. See quaternio.to_rotvec."),
     QIO_GUFUNC(to_matrix, "to_matrix(q): 3x3 rotation matrix of q/||q||. See quaternio.to_matrix."),
     QIO_GUFUNC(to_homogeneous, "to_homogeneous(q, t): 4x4 homogeneous transform. See quaternio.to_homogeneous."),
-    QIO_GUFUNC(from_matrix, "from_matrix(m): unit quaternion, w >= 0. See quaternio.from_matrix."),
+    QIO_GUFUNC_WITH("from_matrix", from_matrix, validated_matrices,
+                    "from_matrix(m): unit quaternion, w >= 0, of m or of its nearest rotation; NaN where "
+                    "det m <= 0. See quaternio.from_matrix."),
+    QIO_GUFUNC_WITH("from_matrix_assume_valid", from_matrix, valid_matrices,
+                    "from_matrix_assume_valid(m): unit quaternion, w >= 0, of a rotation matrix, unchecked. "
+                    "See quaternio.from_matrix."),
     QIO_GUFUNC(from_mrp, "from_mrp(p): modified Rodrigues parameters to unit quaternion. See quaternio.from_mrp."),
     QIO_GUFUNC(to_mrp, "to_mrp(q): modified Rodrigues parameters, |p| <= 1. See quaternio.to_mrp."),
     QIO_GUFUNC(from_xyzw, "from_xyzw(a): (x, y, z, w) -> (w, x, y, z). See quaternio.from_xyzw."),

@@ -208,9 +208,7 @@ template <class T> inline Mat3<T> look_frame(const Vec3<T>& forward, const Vec3<
 // conversions.hpp).
 template <class T> inline Quat<T> quaternion_of_rotation(const Mat3<T>& m)
 {
-    Quat<T> q;
-    from_matrix(m, q);
-    return q;
+    return shepperd(m, T(1));
 }
 
 // The rotation taking forward_axis to the direction of forward and up_axis into
