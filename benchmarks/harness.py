@@ -87,7 +87,9 @@ class Op:
     """One operation: quaternio's public function, its inputs, the bytes it moves."""
 
     name: str
-    function: Callable[..., Any]  # the public quaternio function timed, with out=
+    # the public quaternio function timed, with out=; a functools.partial of one
+    # where it takes arguments that are not inputs (to_euler's seq)
+    function: Callable[..., Any]
     args: tuple[str, ...]  # its arguments, as attributes of the inputs
     reads: int  # values read per item (an operand broadcast to all items counts 0)
     writes: int  # values written per item
@@ -97,7 +99,6 @@ class Op:
     tolerance: Mapping[np.dtype[Any], tuple[float, float]] = field(
         default_factory=lambda: TOLERANCE
     )
-    label: str = ""  # how the call reads where it is not qn.<function>(<args>, out=)
     takes_out: bool = True  # False: the function allocates its result (random)
     same_values: bool = True  # False: random draws, compared with quaternio's by shape only
 
@@ -167,11 +168,25 @@ def reference_result(op: Op, data: Inputs) -> Array:
 def quaternio_cell(op: Op, data: Inputs, out: Array | None) -> Cell:
     """quaternio's call of ``op``, going through a lambda as the peers' calls do."""
     out = out if op.takes_out else None
-    held = SimpleNamespace(args=tuple(getattr(data, name) for name in op.args), out=out)
+    keywords = {} if out is None else {"out": out}
+    held = SimpleNamespace(args=tuple(getattr(data, name) for name in op.args), keywords=keywords)
     function = op.function
-    label = op.label or f"qn.{function.__name__}({', '.join(op.args)})"
-    label = label[:-1] + (", out=)" if out is not None else ")")
-    return Cell("quaternio", label, functools.partial(lambda h: function(*h.args, out=h.out), held))
+    return Cell(
+        "quaternio",
+        call_text(op, out),
+        functools.partial(lambda h: function(*h.args, **h.keywords), held),
+    )
+
+
+def call_text(op: Op, out: Array | None) -> str:
+    """How quaternio's call reads: ``qn.to_euler(q, seq='ZYX', out=)``."""
+    function: Callable[..., Any] = op.function
+    fixed: tuple[Any, ...] = ()
+    named: Mapping[str, Any] = {}
+    if isinstance(op.function, functools.partial):
+        function, fixed, named = op.function.func, op.function.args, op.function.keywords
+    arguments = [*map(repr, fixed), *op.args, *(f"{k}={v!r}" for k, v in named.items())]
+    return f"qn.{function.__name__}({', '.join(arguments)}{', out=' if out is not None else ''})"
 
 
 def disagreement(op: Op, peer: Peer, result: Any, reference: Array) -> tuple[str, str]:

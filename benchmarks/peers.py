@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 from harness import Array, Call, Peer, optional
 from ops.inputs import Data
+from ops.rotation import SEED
 
 import quaternio as qn
 
@@ -77,7 +78,7 @@ QUATERNION = Peer(
         ),
         "to_euler": (Call("q.to_euler('ZYX')", lambda h: h.q.to_euler("ZYX")),),
         "random": (
-            Call("Quaternion.random(n, rng=seed)", lambda h: qn.Quaternion.random(h.n, rng=7)),
+            Call("Quaternion.random(n, rng=seed)", lambda h: qn.Quaternion.random(h.n, rng=SEED)),
         ),
     },
     lacks={"from_rotvec": "no rotation-vector constructor", "slerp": "no slerp method"},
@@ -157,7 +158,7 @@ SCIPY = Peer(
             ),
         ),
         "to_euler": (Call("rq.as_euler('ZYX')", lambda s: s.rq.as_euler("ZYX")),),
-        "random": (Call("Rotation.random(n, seed)", lambda s: Rotation.random(s.n, 7)),),
+        "random": (Call("Rotation.random(n, seed)", lambda s: Rotation.random(s.n, SEED)),),
     },
     lacks={
         "conj": "no conjugate; a Rotation's inverse is one (see inv)",

@@ -7,6 +7,7 @@ that the peers agree with quaternio, and that a missing peer is skipped cleanly.
 
 from __future__ import annotations
 
+import functools
 import importlib
 import sys
 from collections.abc import Callable, Iterator
@@ -84,10 +85,10 @@ def test_declarations_are_consistent(load: Callable[[], ModuleType]) -> None:
     assert len(set(bench.OP_NAMES)) == len(bench.OPS)
     assert len({p.name for p in bench.PEERS}) == len(bench.PEERS)
     for op in bench.OPS:
-        # quaternio's call is a public module function.
-        name = op.function.__name__
-        assert name in qn.__all__
-        assert getattr(qn, name) is op.function
+        # quaternio's call is a public module function (or one with arguments fixed).
+        function = op.function.func if isinstance(op.function, functools.partial) else op.function
+        assert function.__name__ in qn.__all__
+        assert getattr(qn, function.__name__) is function
         assert set(op.args) <= set(inputs.Data.__dataclass_fields__)
         assert set(op.tolerance) == {np.dtype(np.float64), np.dtype(np.float32)}, op.name
     for peer in bench.PEERS:

@@ -2,20 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Any
+from functools import partial
 
 from harness import Op
 
 import quaternio as qn
 
-SEED = 7
-
-
-def random(n: int, out: None = None) -> Any:
-    """n uniform random rotations, drawn from a fresh seeded generator (as every
-    peer's call does), into a fresh array: random takes no out=."""
-    return qn.random(n, rng=SEED)
-
+SEED = 7  # random's: each call draws from a fresh generator of this seed, as the peers'
 
 OPS = (
     # Element-wise: vector k by quaternion k.
@@ -27,12 +20,11 @@ OPS = (
     # Normal draws, normalized: its floor is writing the result.
     Op(
         "random",
-        random,
+        partial(qn.random, rng=SEED),
         ("n",),
         reads=0,
         writes=4,
         quaternion_result=True,
-        label="qn.random(n, rng=seed)",
         takes_out=False,
         same_values=False,
     ),
