@@ -339,7 +339,7 @@ def to_davenport(q: Any, axes: Any, extrinsic: bool) -> Mp:
     first, third = half_sum - half_diff, half_sum + half_diff
     if not extrinsic:
         first, third = third, first
-    return [_wrapped(first), sign * _wrapped(middle - lam), _wrapped(third)]
+    return [_wrapped(first), sign * (middle - lam), _wrapped(third)]
 
 
 # ---------------------------------------------------------------- rounding and ULPs

@@ -399,7 +399,7 @@ def _unit_rows(axes: Array) -> list[list[Array]]:
     return [_unit_axis(axes[..., i, :], _constant(axes, 1)) for i in range(axes.shape[-2])]
 
 
-def _perpendicular(a: list[Array], b: list[Array]) -> Array:
+def _perpendicular_axes(a: list[Array], b: list[Array]) -> Array:
     cos = _dot(a, b)
     return np.abs(cos) <= _PERPENDICULAR[cos.dtype]
 
@@ -418,7 +418,7 @@ def from_davenport(axes: Array, order: str, angles: Array, degrees: bool = False
         axis, angle = axes[..., i, :], angles[..., i]
         u = _unit_axis(axis, angle)
         if previous is not None:
-            valid = valid & (np.isnan(u[0]) | _perpendicular(previous, u))
+            valid = valid & (np.isnan(u[0]) | _perpendicular_axes(previous, u))
         e = from_axis_angle(axis, angle)
         q = mul(e, q) if order[0] == "e" else mul(q, e)
         previous = u
@@ -484,7 +484,7 @@ def to_davenport(q: Array, axes: Array, order: str, degrees: bool = False) -> Ar
         locked, locked_first, half_sum - half_diff if extrinsic else half_sum + half_diff
     )
     third = np.where(locked, 0, half_sum + half_diff if extrinsic else half_sum - half_diff)
-    second = _wrapped(middle - lam)
+    second = middle - lam  # in [−λ, π − λ]: no reduction
     angles = _stack(
         [_wrapped(first), np.where(flip, -second, second), _wrapped(third.astype(a.dtype))]
     )
@@ -496,8 +496,8 @@ def to_davenport(q: Array, axes: Array, order: str, degrees: bool = False) -> Ar
         & ~np.isnan(n[0][0])
         & ~np.isnan(n[1][0])
         & ~np.isnan(n[2][0])
-        & _perpendicular(n[0], n[1])
-        & _perpendicular(n[1], n[2])
+        & _perpendicular_axes(n[0], n[1])
+        & _perpendicular_axes(n[1], n[2])
     )
     angles = np.where(valid[..., None], angles, _constant(angles, np.nan))
     return np.rad2deg(angles) if degrees else angles

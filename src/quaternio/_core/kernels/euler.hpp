@@ -77,33 +77,56 @@ template <class T> inline T wrapped(T x)
     return select(order_key(x) >= order_key(pi), x - two_pi, select(order_key(x) < order_key(-pi), x + two_pi, x));
 }
 
-// What to_davenport derives from the axes and the order alone: computed once per
-// call where the axes are broadcast (the loop then reads them once, and the
-// compiler moves this out of the loop). For the extrinsic order n1, n2, n3 are
-// the unit axes (intrinsic: n1 and n3 swapped), nc = n1 x n2, and lambda =
-// atan2(n3 . nc, n3 . n1) >= 0, with n2 and nc negated (flip) where it was
-// negative; (cl, sl) = (cos, sin) of lambda / 2.
+// What to_davenport derives from the axes and the order alone (where the axes
+// are broadcast, this is the same for every item; GCC does not move it out of
+// the loop, so it is kept cheap). For the extrinsic order n1,
+// n2, n3 are the unit axes (intrinsic: n1 and n3 swapped), nc = n1 x n2, and
+// lambda in [-pi, pi] is the angle of n3 from n1 about n2: (cos, sin) lambda =
+// (n3 . n1, n3 . nc), both in the plane perpendicular to n2. A negative lambda is
+// folded (flip: n2 and nc negated); (cl, sl) = (cos, sin) of lambda / 2 from the
+// half-angle formulas, on whichever side does not cancel. No transcendental
+// function: lambda itself is never needed (to_davenport subtracts it by a
+// rotation of a pair), and no branch or flag, so the frame is pure arithmetic.
 template <class T> struct DavenportFrame {
     Vec3<T> n1, n2, nc;
-    T lambda, cl, sl;
+    T cl, sl;
     bool flip, valid;
 };
+
+// v / ||v||, quietly NaN for a zero or infinite v (the kernel raises the flag
+// for an invalid frame).
+template <class T> inline Vec3<T> quiet_unit(const Vec3<T>& v)
+{
+    Vec3<T> u = v;
+    Rescaling<T> scaling;
+    const T n = direction_length(u, scaling);
+    const bool usable = is_finite(n) && !is_zero(n);
+    return scale(u, select(usable, T(1), std::numeric_limits<T>::quiet_NaN()) / select(usable, n, T(1)));
+}
+
 template <class T> inline DavenportFrame<T> davenport_frame(const Mat3<T>& axes, bool extrinsic)
 {
     Vec3<T> n[3];
-    for (int i = 0; i < 3; ++i) n[i] = unit_axis(Vec3<T>{axes.m[i][0], axes.m[i][1], axes.m[i][2]}, T(1));
+    for (int i = 0; i < 3; ++i) n[i] = quiet_unit(Vec3<T>{axes.m[i][0], axes.m[i][1], axes.m[i][2]});
     const bool valid = !is_nan(n[0].x) && !is_nan(n[1].x) && !is_nan(n[2].x) && perpendicular_axes(n[0], n[1]) &&
                        perpendicular_axes(n[1], n[2]);
     const Vec3<T> n1 = extrinsic ? n[0] : n[2], n3 = extrinsic ? n[2] : n[0];
     const Vec3<T> nc = cross(n1, n[1]);
-    const T lambda = std::atan2(dot(n3, nc), dot(n3, n1));
+    T cos_l = dot(n3, n1), sin_l = dot(n3, nc);
     // For proper Euler axes (n3 = n1) lambda is 0 but for rounding, whose sign
     // must not choose the other set of angles: below a few rounding errors of
     // the triple product it counts as 0.
-    const bool flip = order_key(lambda) < 0 && magnitude(lambda) > magnitude(T(8) * std::numeric_limits<T>::epsilon());
-    const T half = std::fabs(lambda) / T(2);
-    return {n1, select(flip, scale(n[1], T(-1)), n[1]), select(flip, scale(nc, T(-1)), nc), std::fabs(lambda),
-            std::cos(half), std::sin(half), flip, valid};
+    const bool flip = order_key(sin_l) < 0 && magnitude(sin_l) > magnitude(T(8) * std::numeric_limits<T>::epsilon());
+    sin_l = std::fabs(sin_l);
+    const T r = std::sqrt(cos_l * cos_l + sin_l * sin_l);  // 1 but for the axes' rounding
+    cos_l = cos_l / r, sin_l = sin_l / r;
+    // cos(l/2) = sqrt((1 + cos l)/2), sin(l/2) = sin l / (2 cos(l/2)) for cos l >= 0;
+    // the mirror image for cos l < 0, where 1 + cos l would cancel.
+    const bool obtuse = order_key(cos_l) < 0;
+    const T big = std::sqrt((T(1) + std::fabs(cos_l)) / T(2));
+    const T small = sin_l / (T(2) * big);
+    return {n1, select(flip, scale(n[1], T(-1)), n[1]), select(flip, scale(nc, T(-1)), nc),
+            select(obtuse, small, big), select(obtuse, big, small), flip, valid};
 }
 
 // The three angles (a1, a2, a3) with q = the rotation of from_davenport(axes,
@@ -112,24 +135,24 @@ template <class T> inline DavenportFrame<T> davenport_frame(const Mat3<T>& axes,
 // 17(11)) in the general form SciPy uses for Davenport axes. With the frame
 // above, the rotation by lambda about n2 turns the sequence into a proper Euler
 // one: with (a, b, c, d) the components of (cos lambda/2, sin lambda/2 n2) q
-// along 1, n1, n2, nc,
-//   middle = 2 atan2(||(c, d)||, ||(a, b)||),
+// along 1, n1, n2, nc, h1 = ||(a, b)|| and h2 = ||(c, d)||,
+//   middle = 2 atan2(h2, h1),
 //   a1, a3 = atan2(b, a) -+ atan2(d, c)  (a3, a1 for the intrinsic order),
-// and a2 = middle - lambda, negated where the frame was flipped (SciPy's choice
-// between the two sets of angles).
+// and a2 = middle - lambda = 2 atan2 of (h1, h2) turned by -lambda/2, negated
+// where the frame was flipped (SciPy's choice between the two sets of angles).
 // Ranges, as SciPy's: a1 and a3 in [-pi, pi), a2 in [0, pi] for proper Euler
 // axes (n1 = n3) and [-pi/2, pi/2] for Tait-Bryan ones (n1 x n2 = +-n3).
-// Gimbal lock (middle within 1e-7 of 0 or pi): a1 and a3 are not independent;
-// the third angle is set to zero, its share given to the first, and the
-// condition reported (a UserWarning). q need not be unit (every angle is a
-// ratio of its components) and is rescaled first, so none overflows; an angle
-// is accurate to rounding of pi (a small one is a difference of larger ones), so
-// the squares of (c, d) may underflow harmlessly. The zero quaternion and
-// infinite components: NaN with the invalid flag; NaN quietly; axes not
-// perpendicular to the next: NaN with the invalid flag.
+// Gimbal lock (middle within 1e-7 of 0 or pi, that is h2 / h1 or h1 / h2 at
+// most tan(5e-8)): a1 and a3 are not independent; the third angle is set to
+// zero, its share given to the first, and the condition reported (a
+// UserWarning). q need not be unit (every angle is a ratio of its components)
+// and is rescaled first, so none overflows; an angle is accurate to rounding of
+// pi (a small one is a difference of larger ones), so the squares in h1 and h2
+// may underflow harmlessly. The zero quaternion and infinite components: NaN
+// with the invalid flag; NaN quietly; axes not perpendicular to the next: NaN
+// with the invalid flag.
 template <class T> inline void to_davenport(const Order& order, const Quat<T>& q, const Mat3<T>& axes, Vec3<T>& r)
 {
-    const T pi = T(3.14159265358979323846);
     const DavenportFrame<T> f = davenport_frame(axes, order.extrinsic);
 
     Rescaling<T> scaling;
@@ -139,15 +162,18 @@ template <class T> inline void to_davenport(const Order& order, const Quat<T>& q
     const T a = t.w, b = dot(tv, f.n1), c = dot(tv, f.n2), d = dot(tv, f.nc);
 
     const T half_sum = std::atan2(b, a), half_diff = std::atan2(d, c);
-    const T middle = T(2) * std::atan2(std::sqrt(c * c + d * d), std::sqrt(a * a + b * b));
-    const bool near_zero = magnitude(middle) <= magnitude(lock_tolerance<T>);
-    const bool near_pi = magnitude(middle - pi) <= magnitude(lock_tolerance<T>);
+    const T h1 = std::sqrt(a * a + b * b), h2 = std::sqrt(c * c + d * d);
+    // tan(lock / 2): middle = 2 atan2(h2, h1) is within the lock of 0 or pi.
+    const T k = lock_tolerance<T> / T(2);
+    const bool near_zero = order_key(h2) <= order_key(k * h1);
+    const bool near_pi = order_key(h1) <= order_key(k * h2);
     const bool locked = near_zero || near_pi;
     // At the lock only a1 + a3 (near 0) or a1 - a3 (near pi) is defined.
     const T locked_first = select(near_zero, T(2) * half_sum, T(2) * (order.extrinsic ? -half_diff : half_diff));
     const T outer_first = order.extrinsic ? half_sum - half_diff : half_sum + half_diff;
     const T outer_third = order.extrinsic ? half_sum + half_diff : half_sum - half_diff;
-    const T second = wrapped(middle - f.lambda);
+    // middle - lambda = 2 (atan2(h2, h1) - lambda/2), both halves in [0, pi/2].
+    const T second = T(2) * std::atan2(h2 * f.cl - h1 * f.sl, h1 * f.cl + h2 * f.sl);
     r = {wrapped(select(locked, locked_first, outer_first)), select(f.flip, -second, second),
          wrapped(select(locked, T(0), outer_third))};
 
