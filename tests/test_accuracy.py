@@ -48,9 +48,9 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     matrices (nearest rotation)
     from_euler                  1.99 /  2.34*         1.77 /  2.63*       3.5
     from_davenport              3.06 /  3.46*         2.97 /  2.28*       4.5
-    to_euler (ULPs of π)        2.09 /  2.93*         1.86 /  2.28*       4
-    to_euler proper             1.75 /  1.98*         1.85 /  2.26*       3.5
-    to_davenport                2.74 /  3.12*         2.96 /  3.42*       4.5
+    to_euler (ULPs of π)        1.47 /  2.58*         1.34 /  1.66*       4
+    to_euler proper             1.02 /  1.05*         1.02 /  1.26*       3.5
+    to_davenport                2.30 /  3.12*         2.04 /  3.13*       4.5
     exp                         2.85 /  5.01          2.66 /  4.56        6
     exp, vector part            2.33 /  2.85          2.01 /  2.72        4
     log                         1.94 /  2.87          1.93 /  2.81        3.5

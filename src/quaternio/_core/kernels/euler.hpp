@@ -78,8 +78,7 @@ template <class T> inline T wrapped(T x)
 }
 
 // What to_davenport derives from the axes and the order alone (where the axes
-// are broadcast, this is the same for every item; GCC does not move it out of
-// the loop, so it is kept cheap). For the extrinsic order n1,
+// are broadcast, the same for every item: see frame_of). For the extrinsic order n1,
 // n2, n3 are the unit axes (intrinsic: n1 and n3 swapped), nc = n1 x n2, and
 // lambda in [-pi, pi] is the angle of n3 from n1 about n2: (cos, sin) lambda =
 // (n3 . n1, n3 . nc), both in the plane perpendicular to n2. A negative lambda is
@@ -129,6 +128,25 @@ template <class T> inline DavenportFrame<T> davenport_frame(const Mat3<T>& axes,
             select(obtuse, small, big), select(obtuse, big, small), flip, valid};
 }
 
+// The frame of the last axes this thread met, reused while they stay the same
+// (broadcast axes, the constant axes of Euler angles): about a third of
+// to_euler's time otherwise, and GCC does not move it out of the loop itself.
+// The frame is a function of the axes' bits alone and raises no flag, so
+// reusing it changes no result. (A branch on values; a lane type will check
+// the memo once per block.)
+template <class T> inline DavenportFrame<T> frame_of(const Mat3<T>& axes, bool extrinsic)
+{
+    struct Memo {
+        Mat3<T> axes;
+        bool extrinsic, set;
+        DavenportFrame<T> frame;
+    };
+    thread_local Memo memo{};
+    if (!memo.set || memo.extrinsic != extrinsic || std::memcmp(&memo.axes, &axes, sizeof axes) != 0)
+        memo = {axes, extrinsic, true, davenport_frame(axes, extrinsic)};
+    return memo.frame;
+}
+
 // The three angles (a1, a2, a3) with q = the rotation of from_davenport(axes,
 // (a1, a2, a3)), after Bernardes and Viollet (2022, "Quaternion to Euler angles
 // conversion: a direct, general and computationally efficient method", PLoS ONE
@@ -153,7 +171,7 @@ template <class T> inline DavenportFrame<T> davenport_frame(const Mat3<T>& axes,
 // with the invalid flag.
 template <class T> inline void to_davenport(const Order& order, const Quat<T>& q, const Mat3<T>& axes, Vec3<T>& r)
 {
-    const DavenportFrame<T> f = davenport_frame(axes, order.extrinsic);
+    const DavenportFrame<T> f = frame_of(axes, order.extrinsic);
 
     Rescaling<T> scaling;
     const Quat<T> s = rescaled(q, scaling);
