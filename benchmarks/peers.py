@@ -68,6 +68,9 @@ QUATERNION = Peer(
                 lambda h: qn.Quaternion.from_axis_angle(h.axis, h.angle),
             ),
         ),
+        "from_rotvec": (
+            Call("Quaternion.from_rotvec(rotvec)", lambda h: qn.Quaternion.from_rotvec(h.rotvec)),
+        ),
         "exp": (Call("q.exp()", lambda h: h.half_rotvec.exp()),),
         "log": (Call("q.log()", lambda h: h.q.log()),),
         "from_euler": (
@@ -81,7 +84,7 @@ QUATERNION = Peer(
             Call("Quaternion.random(n, rng=seed)", lambda h: qn.Quaternion.random(h.n, rng=SEED)),
         ),
     },
-    lacks={"from_rotvec": "no rotation-vector constructor", "slerp": "no slerp method"},
+    lacks={"slerp": "no slerp method"},
 )
 
 

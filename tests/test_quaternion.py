@@ -21,6 +21,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
+from numpy.testing import assert_allclose, assert_array_equal
 from reference import hamilton, homogeneous, inverse, norm, sandwich
 
 import quaternio as qn
@@ -1497,3 +1498,24 @@ def test_approx_equal(rng):
     single = Quaternion.from_axis_angle([1, 0, 0], 1e-9)
     assert single.approx_equal(Quaternion.identity()) is True
     assert single.approx_equal([1, 0, 0, 0], 1e-10) is False
+
+
+# ---------------------------------------------------------------- canonical and rotation vectors
+
+
+def test_canonical_rotvec_methods_call_the_module_functions(rng):
+    q = rng.normal(size=(5, 4))
+    q[0, 0] = 0.0  # a half-turn: SciPy's tie-break on x
+    assert_array_equal(Quaternion(q).canonical().array, qn.canonical(q))
+    assert (Quaternion(q).canonical().array[:, 0] >= 0).all()
+    r = rng.normal(size=(5, 3))
+    assert_array_equal(Quaternion.from_rotvec(r).array, qn.from_rotvec(r))
+    assert_array_equal(
+        Quaternion.from_rotvec(r, degrees=True).array, qn.from_rotvec(r, degrees=True)
+    )
+    assert_array_equal(Quaternion(q).to_rotvec(), qn.to_rotvec(q))
+    assert_array_equal(Quaternion(q).to_rotvec(degrees=True), qn.to_rotvec(q, degrees=True))
+    # The rotation vector of a quarter turn about z, both ways.
+    quarter = Quaternion.from_rotvec([0, 0, 90], degrees=True)
+    assert_allclose(quarter.rotate([1, 0, 0]), [0, 1, 0], atol=1e-15)
+    assert_allclose(quarter.to_rotvec(), [0, 0, np.pi / 2], rtol=1e-15)

@@ -349,6 +349,28 @@ class Quaternion(QuaternionBase):
         return cls._wrap(_conversions.from_matrix(m, assume_valid=assume_valid))
 
     @classmethod
+    def from_rotvec(cls, rotvec: ArrayLike, *, degrees: bool = False) -> Quaternion:
+        """The rotation by the rotation vector ``θ û``; see :func:`quaternio.from_rotvec`.
+
+        Parameters
+        ----------
+        rotvec : array_like, shape (..., 3)
+            Radians unless ``degrees=True``.
+        degrees : bool, optional
+            Angles in degrees instead of radians (default ``False``).
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> Quaternion.from_rotvec([0, 0, np.pi]).isclose(Quaternion(0, 0, 0, 1))
+        True
+        """
+        return cls._wrap(_conversions.from_rotvec(rotvec, degrees=degrees))
+
+    @classmethod
     def from_euler(cls, seq: str, angles: ArrayLike, *, degrees: bool = False) -> Quaternion:
         """The rotation by Euler angles about the axes of ``seq``; see :func:`quaternio.from_euler`.
 
@@ -603,6 +625,15 @@ class Quaternion(QuaternionBase):
         """
         return Quaternion._wrap(_algebra.conj(self._q))
 
+    def canonical(self) -> Quaternion:
+        """The same rotation with ``w ≥ 0`` (SciPy's canonical form); see :func:`quaternio.canonical`.
+
+        Returns
+        -------
+        Quaternion
+        """
+        return Quaternion._wrap(_algebra.canonical(self._q))
+
     def inverse(self) -> Quaternion:
         """``q⁻¹ = q̄ / ‖q‖²``; see :func:`quaternio.inv`.
 
@@ -766,6 +797,20 @@ class Quaternion(QuaternionBase):
         ndarray, shape (..., 4, 4)
         """
         return _conversions.to_homogeneous(self._q, translation)
+
+    def to_rotvec(self, *, degrees: bool = False) -> FloatArray:
+        """The rotation vector ``θ û``, θ in [0, π]; see :func:`quaternio.to_rotvec`.
+
+        Parameters
+        ----------
+        degrees : bool, optional
+            Return the vector in degrees.
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+        """
+        return _conversions.to_rotvec(self._q, degrees=degrees)
 
     def to_axis_angle(self, degrees: bool = False) -> tuple[FloatArray, FloatArray]:
         """``(axis, angle)`` with the angle in [0, π]; see :func:`quaternio.to_axis_angle`.
