@@ -194,7 +194,10 @@ def _to_davenport_bound(order: str, seq: str | None = None) -> Bound:
         with np.errstate(divide="ignore", invalid="ignore"):
             size = np.pi + whole / np.hypot(a, b) + whole / np.hypot(c, d)
         unit = 180 / np.pi if "degrees" in args else 1.0
-        return [unit * np.where(np.isnan(size), np.inf, size)[..., None]]
+        # An angle within rounding of ±π may come out as either end of [−π, π).
+        near_cut = np.any(np.abs(np.abs(results[0]) - np.pi * unit) < 1e-9 * unit, axis=-1)
+        size = np.where(np.isnan(size) | near_cut, np.inf, size)
+        return [unit * size[..., None]]
 
     return bound
 
@@ -431,8 +434,11 @@ def _look_at_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[
     forward_axis = args.get("forward_axis", np.array([0.0, 0.0, -1.0]))
     up_axis = args.get("up_axis", np.array([0.0, 1.0, 0.0]))
     with np.errstate(divide="ignore", invalid="ignore"):
-        scale = 4 + 4 / _sine_of_angle(args["forward"], args["up"])
-        scale = scale + 4 / _sine_of_angle(forward_axis, up_axis)
+        sines = _sine_of_angle(args["forward"], args["up"]), _sine_of_angle(forward_axis, up_axis)
+        scale = 4 + 4 / sines[0] + 4 / sines[1]
+    # Parallel to within float32's rounding of the unit vectors (the bound does not
+    # know the dtype): the kernel may find them parallel (NaN) or not.
+    scale = np.where(np.minimum(*sines) < 1e-5, np.inf, scale)
     half_turn = np.abs(results[0][..., 0]) < 1e-4
     scale = np.where(half_turn, np.inf, np.nan_to_num(scale, nan=np.inf, posinf=np.inf))
     return [scale[..., None]]

@@ -37,11 +37,16 @@ from numpy.testing import assert_array_equal
 from registry import NAMES, ROWS, Core, Domain, Form, Row, as_tuple, concrete
 
 # Where the Hypothesis budget goes: the compiled kernels, on every layout, dtype
-# and special value. The CI profile gives each function 1000 examples (about
-# 100 s in all on two cores); the default profile's 100 (and the sanitized
-# run's) run as they are.
-EXAMPLES = (
-    1000 if os.environ.get("QUATERNIO_HYPOTHESIS_PROFILE") == "ci" else settings().max_examples
+# and special value. The CI profile gives each function 300 examples (about
+# 3 minutes for the 33 functions on two cores; 1000 each took 10, a third of
+# what CI may take); the default profile's 100 (and the sanitized run's) run as
+# they are. A longer search is `QUATERNIO_FUZZ_EXAMPLES=5000 python -m pytest
+# tests/test_fuzz.py`.
+EXAMPLES = int(
+    os.environ.get(
+        "QUATERNIO_FUZZ_EXAMPLES",
+        300 if os.environ.get("QUATERNIO_HYPOTHESIS_PROFILE") == "ci" else settings().max_examples,
+    )
 )
 
 # Rounding allowed, in units of the computation dtype's eps, times the size

@@ -444,8 +444,10 @@ def davenport_parts(q: Array, axes: Array, order: str) -> tuple[list[Array], Arr
     if order[0] != "e":
         n1, n3 = n3, n1
     nc = _cross(n1, n2)
-    lam = np.arctan2(_dot(n3, nc), _dot(n3, n1))
-    flip = lam < -8 * np.finfo(lam.dtype).eps  # lambda within rounding of 0 is 0
+    sine = _dot(n3, nc)
+    lam = np.arctan2(sine, _dot(n3, n1))
+    # A triple product n3 · (n1 × n2) within rounding of 0 is 0: λ is then 0 or π.
+    flip = sine < -8 * np.finfo(sine.dtype).eps
 
     n2 = [np.where(flip, -c, c) for c in n2]
     nc = [np.where(flip, -c, c) for c in nc]
@@ -457,9 +459,9 @@ def davenport_parts(q: Array, axes: Array, order: str) -> tuple[list[Array], Arr
 
 
 def _wrapped(x: Array) -> Array:
-    """x in [−π, π), as SciPy states its ranges: (x + π) mod 2π − π, floored."""
+    """x in [−2π, 2π] to [−π, π), the range SciPy states, by adding or subtracting 2π."""
     pi = _constant(x, np.pi)
-    return np.mod(x + pi, 2 * pi) - pi
+    return np.where(x >= pi, x - 2 * pi, np.where(x < -pi, x + 2 * pi, x))
 
 
 def to_davenport(q: Array, axes: Array, order: str, degrees: bool = False) -> Array:

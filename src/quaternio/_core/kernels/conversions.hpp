@@ -320,7 +320,10 @@ template <class T> inline void from_mrp(const Vec3<T>& p, Quat<T>& r)
     // an infinite p (d = p, n_scaled = inf) has g = 0 and the limit 0 there.
     const T k_shadow = T(2) * g / (den * select(shadow && !infinite, n_scaled, T(1)));
     const Vec3<T> zero = {T(0), T(0), T(0)};
-    const Vec3<T> v = select(shadow, scale(select(infinite, zero, d), k_shadow), scale(p, T(2) / den));
+    // (p itself only where it is used: 2p of a huge p would overflow, and a
+    // compiler that evaluates both sides would raise the flag.)
+    const Vec3<T> v =
+        select(shadow, scale(select(infinite, zero, d), k_shadow), scale(select(shadow, zero, p), T(2) / den));
     r = {select(shadow, -w, w), v.x, v.y, v.z};
 }
 
