@@ -4,6 +4,7 @@ algebra's identities."""
 
 from __future__ import annotations
 
+import importlib.metadata
 import itertools
 
 import numpy as np
@@ -418,9 +419,13 @@ def test_power_matches_scipys_rotation_power(rng):
     rotation = pytest.importorskip("scipy.spatial.transform").Rotation
     q = qn.canonical(random_unit_quaternions(rng, 2000))  # SciPy takes the shorter way
     r = rotation.from_quat(qn.to_xyzw(q))
+    # The oldest supported SciPy (1.13) agrees to about 2e-8 only for fractional
+    # negative powers (measured); the current one to rounding.
+    scipy = tuple(int(v) for v in importlib.metadata.version("scipy").split(".")[:2])
+    tolerance = 1e-13 if scipy >= (1, 17) else 1e-7
     for t in (-2.5, -1, -0.3, 0.5, 2, 3.7):
         expected = qn.from_xyzw((r**t).as_quat())
-        assert same_rotation_distance(qn.power(q, t), expected).max() < 1e-13, t
+        assert same_rotation_distance(qn.power(q, t), expected).max() < tolerance, t
     # integer powers are the same rotation from q and −q
     expected = qn.from_xyzw(r.__pow__(3).as_quat())
     assert same_rotation_distance(qn.power(-q, 3), expected).max() < 1e-13

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import inspect
 import warnings
 
 import mpmath
@@ -353,11 +354,30 @@ def rotation_angle_between(p, q):
     return 4 * np.arctan2(np.minimum(minus, plus), np.maximum(minus, plus))
 
 
-def scipy_from_matrix(m):
-    """SciPy's quaternion (scalar first) of m, or of its nearest rotation (SVD)."""
+def scipy_orthogonalizes() -> bool:
+    """Whether SciPy's from_matrix replaces a non-rotation by its nearest rotation
+    (1.17 on, when it gained assume_valid); earlier ones read any matrix as given."""
     from scipy.spatial.transform import Rotation
 
-    return qn.from_xyzw(Rotation.from_matrix(np.asarray(m, dtype=float)).as_quat())
+    return "assume_valid" in inspect.signature(Rotation.from_matrix).parameters
+
+
+requires_scipy_orthogonalizing = pytest.mark.skipif(
+    not scipy_orthogonalizes(), reason="SciPy before 1.17 neither repairs nor rejects matrices"
+)
+
+
+def scipy_from_matrix(m):
+    """SciPy's quaternion (scalar first) of m, or of its nearest rotation (SVD).
+
+    Before SciPy 1.17 the SVD step, U Vᵀ, is taken here, as SciPy 1.17 takes it."""
+    from scipy.spatial.transform import Rotation
+
+    m = np.asarray(m, dtype=float)
+    if not scipy_orthogonalizes():
+        u, _, vt = np.linalg.svd(m)
+        m = u @ vt
+    return qn.from_xyzw(Rotation.from_matrix(m).as_quat())
 
 
 def polar_reference(m):
@@ -400,6 +420,7 @@ def test_from_matrix_of_scipys_cases():
             assert np.isnan(qn.from_matrix(bad)).all()
 
 
+@requires_scipy_orthogonalizing
 def test_from_matrix_rejects_what_scipy_rejects():
     # SciPy raises ValueError for det ≤ 0; quaternio gives NaN with the invalid
     # flag instead (it never inspects values), an error under errstate.
@@ -511,6 +532,7 @@ def test_from_matrix_float32_of_noisy_matrices(rng):
     assert rotation_angle_between(got, polar_reference(m)).max() < 2e-6
 
 
+@requires_scipy_orthogonalizing
 def test_from_matrix_assume_valid_reads_shepperds_formula(rng):
     # As SciPy's assume_valid=True: no check, no repair, no flag; a unit
     # quaternion whatever the matrix (without a meaning if it is no rotation).

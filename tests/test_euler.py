@@ -51,7 +51,7 @@ def random_rotations(rng: np.random.Generator, n: int) -> np.ndarray:
 
 def random_frames(rng: np.random.Generator, n: int) -> np.ndarray:
     """Rows of random rotation matrices: three mutually perpendicular unit axes."""
-    return Rotation.random(n, rng=rng).as_matrix()
+    return Rotation.from_quat(rng.normal(size=(n, 4))).as_matrix()
 
 
 # ---------------------------------------------------------------- against SciPy

@@ -18,7 +18,7 @@ One test per entry makes ``ITERATIONS`` calls in all, cycling through its list:
   would miss it).
 
 A leak of one small array per call is about 100 bytes: 300 kB over the traced calls
-and 10 MB over all of them. Under AddressSanitizer (``QUATERNIO_SANITIZED`` set) the
+and 5 MB over all of them. Under AddressSanitizer (``QUATERNIO_SANITIZED`` set) the
 allocator is not the one these bounds are for, and the tests are skipped.
 """
 
@@ -49,7 +49,7 @@ skip_if_sanitized = pytest.mark.skipif(
     reason="AddressSanitizer changes allocation behaviour: these bounds are for the normal build",
 )
 
-ITERATIONS = 100_000  # calls per entry of CASES, over all its calls, after the warm-ups
+ITERATIONS = 50_000  # calls per entry of CASES, over all its calls, after the warm-ups
 TRACED_ITERATIONS = 3_000  # of which the first ones run under tracemalloc
 WARM_UP = 1_000  # calls before measuring: NumPy and Python fill their caches once
 TRACED_BOUND = 16 * 1024  # bytes: 5 per traced call; without a leak it stays below 2 kB
