@@ -253,6 +253,76 @@ template <class T> inline T direction_length(Vec3<T>& v, Rescaling<T>& r)
     return std::sqrt(dot(v, v));
 }
 
+// ---------------------------------------------------------------- vectors, accurately
+
+// a b - c d to within about one rounding of the result (Kahan's algorithm:
+// Jeannerod, Louvet and Muller, Math. Comp. 82 (2013) 2245), however much the
+// two products cancel. c d is rounded, its rounding error recovered exactly by
+// a fused multiply-add, and the other product fused with the rounded one.
+template <class T> inline T difference_of_products(T a, T b, T c, T d)
+{
+    const T cd = c * d;
+    const T error = std::fma(-c, d, cd);  // cd - c d, exactly
+    return std::fma(a, b, -cd) + error;
+}
+
+// a x b with every component accurate relative to itself: the cross product of
+// two nearly parallel vectors is a difference of nearly equal products, which
+// the plain formula (cross() in common.hpp) gets only to rounding of |a||b|.
+template <class T> inline Vec3<T> accurate_cross(const Vec3<T>& a, const Vec3<T>& b)
+{
+    return {difference_of_products(a.y, b.z, a.z, b.y), difference_of_products(a.z, b.x, a.x, b.z),
+            difference_of_products(a.x, b.y, a.y, b.x)};
+}
+
+// 1, or NaN with the invalid flag where `mask` holds: 0/0 computed, not a
+// branch, for results that are undefined although no arithmetic raises.
+template <class T> inline T one_or_invalid(bool mask)
+{
+    const T z = select(mask, T(0), T(1));
+    return z / z;
+}
+
+template <class T> inline bool is_infinite(T x) { return !is_finite(x) && !is_nan(x); }
+
+// v / ||v||, from a power-of-two rescaled copy (no overflow, no harmful
+// underflow). Zero and infinite vectors have no direction: NaN with the invalid
+// flag. A NaN component gives NaN quietly.
+template <class T> inline Vec3<T> direction(const Vec3<T>& v)
+{
+    Vec3<T> u = v;
+    Rescaling<T> scaling;
+    const T n = direction_length(u, scaling);
+    return scale(u, one_or_invalid<T>(is_zero(n) || is_infinite(n)) / n);
+}
+
+// The power of two 2^-E, for E the exponent of the largest magnitude m of a
+// vector, as a factor (exact): afterwards m lies in [1, 2) (a subnormal m in
+// [2^-52, 2), an m in the last binade in [2, 4)). rescaled() leaves vectors in
+// its safe range as they are, and the products of two such vectors can still
+// overflow or underflow (1e150 times 1e150, or a tiny cross product of two
+// 1e-150 vectors); products of two vectors scaled so cannot. Zero, infinite and
+// NaN m keep the factor 1. Integer arithmetic and selects on the exponent bits,
+// as in rescaling_for (common.hpp).
+template <class T> inline T unit_binade_factor(Bits<T> m)
+{
+    constexpr int mantissa = std::numeric_limits<T>::digits - 1;                  // 52, 23
+    constexpr Bits<T> top = Bits<T>(2 * std::numeric_limits<T>::max_exponent - 2);  // 2046, 254
+    const Bits<T> e = m >> mantissa;  // biased exponent: 0 for zero and subnormals, top + 1 for inf, NaN
+    // 2^-E has biased exponent top - e, kept within the normal range [1, top - 1].
+    const Bits<T> f = select(e == 0, top - 1, select(e >= top, Bits<T>(1), top - e));
+    return select(e > top, T(1), from_bits<T>(f << mantissa));
+}
+template <class T> inline Vec3<T> to_unit_binade(const Vec3<T>& v)
+{
+    return scale(v, unit_binade_factor<T>(max_magnitude(v)));
+}
+template <class T> inline Quat<T> to_unit_binade(const Quat<T>& q)
+{
+    const T k = unit_binade_factor<T>(max_magnitude(q));
+    return {q.w * k, q.x * k, q.y * k, q.z * k};
+}
+
 // The unit axis of an axis-angle pair. A zero axis is accepted only with a zero
 // angle, where every axis describes the same (identity) rotation. A zero axis
 // with a non-zero angle, or an infinite one, has no direction: NaN with the

@@ -85,28 +85,18 @@ template <class T> inline T wrapped(T x)
 // folded (flip: n2 and nc negated); (cl, sl) = (cos, sin) of lambda / 2 from the
 // half-angle formulas, on whichever side does not cancel. No transcendental
 // function: lambda itself is never needed (to_davenport subtracts it by a
-// rotation of a pair), and no branch or flag, so the frame is pure arithmetic.
+// rotation of a pair). A zero or infinite axis gives NaN with the invalid
+// flag (direction), which to_davenport raises again for every such item.
 template <class T> struct DavenportFrame {
     Vec3<T> n1, n2, nc;
     T cl, sl;
     bool flip, valid;
 };
 
-// v / ||v||, quietly NaN for a zero or infinite v (the kernel raises the flag
-// for an invalid frame).
-template <class T> inline Vec3<T> quiet_unit(const Vec3<T>& v)
-{
-    Vec3<T> u = v;
-    Rescaling<T> scaling;
-    const T n = direction_length(u, scaling);
-    const bool usable = is_finite(n) && !is_zero(n);
-    return scale(u, select(usable, T(1), std::numeric_limits<T>::quiet_NaN()) / select(usable, n, T(1)));
-}
-
 template <class T> inline DavenportFrame<T> davenport_frame(const Mat3<T>& axes, bool extrinsic)
 {
     Vec3<T> n[3];
-    for (int i = 0; i < 3; ++i) n[i] = quiet_unit(Vec3<T>{axes.m[i][0], axes.m[i][1], axes.m[i][2]});
+    for (int i = 0; i < 3; ++i) n[i] = direction(Vec3<T>{axes.m[i][0], axes.m[i][1], axes.m[i][2]});
     const bool valid = !is_nan(n[0].x) && !is_nan(n[1].x) && !is_nan(n[2].x) && perpendicular_axes(n[0], n[1]) &&
                        perpendicular_axes(n[1], n[2]);
     const Vec3<T> n1 = extrinsic ? n[0] : n[2], n3 = extrinsic ? n[2] : n[0];
