@@ -68,6 +68,12 @@ def _parse_order(order: object) -> bool:
     raise ValueError(f"order must be 'extrinsic' or 'intrinsic' ('e' or 'i'); got {order!r}")
 
 
+def _check_angles(angles: Any, n: int) -> None:
+    """Raise ValueError unless ``angles`` has one angle per axis, ``(..., n)``."""
+    if angles.ndim == 0 or angles.shape[-1] != n:
+        raise ValueError(f"angles must have shape (..., {n}); got shape {tuple(angles.shape)}")
+
+
 def _composition(extrinsic: bool) -> np.ufunc:
     return _gufuncs.from_davenport_extrinsic if extrinsic else _gufuncs.from_davenport_intrinsic
 
@@ -118,10 +124,8 @@ def from_euler(
     values = as_array("angles", angles)
     if len(seq) == 1:
         values = values[..., np.newaxis]
-    elif values.ndim == 0 or values.shape[-1] != len(seq):
-        raise ValueError(
-            f"angles must have shape (..., {len(seq)}); got shape {tuple(values.shape)}"
-        )
+    else:
+        _check_angles(values, len(seq))
     return call(
         _composition(sequence.extrinsic),
         out,
@@ -243,11 +247,7 @@ def from_davenport(
         raise ValueError(
             f"axes must hold 1 to 3 axes, shape (..., n, 3) or (3,); got shape {shape}"
         )
-    n = axis_values.shape[-2]
-    if angle_values.ndim == 0 or angle_values.shape[-1] != n:
-        raise ValueError(
-            f"angles must have shape (..., {n}); got shape {tuple(angle_values.shape)}"
-        )
+    _check_angles(angle_values, shape[-2])
     return call(
         _composition(extrinsic),
         out,
