@@ -541,3 +541,57 @@ def angle_between(p: Any, q: Any) -> Mp:
 def approx_equal(p: Any, q: Any, atol: Any) -> Mp:
     """angle_between(p, q) < atol, as 1 or 0."""
     return mpmath.mpf(int(angle_between(p, q) < exact(atol)))
+
+
+# ---------------------------------------------------------------- interpolation, kinematics
+
+
+@at_high_precision
+def nlerp(p: Any, q: Any, t: Any) -> Mp:
+    """The unit quaternion along (1 − t) p̂ + t q̂, q̂ → −q̂ when p̂ · q̂ < 0."""
+    a, b, t = normalize(p), normalize(q), exact(t)
+    if dot(a, b) < 0:
+        b = [-c for c in b]
+    return normalize([(1 - t) * x + t * y for x, y in zip(a, b, strict=True)])
+
+
+@at_high_precision
+def squad(q0: Any, q1: Any, s0: Any, s1: Any, t: Any) -> Mp:
+    """Shoemake's slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))."""
+    t = exact(t)
+    return slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2 * t * (1 - t))
+
+
+@at_high_precision
+def squad_control_points(q: Any) -> Mp:
+    """q̂ᵢ exp(−(log(q̂ᵢ⁻¹ q̂ᵢ₊₁) + log(q̂ᵢ⁻¹ q̂ᵢ₋₁))/4), each relative rotation with
+    w ≥ 0; q̂ at the two ends."""
+    u = [normalize(item) for item in exact(q)]
+    points = [list(item) for item in u]
+    for i in range(1, len(u) - 1):
+        exponent = [mpmath.mpf(0)] * 4
+        for neighbour in (u[i - 1], u[i + 1]):
+            relative = _product(_conj(u[i]), neighbour)
+            if relative[0] < 0:
+                relative = [-c for c in relative]
+            theta = mpmath.atan2(_length(relative[1:]), relative[0])
+            vector = _scaled(relative[1:], theta / _length(relative[1:]))
+            exponent[1:] = [e - v / 4 for e, v in zip(exponent[1:], vector, strict=True)]
+        points[i] = _product(u[i], from_rotvec([2 * e for e in exponent[1:]]))
+    return points
+
+
+@at_high_precision
+def integrate(q: Any, omega: Any, dt: Any, frame: str = "body") -> Mp:
+    """q exp(ω dt / 2) (body) or exp(ω dt / 2) q (world), exp(ω dt / 2) the versor
+    of the rotation vector ω dt."""
+    step = from_rotvec(_scaled(exact(omega), exact(dt)))
+    return _product(exact(q), step) if frame == "body" else _product(step, exact(q))
+
+
+@at_high_precision
+def angular_velocity(q0: Any, q1: Any, dt: Any, frame: str = "body") -> Mp:
+    """The rotation vector of q0⁻¹ q1 (body) or q1 q0⁻¹ (world), over dt."""
+    a, b = exact(q0), exact(q1)
+    relative = _product(_inverse(a), b) if frame == "body" else _product(b, _inverse(a))
+    return _scaled(to_rotvec(relative), 1 / exact(dt))

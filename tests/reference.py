@@ -103,3 +103,12 @@ def same_rotation_distance(p: npt.ArrayLike, q: npt.ArrayLike) -> Array:
     """min(‖p − q‖, ‖p + q‖) of unit quaternions: 0 when they are the same rotation."""
     p, q = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
     return np.minimum(np.linalg.norm(p - q, axis=-1), np.linalg.norm(p + q, axis=-1))
+
+
+def scipy_rotation(q: npt.ArrayLike) -> Any:
+    """SciPy's Rotation of the (..., 4) scalar-first quaternions q, flattened to a 1-D
+    stack (SciPy before 1.17 has no other); SciPy orders them scalar last."""
+    from scipy.spatial.transform import Rotation
+
+    q = np.asarray(q, dtype=float)
+    return Rotation.from_quat(np.roll(q, -1, axis=-1).reshape(-1, 4))

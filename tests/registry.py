@@ -236,6 +236,37 @@ def _power_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[An
     return [np.where((t == 2)[..., None], square, size)]
 
 
+def _squad_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The inner slerps' errors, carried by the outer one's weights, and the
+    # outer slerp's own (its t' = 2t(1 − t) is rounded too).
+    t = args["t"]
+    inner = [
+        _slerp_bound({"p": args[a], "q": args[b], "t": t}, results)[0]
+        for a, b in (("q0", "q1"), ("s0", "s1"))
+    ]
+    outer_t = 2 * t * (1 - t)
+    p, q = twins.slerp(args["q0"], args["q1"], t), twins.slerp(args["s0"], args["s1"], t)
+    _, _, ka, kb = twins.slerp_weights(p, q, outer_t)
+    weights = (np.abs(ka) + np.abs(kb) + np.abs(outer_t) + np.abs(1 - outer_t) + 1)[..., None]
+    return [(1 + np.maximum(*inner)) * weights * (1 + np.abs(t[..., None]))]
+
+
+def _squad_control_points_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # Products of unit quaternions, a logarithm and an exponential: each a few ε.
+    return [np.full(results[0].shape, 4.0)]
+
+
+def _integrate_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The product of q with the versor of ω dt (from_rotvec's bound), four terms each.
+    step = 1 + 2 * largest(args["omega"] * args["dt"][..., None])
+    return [4 * largest(args["q"]) * step]
+
+
+def _angular_velocity_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # A rotation vector of length at most π, known to a few ε absolute, over dt.
+    return [np.broadcast_to(4 / np.abs(args["dt"][..., None]), results[0].shape)]
+
+
 # ---------------------------------------------------------------- the row
 
 
@@ -560,6 +591,29 @@ ROWS: dict[str, Row] = {
         Row(qn.power, _gufuncs.power, twins.power, bound=_power_bound),
         Row(qn.from_mrp, _gufuncs.from_mrp, twins.from_mrp),
         Row(qn.to_mrp, _gufuncs.to_mrp, twins.to_mrp),
+        # interpolation beyond slerp; kinematics
+        Row(qn.nlerp, _gufuncs.nlerp, twins.nlerp, bound=_slerp_bound),
+        Row(qn.squad, _gufuncs.squad, twins.squad, bound=_squad_bound),
+        Row(
+            qn.squad_control_points,
+            _gufuncs.squad_control_points,
+            twins.squad_control_points,
+            bound=_squad_control_points_bound,
+        ),
+        Row(
+            qn.integrate,
+            _gufuncs.integrate_body,
+            twins.integrate,
+            bound=_integrate_bound,
+            fixed={"frame": "body"},
+        ),
+        Row(
+            qn.angular_velocity,
+            _gufuncs.angular_velocity_body,
+            twins.angular_velocity,
+            bound=_angular_velocity_bound,
+            fixed={"frame": "body"},
+        ),
         *GEOMETRY_ROWS,
     ]
 }

@@ -29,8 +29,11 @@ unit_axes = hnp.arrays(np.float64, 3, elements=st.floats(-1, 1)).filter(
 angles = st.floats(-4 * np.pi, 4 * np.pi, allow_nan=False)
 
 
-def random_unit_quaternions(rng: np.random.Generator, n: int) -> npt.NDArray[np.float64]:
-    q = rng.normal(size=(n, 4))
+def random_unit_quaternions(
+    rng: np.random.Generator, n: int | tuple[int, ...]
+) -> npt.NDArray[np.float64]:
+    """Uniformly random unit quaternions, ``n`` of them or of batch shape ``n``."""
+    q = rng.normal(size=(n, 4) if isinstance(n, int) else (*n, 4))
     return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 

@@ -65,8 +65,15 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     angle                       1.25 /  2.00          1.42 /  2.01        3
     angle_between               1.94 /  4.09          2.27 /  3.54        6
     approx_equal                0                     0                   0
+    nlerp                       2.03 /  2.46**        2.13 /  2.30**      4
+    squad                       2.89 /  3.94**        3.19 /  4.16**      6
+    squad_control_points        2.59 /  3.02**        2.75 /  3.12**      4.5
+    integrate                   2.10 /  3.87**        2.31 /  4.03**      6
+    integrate, world frame      1.88 /  2.79**        2.95 /  2.91**      5
+    angular_velocity            2.27 /  3.14**        2.37 /  3.71**      5
+    angular_velocity, world     2.80 /  3.16**        3.24 /  4.31**      6
 
-(* on 3000 samples, not 16000.)
+(* on 3000 samples, not 16000; ** on 2000.)
 """
 
 from __future__ import annotations
@@ -825,6 +832,46 @@ def _approx_equal_as_float(p, q, atol):
     return qn.approx_equal(p, q, atol).astype(p.dtype)  # 1 or 0, for measure()
 
 
+def sample_nearby_rotations(rng, n, dtype, count):
+    """``count`` quaternions per item, of random norms, each the one before turned by
+    up to 2.5 radians: far enough from a half-turn apart that the shorter arc
+    between neighbours is never a matter of rounding."""
+    first = rotations(rng, n, F64)
+    items = [first]
+    for _ in range(count - 1):
+        step = versors(rng.normal(size=(n, 3)), rng.uniform(0, 2.5, n))
+        items.append(hamilton(items[-1], step))
+    q = np.stack(items, axis=1) * 10.0 ** rng.uniform(-3, 3, (n, count, 1))
+    return q.astype(dtype)
+
+
+def sample_squad(rng, n, dtype):
+    """Keyframes q0, q1 and control points s0, s1 near them, t in [0, 1]."""
+    q = sample_nearby_rotations(rng, n, F64, 2)
+    s = [hamilton(q[:, i], versors(rng.normal(size=(n, 3)), rng.uniform(0, 0.5, n))) for i in (0, 1)]
+    t = rng.uniform(0, 1, n)
+    return (*(a.astype(dtype) for a in (q[:, 0], q[:, 1], *s)), t.astype(dtype))
+
+
+def sample_integrate(rng, n, dtype):
+    """q of any magnitude; ω dt a rotation vector as sample_from_rotvec's, dt from
+    10^-3 to 10^2."""
+    dt = 10.0 ** rng.uniform(-3, 2, n)
+    omega = sample_from_rotvec(rng, n, dtype).astype(F64) / dt[:, None]
+    return quaternions(rng, n, dtype), omega.astype(dtype), dt.astype(dtype)
+
+
+def sample_angular_velocity(rng, n, dtype):
+    """The pairs of sample_angle_between (nearly equal, random, nearly a half-turn
+    apart), dt from 10^-3 to 10^2."""
+    p, q = sample_angle_between(rng, n, dtype)
+    return p, q, (10.0 ** rng.uniform(-3, 2, n)).astype(dtype)
+
+
+def _world(function):
+    return lambda *args: function(*args, frame="world")
+
+
 GEOMETRY_CASES = [
     Case(
         "from_two_vectors",
@@ -881,6 +928,73 @@ GEOMETRY_CASES = [
     ),
 ]
 CASES += GEOMETRY_CASES
+MOTION_CASES = [
+    Case(
+        "nlerp",
+        sample_slerp,
+        qn.nlerp,
+        oracle.nlerp,
+        False,
+        {F64: 4, F32: 4},
+        "normalize of a sum of two normalized quaternions with weights 1 − t and t",
+    ),
+    Case(
+        "squad",
+        sample_squad,
+        qn.squad,
+        oracle.squad,
+        False,
+        {F64: 6, F32: 6},
+        "three slerps, the outer one at 2t(1 − t), each a few ULPs",
+    ),
+    Case(
+        "squad_control_points",
+        lambda rng, n, dtype: (sample_nearby_rotations(rng, n, dtype, 4),),
+        qn.squad_control_points,
+        oracle.squad_control_points,
+        False,
+        {F64: 4.5, F32: 4.5},
+        "products, a canonical sign, a logarithm and an exponential of unit quaternions",
+    ),
+    Case(
+        "integrate",
+        sample_integrate,
+        qn.integrate,
+        oracle.integrate,
+        False,
+        {F64: 6, F32: 6},
+        "the product of q with from_rotvec(ω dt), ω dt rounded once",
+    ),
+    Case(
+        "integrate world",
+        sample_integrate,
+        _world(qn.integrate),
+        lambda *args: oracle.integrate(*args, "world"),
+        False,
+        {F64: 5, F32: 5},
+        "as in the body frame, the product the other way round",
+    ),
+    Case(
+        "angular_velocity",
+        sample_angular_velocity,
+        qn.angular_velocity,
+        oracle.angular_velocity,
+        False,
+        {F64: 5, F32: 5},
+        "the relative rotation's vector part from differences of products (small "
+        "rotations keep their accuracy), then to_rotvec and a division by dt",
+    ),
+    Case(
+        "angular_velocity world",
+        sample_angular_velocity,
+        _world(qn.angular_velocity),
+        lambda *args: oracle.angular_velocity(*args, "world"),
+        False,
+        {F64: 6, F32: 6},
+        "as in the body frame, the product the other way round",
+    ),
+]
+CASES += MOTION_CASES
 BY_NAME = {case.name: case for case in CASES}
 
 

@@ -21,6 +21,7 @@ from registry import (
     NAMES,
     ROWS,
     SCALARS,
+    SIZE,
     Form,
     Row,
     Sub,
@@ -107,6 +108,7 @@ def check_same(result: Any, expected: tuple[Any, ...]) -> None:
 
 
 def result_shapes(row: Row, batch: tuple[int, ...], sizes: dict[str, int]) -> list[tuple[int, ...]]:
+    sizes = {name: SIZE for name in row.dimension_names} | sizes  # as row.sample makes them
     return [(*batch, *concrete(core, sizes)) for core in row.result_cores]
 
 
@@ -118,7 +120,7 @@ def test_broadcasting(rng, name):
     row = ROWS[name]
     for form in row.forms:
         for sizes in row.size_choices():
-            batches = [(5, 1), (3,), (1, 3), (1,)][: len(form)]
+            batches = [(5, 1), (3,), (1, 3), (1,), ()][: len(form)]
             args = row.sample(rng, batches, form=form, sizes=sizes)
             batch = np.broadcast_shapes(*batches)
             check_same(row.call(*args), item_by_item(row, form, args, batch))

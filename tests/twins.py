@@ -766,3 +766,52 @@ def approx_equal(p: Array, q: Array, atol: Array | None = None, degrees: bool = 
         atol = np.deg2rad(atol)
     theta = angle_between(p.astype(np.float64), q.astype(np.float64))
     return np.asarray(theta < atol)
+
+
+# ---------------------------------------------------------------- interpolation
+
+
+def nlerp(p: Array, q: Array, t: Array) -> Array:
+    """normalize((1 − t) p̂ + t q̂), q̂ on p̂'s side."""
+    a, b = _parts(normalize(p)), _parts(normalize(q))
+    flip = np.signbit(_dot(a, b))
+    b = [np.where(flip, -c, c) for c in b]
+    return normalize(_stack([(1 - t) * ai + t * bi for ai, bi in zip(a, b, strict=True)]))
+
+
+def squad(q0: Array, q1: Array, s0: Array, s1: Array, t: Array) -> Array:
+    """slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2t(1 − t))."""
+    return slerp(slerp(q0, q1, t), slerp(s0, s1, t), 2 * t * (1 - t))
+
+
+def squad_control_points(q: Array) -> Array:
+    """qᵢ exp(−(log(qᵢ⁻¹qᵢ₊₁) + log(qᵢ⁻¹qᵢ₋₁))/4) inside, each relative rotation
+    with w ≥ 0; q̂ at the ends."""
+    u = normalize(q)
+    s = u.copy()
+    if q.shape[-2] > 2:
+        middle = u[..., 1:-1, :]
+        inverse = conj(middle)
+        after = log(canonical(mul(inverse, u[..., 2:, :])))
+        before = log(canonical(mul(inverse, u[..., :-2, :])))
+        exponent = -(after + before) / 4
+        exponent[..., 0] = 0  # the real parts are ln 1
+        s[..., 1:-1, :] = mul(middle, exp(exponent))
+    return s
+
+
+# ---------------------------------------------------------------- kinematics
+
+
+def integrate(q: Array, omega: Array, dt: Array, frame: str = "body") -> Array:
+    """q exp(ω dt/2) (body) or exp(ω dt/2) q (world)."""
+    step = from_rotvec(omega * dt[..., None])
+    return mul(q, step) if frame == "body" else mul(step, q)
+
+
+def angular_velocity(q0: Array, q1: Array, dt: Array, frame: str = "body") -> Array:
+    """The rotation vector of q̂0⁻¹ q̂1 (body) or q̂1 q̂0⁻¹ (world), over dt (to the
+    rounding of the unit quaternions: the fuzz's bound is absolute)."""
+    a, b = normalize(q0), normalize(q1)
+    relative = mul(conj(a), b) if frame == "body" else mul(b, conj(a))
+    return to_rotvec(relative) / dt[..., None]

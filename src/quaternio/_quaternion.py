@@ -21,7 +21,7 @@ from typing import Any, SupportsIndex, overload
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike
 
-from . import _algebra, _conversions, _euler, _rotation
+from . import _algebra, _conversions, _euler, _interpolation, _kinematics, _rotation
 from ._gufuncs import QuaternionBase
 from ._notation import format_quaternion, parse_quaternion
 from ._validation import (
@@ -770,6 +770,102 @@ class Quaternion(QuaternionBase):
         array = other._q if isinstance(other, Quaternion) else other
         equal = np.asarray(_rotation.approx_equal(self._q, array, atol, degrees=degrees))
         return bool(equal) if equal.ndim == 0 else equal
+
+    # ---------------------------------------------------------------- interpolation, motion
+
+    def slerp(self, other: Quaternion | ArrayLike, t: ArrayLike) -> Quaternion:
+        """Spherical linear interpolation from this rotation (``t = 0``) to ``other`` (``t = 1``).
+
+        The shorter arc at a constant angular speed; see :func:`quaternio.slerp`.
+
+        Parameters
+        ----------
+        other : Quaternion or array_like
+            Broadcasts against this batch.
+        t : array_like, shape (...)
+            Where to interpolate.
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle([0, 0, 1], 90, degrees=True)
+        >>> print(Quaternion.identity().slerp(q, 0.5).to_rotvec(degrees=True).round(9))
+        [ 0.  0. 45.]
+        """
+        array = other._q if isinstance(other, Quaternion) else other
+        return self._wrap(_rotation.slerp(self._q, array, t))
+
+    def nlerp(self, other: Quaternion | ArrayLike, t: ArrayLike) -> Quaternion:
+        """Normalized linear interpolation from this rotation to ``other``, the shorter arc.
+
+        See :func:`quaternio.nlerp`.
+
+        Parameters
+        ----------
+        other : Quaternion or array_like
+            Broadcasts against this batch.
+        t : array_like, shape (...)
+            Where to interpolate.
+
+        Returns
+        -------
+        Quaternion
+        """
+        array = other._q if isinstance(other, Quaternion) else other
+        return self._wrap(_interpolation.nlerp(self._q, array, t))
+
+    def integrate(self, omega: ArrayLike, dt: ArrayLike, frame: str = "body") -> Quaternion:
+        """The rotation after turning from this one at the angular velocity ``omega`` for ``dt``.
+
+        ``q exp(ω dt / 2)`` in the body frame, ``exp(ω dt / 2) q`` in the world
+        frame; see :func:`quaternio.integrate`.
+
+        Parameters
+        ----------
+        omega : array_like, shape (..., 3)
+            Angular velocity, radians per unit of time.
+        dt : array_like, shape (...)
+            The time step.
+        frame : {"body", "world"}, optional
+            The axes ``omega`` is given in (default ``"body"``).
+
+        Returns
+        -------
+        Quaternion
+
+        Examples
+        --------
+        >>> q = Quaternion.identity().integrate([0, 0, np.pi], 0.5)
+        >>> q.approx_equal(Quaternion.from_axis_angle([0, 0, 1], 90, degrees=True))
+        True
+        """
+        return self._wrap(_kinematics.integrate(self._q, omega, dt, frame))
+
+    def angular_velocity(
+        self, other: Quaternion | ArrayLike, dt: ArrayLike, frame: str = "body"
+    ) -> FloatArray:
+        """The constant angular velocity that turns this rotation into ``other`` in ``dt``.
+
+        The inverse of :meth:`integrate`; see :func:`quaternio.angular_velocity`.
+
+        Parameters
+        ----------
+        other : Quaternion or array_like
+            The rotation after the step; broadcasts against this batch.
+        dt : array_like, shape (...)
+            The time between them.
+        frame : {"body", "world"}, optional
+            The axes of the result (default ``"body"``).
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+        """
+        array = other._q if isinstance(other, Quaternion) else other
+        return _kinematics.angular_velocity(self._q, array, dt, frame)
 
     def _rotate(self, v: ArrayLike) -> FloatArray:
         # rotate(v) is QuaternionBase's; this is its general case.

@@ -1,6 +1,6 @@
 // The registration tables: one row per gufunc, filled by the family files
-// (algebra.cpp, rotation.cpp, conversions.cpp, euler.cpp, testing.cpp) and read by
-// module.cpp. A row names a kernel template and gives a docstring; its
+// (algebra.cpp, rotation.cpp, conversions.cpp, euler.cpp, interpolation.cpp,
+// kinematics.cpp, testing.cpp) and read by module.cpp. A row names a kernel template and gives a docstring; its
 // signature, operand types and loops are derived from the kernel.
 #pragma once
 
@@ -87,6 +87,8 @@ extern const GufuncTable algebra_gufuncs;
 extern const GufuncTable rotation_gufuncs;
 extern const GufuncTable conversion_gufuncs;
 extern const GufuncTable euler_gufuncs;
+extern const GufuncTable interpolation_gufuncs;
+extern const GufuncTable kinematics_gufuncs;
 extern const GufuncTable testing_gufuncs;
 
 }  // namespace qio

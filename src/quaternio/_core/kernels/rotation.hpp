@@ -172,29 +172,40 @@ template <class T> inline void angle(const Quat<T>& q, T& r)
     to_axis_angle(q, axis, r);
 }
 
-// The angle in [0, pi] of the rotation d = conj(p) q (from p to q), the
-// geodesic distance of the rotations p / ||p|| and q / ||q||: 2 atan2(||d_v||,
-// |d_w|), which is the same for q and -q. d is not normalized (atan2 needs
-// only its direction) and p, q are scaled by powers of two (to_unit_binade),
-// so that no product over- or underflows. The vector part of d is a sum of differences of products that
-// nearly cancel for nearly equal rotations; each difference is taken with
-// difference_of_products, so a small angle keeps its relative accuracy (as
-// the Hamilton product, rounded to |p||q|, would not). d_w = p . q cancels
-// only near a half-turn, where the angle, near pi, needs no relative accuracy
-// from it. The zero quaternion and infinite components: NaN with the invalid
-// flag; NaN gives NaN quietly.
+// The rotation from a to b, d = conj(a) b (in a's frame: a d = b) or, with
+// `world`, e = b conj(a) (in the fixed frame: e a = b), for a and b with no
+// product that over- or underflows (to_unit_binade), not normalized. Their
+// vector parts, a_w b_v - b_w a_v -+ a_v x b_v, are sums of differences of
+// products that nearly cancel for nearly equal rotations; each difference is
+// taken with difference_of_products, so a small relative rotation keeps its
+// relative accuracy (as the Hamilton product, rounded to |a||b|, would not).
+// The real part a . b cancels only near a half-turn, where the angle, near pi,
+// needs no relative accuracy from it.
+template <class T> inline Quat<T> relative_rotation(const Quat<T>& a, const Quat<T>& b, bool world)
+{
+    const Vec3<T> c = accurate_cross(vector_part(a), vector_part(b));
+    const Vec3<T> k = {difference_of_products(a.w, b.x, a.x, b.w), difference_of_products(a.w, b.y, a.y, b.w),
+                       difference_of_products(a.w, b.z, a.z, b.w)};
+    const T w = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+    return select(world, Quat<T>{w, k.x + c.x, k.y + c.y, k.z + c.z}, Quat<T>{w, k.x - c.x, k.y - c.y, k.z - c.z});
+}
+
+// The angle in [0, pi] of the rotation conj(p) q (from p to q), the geodesic
+// distance of the rotations p / ||p|| and q / ||q||: 2 atan2(||d_v||, |d_w|) of
+// d = relative_rotation(p, q), which is the same for q and -q and keeps its
+// relative accuracy for nearly equal rotations. p and q are scaled by powers
+// of two (to_unit_binade) first. The zero quaternion and infinite components:
+// NaN with the invalid flag; NaN gives NaN quietly.
 template <class T> inline void angle_between(const Quat<T>& p, const Quat<T>& q, T& r)
 {
     Rescaling<T> scaling_v;
     const Quat<T> a = to_unit_binade(p), b = to_unit_binade(q);
-    const T w = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
-    Vec3<T> v = {difference_of_products(a.w, b.x, a.x, b.w) - difference_of_products(a.y, b.z, a.z, b.y),
-                 difference_of_products(a.w, b.y, a.y, b.w) - difference_of_products(a.z, b.x, a.x, b.z),
-                 difference_of_products(a.w, b.z, a.z, b.w) - difference_of_products(a.x, b.y, a.y, b.x)};
+    const Quat<T> d = relative_rotation(a, b, false);
+    Vec3<T> v = vector_part(d);
     const T n = direction_length(v, scaling_v) * scaling_v.undo;
     const T aa = sum_of_squares(a), bb = sum_of_squares(b);
     const bool not_rotations = is_zero(aa) || is_zero(bb) || is_infinite(aa) || is_infinite(bb);
-    r = T(2) * std::atan2(n, std::fabs(w)) * one_or_invalid<T>(not_rotations);
+    r = T(2) * std::atan2(n, std::fabs(d.w)) * one_or_invalid<T>(not_rotations);
 }
 
 // angle_between(p, q) < atol, as SciPy's Rotation.approx_equal (a strict
