@@ -83,8 +83,12 @@ QUATERNION = Peer(
         "random": (
             Call("Quaternion.random(n, rng=seed)", lambda h: qn.Quaternion.random(h.n, rng=SEED)),
         ),
+        "slerp": (Call("p.slerp(q, t)", lambda h: h.p.slerp(h.q_near, h.t)),),
+        "integrate": (Call("q.integrate(omega, dt)", lambda h: h.q.integrate(h.omega, h.dt)),),
+        "angular_velocity": (
+            Call("p.angular_velocity(q, dt)", lambda h: h.p.angular_velocity(h.q, h.dt)),
+        ),
     },
-    lacks={"slerp": "no slerp method"},
 )
 
 
@@ -162,6 +166,17 @@ SCIPY = Peer(
         ),
         "to_euler": (Call("rq.as_euler('ZYX')", lambda s: s.rq.as_euler("ZYX")),),
         "random": (Call("Rotation.random(n, seed)", lambda s: Rotation.random(s.n, SEED)),),
+        "integrate": (
+            Call(
+                "rq * Rotation.from_rotvec(omega * dt)",
+                lambda s: s.rq * Rotation.from_rotvec(s.omega * s.dt),
+            ),
+        ),
+        "angular_velocity": (
+            Call(
+                "(rp.inv() * rq).as_rotvec() / dt", lambda s: (s.rp.inv() * s.rq).as_rotvec() / s.dt
+            ),
+        ),
     },
     lacks={
         "conj": "no conjugate; a Rotation's inverse is one (see inv)",

@@ -21,6 +21,8 @@ SEED = 20240601
 # gets t back exactly; 0.3 would lose ~N × 1e-16 to rounding there.
 SLERP_T = 0.375
 
+DT = 0.01  # integrate's step: a 100 Hz gyroscope
+
 QUATERNIONS = ("p", "q", "q_raw", "q_near", "q1", "half_rotvec")  # the fields that are quaternions
 
 
@@ -42,6 +44,8 @@ class Data:
     half_rotvec: Array  # (0, rotvec / 2) (N, 4): the pure quaternion exp turns into q
     euler: Array  # intrinsic z-y'-x'' angles (yaw, pitch, roll) of q (N, 3)
     t: float  # slerp's parameter, one for all pairs
+    omega: Array  # angular velocities (N, 3), radians per unit of time
+    dt: float  # the time step of integrate and angular_velocity, one for all items
 
     @property
     def dtype(self) -> np.dtype[Any]:
@@ -49,7 +53,7 @@ class Data:
 
     def first(self) -> Data:
         """The first item alone: (4,), (3,) and (3, 3) arrays and a NumPy scalar angle."""
-        batched = {k: v[0] for k, v in vars(self).items() if k not in ("n", "q1", "t")}
+        batched = {k: v[0] for k, v in vars(self).items() if k not in ("n", "q1", "t", "dt")}
         return replace(self, n=1, **batched)
 
     def held_as(self, wrap: Any, **extra: Any) -> SimpleNamespace:
@@ -95,4 +99,6 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
         half_rotvec=cast(np.concatenate([np.zeros((n, 1)), axis * angle[:, None] / 2], axis=-1)),
         euler=qn.to_euler(cast(q), "ZYX"),
         t=SLERP_T,
+        omega=cast(rng.standard_normal((n, 3))),
+        dt=DT,
     )
