@@ -53,7 +53,11 @@ Form = tuple[tuple[str, Core], ...]  # the operands of one way of calling, with 
 Bound = Callable[[Mapping[str, Array], Sequence[Array]], Sequence[Any]]
 
 # The public names that are not module functions; every other name in __all__ needs a row.
-NOT_FUNCTIONS = frozenset({"Quaternion", "i", "j", "k", "__version__"})
+NOT_FUNCTIONS = frozenset({"Quaternion", "i", "j", "k", "__version__"}) | {
+    # The keyframe interpolators are classes, tested in tests/test_keyframes.py.
+    "RotationSpline",
+    "Slerp",
+}
 
 # The size of a named core dimension where a test does not choose one.
 SIZE = 2

@@ -17,11 +17,12 @@ True
 from typing import TYPE_CHECKING
 
 # The module functions, one private module per family (each lists its own in __all__).
-from . import _algebra, _conversions, _euler, _interpolation, _kinematics, _rotation
+from . import _algebra, _conversions, _euler, _interpolation, _keyframes, _kinematics, _rotation
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
 from ._euler import *  # noqa: F403
 from ._interpolation import *  # noqa: F403
+from ._keyframes import *  # noqa: F403
 from ._kinematics import *  # noqa: F403
 from ._quaternion import Quaternion as Quaternion  # `as`: re-exported, for type checkers
 from ._quaternion import i as i
@@ -46,4 +47,5 @@ if not TYPE_CHECKING:
         *_euler.__all__,
         *_interpolation.__all__,
         *_kinematics.__all__,
+        *_keyframes.__all__,
     ]

@@ -11,6 +11,7 @@ py.install_sources(
   '_rotation.py',
   '_validation.py',
   '_gufuncs.pyi',
+  '_keyframes.py',
   'py.typed',
   subdir: 'quaternio',
 )
@@ -43,6 +44,7 @@ py.extension_module(
   '_core/kinematics.cpp',
   '_core/testing.cpp',
   '_core/quaternion_type.cpp',
+  '_core/keyframes.cpp',
   cpp_args: core_args,
   dependencies: numpy_dep,
   install: true,

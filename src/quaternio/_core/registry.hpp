@@ -90,5 +90,6 @@ extern const GufuncTable euler_gufuncs;
 extern const GufuncTable interpolation_gufuncs;
 extern const GufuncTable kinematics_gufuncs;
 extern const GufuncTable testing_gufuncs;
+extern const GufuncTable keyframes_gufuncs;
 
 }  // namespace qio
