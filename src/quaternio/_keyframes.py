@@ -15,7 +15,6 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-import numpy.typing as npt
 from numpy.typing import ArrayLike
 
 from . import _gufuncs
@@ -33,7 +32,7 @@ _F32 = np.dtype(np.float32)
 # ---------------------------------------------------------------- validation
 
 
-def _keyframe_times(times: object) -> npt.NDArray[np.float64]:
+def _keyframe_times(times: object) -> FloatArray:
     """``times`` as a float64 array: 1-D, at least 2, finite, strictly increasing."""
     array = np.asarray(as_array("times", times))
     if array.ndim != 1:
@@ -59,7 +58,8 @@ def _keyframe_rotations(rotations: object, n: int) -> FloatArray:
             f"rotations must have shape (n, 4) with n = len(times) = {n}; got shape {array.shape}"
         )
     dtype = _F32 if array.dtype == _F32 or array.dtype == np.float16 else _F64
-    values: FloatArray = np.array(array, dtype=dtype)  # a copy: later changes to the input do not leak in
+    # A copy: later changes to the input do not reach the interpolator.
+    values: FloatArray = np.array(array, dtype=dtype)
     if not np.all(np.isfinite(values)):
         raise ValueError("rotations must be finite; got NaN or infinity")
     if np.any(np.all(values == 0, axis=-1)):
@@ -68,12 +68,12 @@ def _keyframe_rotations(rotations: object, n: int) -> FloatArray:
     return values
 
 
-def _query_times(t: object) -> npt.NDArray[np.float64]:
+def _query_times(t: object) -> FloatArray:
     """The times ``t`` to evaluate at, as a float64 array of their shape."""
     return np.asarray(as_array("t", t)).astype(np.float64)
 
 
-def _span_text(times: npt.NDArray[np.float64]) -> str:
+def _span_text(times: FloatArray) -> str:
     return f"{len(times)} keyframes, t in [{times[0]:g}, {times[-1]:g}]"
 
 
@@ -112,8 +112,8 @@ class Slerp:
 
     Notes
     -----
-    Calling ``slerp_(t)`` with an array of times of any shape (a scalar too)
-    gives rotations of shape ``t.shape + (4,)``, from one ``np.searchsorted``
+    Called with an array ``t`` of times of any shape (a scalar too), it gives
+    rotations of shape ``t.shape + (4,)``, from one ``np.searchsorted``
     and one call of the :func:`slerp` kernel. At ``t = times[i]`` the result is
     ``rotations[i] / ‖rotations[i]‖``, with its sign, for every keyframe, the last
     included; within a segment the sign follows the shorter arc from
@@ -144,7 +144,7 @@ class Slerp:
         self._spans = np.append(np.diff(self._times), 1.0)
 
     @property
-    def times(self) -> npt.NDArray[np.float64]:
+    def times(self) -> FloatArray:
         """The keyframes' times, shape ``(n,)``, read-only."""
         return self._times
 
@@ -196,40 +196,42 @@ class Slerp:
 
 
 def _factor_block_tridiagonal(
-    lower: npt.NDArray[np.float64], diagonal: npt.NDArray[np.float64], upper: npt.NDArray[np.float64]
+    lower: FloatArray, diagonal: FloatArray, upper: FloatArray
 ) -> list[tuple[Any, ...]]:
     """Block cyclic reduction of ``L_k x_{k-1} + D_k x_k + U_k x_{k+1} = b_k``.
 
-    ``lower``, ``diagonal``, ``upper``: stacks ``(K, 3, 3)``, ``lower[0]`` and
-    ``upper[-1]`` zero. Each level keeps the odd-numbered equations, each with
+    The blocks ``lower`` (L), ``diagonal`` (D) and ``upper`` (U) are stacks
+    ``(K, 3, 3)``, with ``lower[0]`` and ``upper[-1]`` zero. Each level keeps the odd-numbered equations, each with
     its even neighbours eliminated (``log2 K`` levels, every one a vectorized step
     over stacks of 3 x 3 blocks); what the right-hand side needs is kept for
     :func:`_solve_block_tridiagonal`.
     """
     levels: list[tuple[Any, ...]] = []
-    L, D, U = lower, diagonal, upper
-    while len(D) > 1:
-        size = len(D)
-        if size % 2 == 0:  # a decoupled equation x = 0 at the end: every kept one has two neighbours
+    while len(diagonal) > 1:
+        size = len(diagonal)
+        if size % 2 == 0:
+            # A decoupled equation x = 0 at the end: every kept one has two neighbours.
             eye = np.eye(3)[None]
             zero = np.zeros((1, 3, 3))
-            L, D, U = np.concatenate([L, zero]), np.concatenate([D, eye]), np.concatenate([U, zero])
-        even_inverse = np.linalg.inv(D[0::2])
-        alpha = -L[1::2] @ even_inverse[:-1]
-        beta = -U[1::2] @ even_inverse[1:]
-        levels.append((size, even_inverse, alpha, beta, L[0::2], U[0::2]))
-        L, D, U = (
-            alpha @ L[0:-1:2],
-            D[1::2] + alpha @ U[0:-1:2] + beta @ L[2::2],
-            beta @ U[2::2],
+            lower, diagonal, upper = (
+                np.concatenate([lower, zero]),
+                np.concatenate([diagonal, eye]),
+                np.concatenate([upper, zero]),
+            )
+        even_inverse = np.linalg.inv(diagonal[0::2])
+        alpha = -lower[1::2] @ even_inverse[:-1]
+        beta = -upper[1::2] @ even_inverse[1:]
+        levels.append((size, even_inverse, alpha, beta, lower[0::2], upper[0::2]))
+        lower, diagonal, upper = (
+            alpha @ lower[0:-1:2],
+            diagonal[1::2] + alpha @ upper[0:-1:2] + beta @ lower[2::2],
+            beta @ upper[2::2],
         )
-    levels.append((1, np.linalg.inv(D)))
+    levels.append((1, np.linalg.inv(diagonal)))
     return levels
 
 
-def _solve_block_tridiagonal(
-    levels: list[tuple[Any, ...]], b: npt.NDArray[np.float64]
-) -> npt.NDArray[np.float64]:
+def _solve_block_tridiagonal(levels: list[tuple[Any, ...]], b: FloatArray) -> FloatArray:
     """The solution ``(K, 3)`` of the factored system for the right-hand side ``b`` ``(K, 3)``."""
     sides = []
     for size, _, alpha, beta, _, _ in levels[:-1]:
@@ -237,7 +239,7 @@ def _solve_block_tridiagonal(
             b = np.concatenate([b, np.zeros((1, 3))])
         sides.append(b)
         b = b[1::2] + (alpha @ b[0:-1:2, :, None])[..., 0] + (beta @ b[2::2, :, None])[..., 0]
-    x: npt.NDArray[np.float64] = (levels[-1][1] @ b[:, :, None])[..., 0]
+    x: FloatArray = (levels[-1][1] @ b[:, :, None])[..., 0]
     for (size, even_inverse, _, _, even_lower, even_upper), side in zip(
         reversed(levels[:-1]), reversed(sides), strict=True
     ):
@@ -245,14 +247,18 @@ def _solve_block_tridiagonal(
         full[1::2] = x
         before = np.concatenate([np.zeros((1, 3)), x])  # x_{j-1} for the even j (x_{-1} = 0)
         after = np.concatenate([x, np.zeros((1, 3))])  # x_{j+1} (0 past the end)
-        rest = side[0::2] - (even_lower @ before[:, :, None])[..., 0] - (even_upper @ after[:, :, None])[..., 0]
+        rest = (
+            side[0::2]
+            - (even_lower @ before[:, :, None])[..., 0]
+            - (even_upper @ after[:, :, None])[..., 0]
+        )
         full[0::2] = (even_inverse @ rest[:, :, None])[..., 0]
         x = full[:size]
     return x
 
 
-def _matrix_times(m: npt.NDArray[np.float64], v: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
-    result: npt.NDArray[np.float64] = (m @ v[..., None])[..., 0]
+def _matrix_times(m: FloatArray, v: FloatArray) -> FloatArray:
+    result: FloatArray = (m @ v[..., None])[..., 0]
     return result
 
 
@@ -304,6 +310,14 @@ class RotationSpline:
     gives NaN. The spline is computed in float64; its results are float32 for
     float32 keyframe rotations and float64 otherwise.
 
+    The interior rates come from SciPy's fixed-point iteration, at most 10 steps.
+    For keyframes a radian or more apart (and unevenly spaced times) it often
+    stops before converging: the rates and rotations stay continuous, but the
+    acceleration then jumps at the keyframes, by as much as SciPy's does. For
+    keyframes near half turns apart it can diverge, to rates far beyond the
+    keyframes' (SciPy's too); the two then agree no better than the roundings
+    that the iteration amplifies. Denser keyframes avoid both.
+
     Construction costs O(n) (cyclic reduction over 3 x 3 blocks, a few ms for
     10⁴ keyframes); each evaluation is one ``np.searchsorted``, a cubic per
     time, and one kernel call (two for rotations: ``from_rotvec`` and ``mul``).
@@ -335,27 +349,29 @@ class RotationSpline:
         self._times.flags.writeable = False
         self._rotations = _keyframe_rotations(rotations, len(self._times))
         self._unit = normalize(self._rotations.astype(np.float64))
-        dt = np.diff(self._times)
+        dt: FloatArray = np.diff(self._times)
         rotvecs = to_rotvec(mul(conj(self._unit[:-1]), self._unit[1:]))
-        rates = rotvecs / dt[:, None]
+        rates: FloatArray = rotvecs / dt[:, None]
         if len(dt) == 1:
             rates_dot = rates
         else:
             rates, rates_dot = self._solve_for_rates(dt, rates, rotvecs)
-        dt = dt[:, None]
+        span = dt[:, None]
         # r(τ) = ((c0 τ + c1) τ + c2) τ on each segment: r(0) = 0, r'(0) = ω_i,
         # r(Δ) = rotvec_i, r'(Δ) = A(rotvec_i) ω_{i+1}.
+        # Stored (segment, power, component), so that each time gathers one block.
         self._coefficients = np.stack(
             [
-                (-2 * rotvecs + dt * rates + dt * rates_dot) / dt**3,
-                (3 * rotvecs - 2 * dt * rates - dt * rates_dot) / dt**2,
+                (-2 * rotvecs + span * rates + span * rates_dot) / span**3,
+                (3 * rotvecs - 2 * span * rates - span * rates_dot) / span**2,
                 rates,
-            ]
+            ],
+            axis=1,
         )
 
     def _solve_for_rates(
-        self, dt: npt.NDArray[np.float64], rates: npt.NDArray[np.float64], rotvecs: npt.NDArray[np.float64]
-    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        self, dt: FloatArray, rates: FloatArray, rotvecs: FloatArray
+    ) -> tuple[FloatArray, FloatArray]:
         """SciPy's iteration: the rates at the keyframes, the rotation vectors' end derivatives.
 
         ``rates`` holds the segments' mean rates on entry; ``rates[0]`` stays the
@@ -363,7 +379,7 @@ class RotationSpline:
         make the acceleration continuous: for each interior keyframe k, the
         block row ``2 B(r_{k-1})/Δ_{k-1} ω_{k-1} + 4 (1/Δ_{k-1} + 1/Δ_k) ω_k +
         2 A(r_k)/Δ_k ω_{k+1} = 6 (r_{k-1}/Δ_{k-1}² + r_k/Δ_k²) − N(r_{k-1}, A(r_{k-1}) ω_k)``
-        (a rearranged SciPy system; its nonlinear term N from the previous
+        (SciPy's system, with the nonlinear term N taken at the previous
         iterate).
         """
         first = rates[0].copy()
@@ -398,7 +414,7 @@ class RotationSpline:
         return np.concatenate([first[None], rates[:-1]]), rotvecs_dot
 
     @property
-    def times(self) -> npt.NDArray[np.float64]:
+    def times(self) -> FloatArray:
         """The keyframes' times, shape ``(n,)``, read-only."""
         return self._times
 
@@ -429,19 +445,28 @@ class RotationSpline:
         ValueError
             If ``order`` is not 0, 1 or 2.
         """
-        if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order not in (0, 1, 2):
+        if (
+            isinstance(order, bool)
+            or not isinstance(order, (int, np.integer))
+            or order not in (0, 1, 2)
+        ):
             raise ValueError(f"order must be 0, 1 or 2; got {order!r}")
         times = _query_times(t)
-        segment = np.clip(np.searchsorted(self._times, times, side="right") - 1, 0, len(self._times) - 2)
+        segment = np.clip(
+            np.searchsorted(self._times, times, side="right") - 1, 0, len(self._times) - 2
+        )
         tau = (times - self._times[segment])[..., None]
-        c0, c1, c2 = self._coefficients[:, segment]
+        coefficients = self._coefficients[segment]
+        c0, c1, c2 = coefficients[..., 0, :], coefficients[..., 1, :], coefficients[..., 2, :]
         rotvec = ((c0 * tau + c1) * tau + c2) * tau
         if order == 0:
             result = mul(self._unit[segment], from_rotvec(rotvec))
         else:
             rotvec_dot = (3 * c0 * tau + 2 * c1) * tau + c2
             if order == 1:
-                result = call(_gufuncs.angular_rate_of_rotvec, None, ("r", rotvec), ("dr", rotvec_dot))
+                result = call(
+                    _gufuncs.angular_rate_of_rotvec, None, ("r", rotvec), ("dr", rotvec_dot)
+                )
             else:
                 result = call(
                     _gufuncs.angular_acceleration_of_rotvec,
