@@ -266,15 +266,16 @@ class RotationSpline:
     """Rotations interpolated with continuous angular rate and acceleration.
 
     Between keyframes ``i`` and ``i + 1`` the rotation is
-    ``rotations[i] · exp(r(t − tᵢ))`` with ``r`` a cubic rotation vector: ``r(0) = 0``,
+    ``rotations[i] · from_rotvec(r(t − tᵢ))`` with ``r`` a cubic rotation vector: ``r(0) = 0``,
     ``r(tᵢ₊₁ − tᵢ)`` the rotation vector of ``rotations[i]⁻¹ rotations[i + 1]`` (the
     shorter arc), and its derivatives chosen so that the angular rate and
     acceleration are continuous at the interior keyframes, the analogue of a
-    cubic spline. The construction is SciPy's ``RotationSpline`` (the angular rates
-    at the first and last keyframe are those of the first and last segment's
-    mean rotation; the interior ones solve a block-tridiagonal system, repeated
+    cubic spline. The construction is SciPy's ``RotationSpline`` [1]_ (the angular
+    rates at the first and last keyframe are the mean rates of the first and the
+    last segment; the interior ones solve a block-tridiagonal system, repeated
     up to 10 times for the acceleration's nonlinear term, to a relative 1e-9),
-    and the results equal SciPy's.
+    and the results equal SciPy's (see the Notes for where that iteration
+    does not converge).
 
     Parameters
     ----------
@@ -318,14 +319,15 @@ class RotationSpline:
     keyframes' (SciPy's too); the two then agree no better than the roundings
     that the iteration amplifies. Denser keyframes avoid both.
 
-    Construction costs O(n) (cyclic reduction over 3 x 3 blocks, a few ms for
-    10⁴ keyframes); each evaluation is one ``np.searchsorted``, a cubic per
+    Construction costs O(n) (cyclic reduction over 3 x 3 blocks, factored once
+    for the iteration's right-hand sides); each evaluation is one ``np.searchsorted``, a cubic per
     time, and one kernel call (two for rotations: ``from_rotvec`` and ``mul``).
 
     References
     ----------
-    .. [1] N. Mayorov, "Smooth attitude interpolation", 2019, the note behind
-       SciPy's ``RotationSpline``.
+    .. [1] "Smooth attitude interpolation", the note behind SciPy's
+       ``RotationSpline``,
+       https://github.com/scipy/scipy/files/2932755/attitude_interpolation.pdf
 
     Examples
     --------

@@ -12,9 +12,10 @@
 //   ω' = B(r) r'' + N(r, r'),
 //   N = (r.r') (n1(θ) r x r' + n2(θ) r x (r x r')) + k2(θ) r' x (r x r'),
 //   n1 = (2 (1 - cos θ) - θ sin θ) / θ⁴,   n2 = (3 sin θ - θ cos θ - 2θ) / θ⁵
-// (F. Landis Markley and John L. Crassidis, "Fundamentals of Spacecraft
-// Attitude Determination and Control", 2014, sec. 2.9; the construction of
-// SciPy's RotationSpline, which writes the same maps).
+// (r' = A(r) ω is Bortz's rotation-vector equation, J. E. Bortz, "A new
+// mathematical formulation for strapdown inertial navigation", IEEE Trans.
+// Aerospace and Electronic Systems 7, 1971, with (θ/2) cot(θ/2) =
+// θ sin θ / (2 (1 - cos θ)); B and N are what SciPy's RotationSpline writes).
 //
 // The five coefficients are even functions of θ, written as functions of
 // s = θ². Each has a removable singularity at 0 and cancels there when
