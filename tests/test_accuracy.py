@@ -848,7 +848,9 @@ def sample_nearby_rotations(rng, n, dtype, count):
 def sample_squad(rng, n, dtype):
     """Keyframes q0, q1 and control points s0, s1 near them, t in [0, 1]."""
     q = sample_nearby_rotations(rng, n, F64, 2)
-    s = [hamilton(q[:, i], versors(rng.normal(size=(n, 3)), rng.uniform(0, 0.5, n))) for i in (0, 1)]
+    s = [
+        hamilton(q[:, i], versors(rng.normal(size=(n, 3)), rng.uniform(0, 0.5, n))) for i in (0, 1)
+    ]
     t = rng.uniform(0, 1, n)
     return (*(a.astype(dtype) for a in (q[:, 0], q[:, 1], *s)), t.astype(dtype))
 
