@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 
 # The module functions, one private module per family (each lists its own in __all__).
 from . import _algebra, _conversions, _euler, _rotation
+from . import _symmetry
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
 from ._euler import *  # noqa: F403
@@ -26,6 +27,7 @@ from ._quaternion import i as i
 from ._quaternion import j as j
 from ._quaternion import k as k
 from ._rotation import *  # noqa: F403
+from ._symmetry import *  # noqa: F403
 from ._version import __version__ as __version__
 
 if not TYPE_CHECKING:
@@ -42,4 +44,5 @@ if not TYPE_CHECKING:
         *_rotation.__all__,
         *_conversions.__all__,
         *_euler.__all__,
+        *_symmetry.__all__,
     ]

@@ -109,6 +109,7 @@ int exec_module(PyObject* module)
     int status = PyModule_AddObjectRef(module, "single", single);
     for (const qio::GufuncTable* table :
          {&qio::algebra_gufuncs, &qio::rotation_gufuncs, &qio::conversion_gufuncs, &qio::euler_gufuncs,
+          &qio::symmetry_gufuncs,
           &qio::testing_gufuncs}) {
         PyObject* target = status == 0 ? table_module(module, *table) : nullptr;
         if (target == nullptr) status = -1;

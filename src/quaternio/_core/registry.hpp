@@ -87,6 +87,7 @@ extern const GufuncTable algebra_gufuncs;
 extern const GufuncTable rotation_gufuncs;
 extern const GufuncTable conversion_gufuncs;
 extern const GufuncTable euler_gufuncs;
+extern const GufuncTable symmetry_gufuncs;
 extern const GufuncTable testing_gufuncs;
 
 }  // namespace qio
