@@ -464,6 +464,29 @@ def _approx_equal_bound(args: Mapping[str, Array], results: Sequence[Array]) -> 
     return [np.where(near, np.inf, 0.0)[..., None]]
 
 
+def _reduce_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # A unit product of normalized quaternions, to a few roundings of 1. Which pair
+    # wins is decided by |w| in the computation's dtype: where the two largest
+    # |w| lie within float32's rounding of each other (1e-5 covers both dtypes:
+    # the bound does not know which) either is right, and near w = 0 so is
+    # either sign: anything goes there.
+    one = np.array([[1.0, 0.0, 0.0, 0.0]])
+    q = args["q"]
+    left, right = args.get("left", one), args.get("right", one)
+    with np.errstate(all="ignore"):
+        products = twins.mul(
+            twins.mul(twins.normalize(left)[..., :, None, :], twins.normalize(q)[..., None, None, :]),
+            twins.normalize(right)[..., None, :, :],
+        )
+        key = np.abs(products[..., 0])
+        key = key.reshape((*key.shape[:-2], key.shape[-2] * key.shape[-1]))
+        top = np.sort(np.nan_to_num(key, nan=-1.0), axis=-1)
+        gap = top[..., -1] - (top[..., -2] if top.shape[-1] > 1 else -np.inf)
+        undecided = (gap < 1e-5) | (top[..., -1] < 1e-5)
+    size = np.where(undecided & ~np.isnan(key).any(axis=-1), np.inf, 8.0)
+    return [np.broadcast_to(size[..., None], results[0].shape)]
+
+
 _TOLERANCES = Domain((), lambda a, core: np.abs(a) * 2)  # a mix of True and False
 
 GEOMETRY_ROWS = [
@@ -563,6 +586,19 @@ ROWS: dict[str, Row] = {
         *GEOMETRY_ROWS,
     ]
 }
+ROWS |= {
+    row.name: row
+    for row in [
+        Row(
+            qn.reduce,
+            _gufuncs.reduce,
+            twins.reduce,
+            bound=_reduce_bound,
+            fixed={"return_indices": False},
+            sizes=(3, 1),  # an empty group is refused
+        ),
+    ]
+}
 NAMES = sorted(ROWS)
 # A row of each gufunc: one whose operands are its inputs where there is one (not
 # one that makes some of them itself).
@@ -572,7 +608,7 @@ BY_GUFUNC |= {row.gufunc: row for row in ROWS.values() if not row.constants}
 
 # Public functions that are constructors, not element-wise gufuncs (they take a
 # shape, not operands): no row; tests/test_rotation.py tests them on their own.
-NOT_ELEMENTWISE = frozenset({"random", "identity"})
+NOT_ELEMENTWISE = frozenset({"random", "identity", "rotation_group"})
 
 
 def public_functions() -> set[str]:

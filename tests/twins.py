@@ -766,3 +766,28 @@ def approx_equal(p: Array, q: Array, atol: Array | None = None, degrees: bool = 
         atol = np.deg2rad(atol)
     theta = angle_between(p.astype(np.float64), q.astype(np.float64))
     return np.asarray(theta < atol)
+
+
+# ---------------------------------------------------------------- symmetry
+
+
+def reduce(
+    q: Array, left: Array | None = None, right: Array | None = None, return_indices: bool = False
+) -> Array:
+    """canonical(l̂ q̂ r̂) of the largest |w| over the pairs of ``left`` × ``right``
+    (the identity alone for None); NaN if any pair is NaN (a zero, infinite or NaN
+    quaternion among them). Ties go to the first pair, left major; the registry's
+    bound lets near-ties go either way."""
+    identity = np.array([[1, 0, 0, 0]], dtype=q.dtype)
+    left = identity if left is None else left
+    right = identity if right is None else right
+    products = mul(
+        mul(normalize(left)[..., :, None, :], normalize(q)[..., None, None, :]),
+        normalize(right)[..., None, :, :],
+    )
+    flat = products.reshape((*products.shape[:-3], products.shape[-3] * products.shape[-2], 4))
+    key = np.abs(flat[..., 0])
+    undefined = np.isnan(key).any(axis=-1)
+    best = np.argmax(np.where(np.isnan(key), -1, key), axis=-1)
+    chosen = np.take_along_axis(flat, best[..., None, None], axis=-2)[..., 0, :]
+    return canonical(np.where(undefined[..., None], _constant(chosen, np.nan), chosen))

@@ -16,7 +16,7 @@ from ._algebra import canonical, mul
 from ._conversions import from_axis_angle
 from ._docstrings import fill
 from ._rotation import _float_dtype
-from ._validation import FloatArray, call, is_lazy
+from ._validation import FloatArray, as_array, call, check_out, is_lazy
 
 __all__ = ["reduce", "rotation_group"]
 
@@ -94,11 +94,11 @@ def rotation_group(
 
     Examples
     --------
-    >>> rotation_group("C4").round(12)  # quarter turns about z
-    array([[ 1.      ,  0.      ,  0.      ,  0.      ],
-           [ 0.707107,  0.      ,  0.      ,  0.707107],
-           [ 0.      ,  0.      ,  0.      ,  1.      ],
-           [-0.707107,  0.      ,  0.      ,  0.707107]])
+    >>> rotation_group("C4")  # quarter turns about z
+    array([[ 1.        ,  0.        ,  0.        ,  0.        ],
+           [ 0.70710678,  0.        ,  0.        ,  0.70710678],
+           [ 0.        ,  0.        ,  0.        ,  1.        ],
+           [-0.70710678,  0.        ,  0.        ,  0.70710678]])
     >>> rotation_group("O").shape
     (24, 4)
     """
@@ -154,6 +154,8 @@ def reduce(
     left: ArrayLike | None = ...,
     right: ArrayLike | None = ...,
     return_indices: Literal[False] = ...,
+    *,
+    out: FloatArray | None = ...,
 ) -> FloatArray: ...
 @overload
 def reduce(
@@ -161,6 +163,8 @@ def reduce(
     left: ArrayLike | None,
     right: ArrayLike | None,
     return_indices: Literal[True],
+    *,
+    out: FloatArray | None = ...,
 ) -> tuple[FloatArray, IntArray | None, IntArray | None]: ...
 @overload
 def reduce(
@@ -169,6 +173,7 @@ def reduce(
     right: ArrayLike | None = ...,
     *,
     return_indices: Literal[True],
+    out: FloatArray | None = ...,
 ) -> tuple[FloatArray, IntArray | None, IntArray | None]: ...
 
 
@@ -178,6 +183,8 @@ def reduce(
     left: ArrayLike | None = None,
     right: ArrayLike | None = None,
     return_indices: bool = False,
+    *,
+    out: FloatArray | None = None,
 ) -> FloatArray | tuple[FloatArray, IntArray | None, IntArray | None]:
     """The rotation ``p = l q r`` of smallest angle, for ``l`` in ``left`` and ``r`` in ``right``.
 
@@ -204,6 +211,7 @@ def reduce(
         identity only. A group must have at least one element.
     return_indices : bool, optional
         Also return the indices of ``l`` in ``left`` and ``r`` in ``right``.
+    {out}
 
     Returns
     -------
@@ -217,25 +225,34 @@ def reduce(
     >>> octahedral = rotation_group("O")
     >>> q = from_axis_angle([0, 0, 1], 100, degrees=True)  # 10° past a quarter turn
     >>> p, i, j = reduce(q, octahedral, return_indices=True)
-    >>> np.degrees(to_axis_angle(p)[1]).round(9), int(i)
-    (np.float64(10.0), 5)
+    >>> float(np.degrees(2 * np.arccos(p[0])).round(9)), int(i)  # its angle
+    (10.0, 15)
+    >>> octahedral[i].round(6)  # a quarter turn back about z
+    array([ 0.707107,  0.      ,  0.      , -0.707107])
     >>> bool(np.allclose(mul(octahedral[i], q), p))
     True
     """
-    for label, group in (("left", left), ("right", right)):
-        if group is not None and not is_lazy(group):
-            shape = np.shape(group)
-            if len(shape) >= 2 and shape[-1] == 4 and shape[-2] == 0:
-                raise ValueError(f"{label} must hold at least one rotation; got shape {shape}")
-    operands = (
-        ("q", q),
-        ("left", _IDENTITY if left is None else left),
-        ("right", _IDENTITY if right is None else right),
-    )
+    groups = [_group(label, group) for label, group in (("left", left), ("right", right))]
+    operands = (("q", q), ("left", groups[0]), ("right", groups[1]))
     if not return_indices:
-        return call(_gufuncs.reduce, None, *operands)
+        return call(_gufuncs.reduce, out, *operands)
     p, i, j = call(_gufuncs.reduce_with_indices, None, *operands)
+    if out is not None:
+        if is_lazy(p):
+            raise TypeError("out= is not supported with Dask arrays; the result is lazy")
+        p = np.copyto(check_out(out, p.shape), p, casting="same_kind") or out
     return p, (None if left is None else i), (None if right is None else j)
+
+
+def _group(label: str, group: ArrayLike | None) -> Any:
+    """A group operand as an array (the identity alone for None); ValueError if empty."""
+    if group is None:
+        return _IDENTITY
+    array = as_array(label, group)
+    shape = array.shape
+    if len(shape) >= 2 and shape[-1] == 4 and shape[-2] == 0:
+        raise ValueError(f"{label} must hold at least one rotation; got shape {tuple(shape)}")
+    return array
 
 
 # The group of the identity alone, for a missing group: read-only, float32 so
