@@ -475,7 +475,9 @@ def _reduce_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[A
     left, right = args.get("left", one), args.get("right", one)
     with np.errstate(all="ignore"):
         products = twins.mul(
-            twins.mul(twins.normalize(left)[..., :, None, :], twins.normalize(q)[..., None, None, :]),
+            twins.mul(
+                twins.normalize(left)[..., :, None, :], twins.normalize(q)[..., None, None, :]
+            ),
             twins.normalize(right)[..., None, :, :],
         )
         key = np.abs(products[..., 0])

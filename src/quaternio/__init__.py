@@ -17,8 +17,7 @@ True
 from typing import TYPE_CHECKING
 
 # The module functions, one private module per family (each lists its own in __all__).
-from . import _algebra, _conversions, _euler, _rotation
-from . import _symmetry
+from . import _algebra, _conversions, _euler, _rotation, _symmetry
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
 from ._euler import *  # noqa: F403

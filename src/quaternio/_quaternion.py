@@ -16,12 +16,12 @@ from __future__ import annotations
 
 import numbers
 from collections.abc import Iterator
-from typing import Any, SupportsIndex, overload
+from typing import Any, Literal, SupportsIndex, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike
 
-from . import _algebra, _conversions, _euler, _rotation
+from . import _algebra, _conversions, _euler, _rotation, _symmetry
 from ._gufuncs import QuaternionBase
 from ._notation import format_quaternion, parse_quaternion
 from ._validation import (
@@ -948,6 +948,88 @@ class Quaternion(QuaternionBase):
         ndarray, shape (..., 3)
         """
         return _conversions.to_mrp(self._q)
+
+    # ---------------------------------------------------------------- symmetry
+
+    @classmethod
+    def rotation_group(
+        cls, name: str, axis: str = "z", dtype: DTypeLike = np.float64
+    ) -> Quaternion:
+        """A finite rotation group as a batch; see :func:`quaternio.rotation_group`.
+
+        Parameters
+        ----------
+        name : str
+            ``"C<n>"``, ``"D<n>"``, ``"T"``, ``"O"`` or ``"I"``.
+        axis : {"x", "y", "z"}, optional
+            The main axis of the cyclic and dihedral groups.
+        dtype : {float64, float32}, optional
+            The dtype of the components.
+
+        Returns
+        -------
+        Quaternion, shape (k,)
+
+        Examples
+        --------
+        >>> Quaternion.rotation_group("D2")
+        Quaternion(shape=(4,), [1 + 0i + 0j + 0k, 0 + 0i + 0j + 1k, 0 + 1i + 0j + 0k, 0 + 0i + 1j + 0k])
+        """
+        return cls._wrap(_symmetry.rotation_group(name, axis, dtype))
+
+    @overload
+    def reduce(
+        self,
+        left: Quaternion | ArrayLike | None = ...,
+        right: Quaternion | ArrayLike | None = ...,
+        return_indices: Literal[False] = ...,
+    ) -> Quaternion: ...
+    @overload
+    def reduce(
+        self,
+        left: Quaternion | ArrayLike | None,
+        right: Quaternion | ArrayLike | None,
+        return_indices: Literal[True],
+    ) -> tuple[Quaternion, Any, Any]: ...
+    @overload
+    def reduce(
+        self,
+        left: Quaternion | ArrayLike | None = ...,
+        right: Quaternion | ArrayLike | None = ...,
+        *,
+        return_indices: Literal[True],
+    ) -> tuple[Quaternion, Any, Any]: ...
+    def reduce(
+        self,
+        left: Quaternion | ArrayLike | None = None,
+        right: Quaternion | ArrayLike | None = None,
+        return_indices: bool = False,
+    ) -> Quaternion | tuple[Quaternion, Any, Any]:
+        """The equivalent rotation of smallest angle under the groups; see :func:`quaternio.reduce`.
+
+        Parameters
+        ----------
+        left, right : Quaternion or array_like, shape (..., m, 4) and (..., k, 4), optional
+            The groups (:meth:`rotation_group`); None: the identity only.
+        return_indices : bool, optional
+            Also return the indices of the chosen elements (None for a missing group).
+
+        Returns
+        -------
+        Quaternion, or (Quaternion, indices, indices)
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle([0, 0, 1], 190, degrees=True)
+        >>> round(q.reduce(Quaternion.rotation_group("C2")).angle(degrees=True), 9)
+        10.0
+        """
+        a = left._q if isinstance(left, Quaternion) else left
+        b = right._q if isinstance(right, Quaternion) else right
+        if not return_indices:
+            return self._wrap(_symmetry.reduce(self._q, a, b))
+        p, i, j = _symmetry.reduce(self._q, a, b, return_indices=True)
+        return self._wrap(p), i, j
 
 
 def _indexed_axes(key: object) -> int:

@@ -33,8 +33,7 @@ _TETRAHEDRAL = "0100 0010 0001 1000 HHhh HHhH HHHh HHHH hHhh hHhH hHHh hHHH"
 _POLYHEDRAL = {
     "T": _TETRAHEDRAL,
     "O": _TETRAHEDRAL + " SS00 S0S0 S00S S00s S0s0 Ss00 00SS 00sS 0S0S 0s0S 0SS0 0sS0",
-    "I": _TETRAHEDRAL
-    + " 0HBA 0HBa BHA0 bHA0 0HbA 0Hba BHa0 bHa0 AH0B aH0B AH0b aH0b"
+    "I": _TETRAHEDRAL + " 0HBA 0HBa BHA0 bHA0 0HbA 0Hba BHa0 bHa0 AH0B aH0B AH0b aH0b"
     " ABH0 aBH0 0BAH 0BAh ABh0 aBh0 0BaH 0Bah HB0A hB0A HB0a hB0a"
     " 0AHB 0AHb HAB0 hAB0 0AhB 0Ahb HAb0 hAb0 BA0H bA0H BA0h bA0h"
     " B0HA b0HA B0Ha b0Ha A0BH a0BH A0Bh a0Bh H0AB h0AB H0Ab h0Ab",
@@ -52,15 +51,13 @@ _VALUES = {
 _VALUES |= {letter.lower(): -value for letter, value in _VALUES.items() if letter.isalpha()}
 
 
-def _polyhedral(name: str) -> npt.NDArray[np.float64]:
+def _polyhedral(name: str) -> FloatArray:
     """The group ``name`` ("T", "O" or "I") from its codes, in float64."""
     items = _POLYHEDRAL[name].split()
     return np.array([[_VALUES[c] for c in item] for item in items], dtype=np.float64)
 
 
-def rotation_group(
-    name: str, axis: Literal["x", "y", "z", "X", "Y", "Z"] = "z", dtype: DTypeLike = np.float64
-) -> FloatArray:
+def rotation_group(name: str, axis: str = "z", dtype: DTypeLike = np.float64) -> FloatArray:
     """The unit quaternions of a finite rotation group, as SciPy's ``Rotation.create_group``.
 
     ``"C<n>"`` is the cyclic group of the ``n`` rotations by ``2πk/n`` about
@@ -129,12 +126,15 @@ def rotation_group(
     return result
 
 
-def _cyclic(order: int, main: int) -> npt.NDArray[np.float64]:
+def _cyclic(order: int, main: int) -> FloatArray:
     """The rotations by 2πk/n about the coordinate axis ``main``, k = 0..n−1, in float64.
 
-    2πk/n is written as h half-turns (h = 0, 1, 2, the nearest multiple of π) and
-    the rest 2πm/(2n), m = 2k − hn with |m| ≤ n/2, whose angle πm/n rounds once:
-    the half-turn factors are exact, so the multiples of π are exact.
+    2πk/n = hπ + πm/n: h half-turns (h = 0, 1 or 2, the nearest multiple of π;
+    their quaternions 1, e and −1 are exact, and so is their product with
+    another rotation about e) and the rest, πm/n with m = 2k − hn, |m| ≤ n/2,
+    whose angle rounds once. So the multiples of π are exact (w = 0 for the
+    half-turn, not cos(π/2) rounded) and the others are within the rounding of
+    cos and sin.
     """
     k = np.arange(order)
     h = (4 * k + order) // (2 * order)  # round(2k/n), halves up
@@ -144,8 +144,7 @@ def _cyclic(order: int, main: int) -> npt.NDArray[np.float64]:
     rest = from_axis_angle(e, np.pi * m / order)
     turns = np.zeros((3, 4))
     turns[0, 0], turns[1, 1 + main], turns[2, 0] = 1.0, 1.0, -1.0
-    result: npt.NDArray[np.float64] = mul(turns[h], rest)
-    return result
+    return mul(turns[h], rest)
 
 
 @overload
@@ -240,7 +239,8 @@ def reduce(
     if out is not None:
         if is_lazy(p):
             raise TypeError("out= is not supported with Dask arrays; the result is lazy")
-        p = np.copyto(check_out(out, p.shape), p, casting="same_kind") or out
+        np.copyto(check_out(out, p.shape), p, casting="same_kind")
+        p = out
     return p, (None if left is None else i), (None if right is None else j)
 
 
