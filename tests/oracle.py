@@ -541,3 +541,43 @@ def angle_between(p: Any, q: Any) -> Mp:
 def approx_equal(p: Any, q: Any, atol: Any) -> Mp:
     """angle_between(p, q) < atol, as 1 or 0."""
     return mpmath.mpf(int(angle_between(p, q) < exact(atol)))
+
+
+# ---------------------------------------------------------------- symmetry
+
+
+@at_high_precision
+def reduce(q: Any, left: Any, right: Any) -> Mp:
+    """canonical(l̂ q̂ r̂) of the largest |w| over the pairs, exactly.
+
+    Only the pairs whose |w| in float64 (within 1e-12 of the exact one) lies
+    within 1e-9 of the largest can be the largest; those are compared exactly.
+    """
+    left, right = np.asarray(left, dtype=np.float64), np.asarray(right, dtype=np.float64)
+    unit = np.asarray(q, dtype=np.float64) / np.linalg.norm(q)
+    ls = left / np.linalg.norm(left, axis=-1, keepdims=True)
+    rs = right / np.linalg.norm(right, axis=-1, keepdims=True)
+    w = np.array(
+        [[abs(float(_float_product(_float_product(a, unit), b)[0])) for b in rs] for a in ls]
+    )
+    u = normalize(q)
+    best: list[Mp] = []
+    for i, j in zip(*np.nonzero(w >= w.max() - 1e-9), strict=True):
+        p = _product(_product(normalize(left[i]), u), normalize(right[j]))
+        if not best or abs(p[0]) > abs(best[0]):
+            best = p
+    return canonical(best)
+
+
+def _float_product(p: Any, q: Any) -> Any:
+    """The Hamilton product in float64, to rank candidates only."""
+    pw, px, py, pz = p
+    qw, qx, qy, qz = q
+    return np.array(
+        [
+            pw * qw - px * qx - py * qy - pz * qz,
+            pw * qx + px * qw + py * qz - pz * qy,
+            pw * qy - px * qz + py * qw + pz * qx,
+            pw * qz + px * qy - py * qx + pz * qw,
+        ]
+    )

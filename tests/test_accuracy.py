@@ -65,6 +65,7 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     angle                       1.25 /  2.00          1.42 /  2.01        3
     angle_between               1.94 /  4.09          2.27 /  3.54        6
     approx_equal                0                     0                   0
+    reduce                      1.08 /  2.25          1.87 /  3.83        5
 
 (* on 3000 samples, not 16000.)
 """
@@ -881,6 +882,38 @@ GEOMETRY_CASES = [
     ),
 ]
 CASES += GEOMETRY_CASES
+
+
+def sample_reduce(rng, n, dtype):
+    """Rotations of random norm, reduced by the octahedral group on the left and
+    the thirds of a turn about x on the right (the two share only the identity,
+    so no two pairs give equal |w|); without near-ties: the two largest |w|
+    (float64) at least 10^-4 apart, where the choice cannot depend on rounding."""
+    left, right = qn.rotation_group("O", dtype=dtype), qn.rotation_group("C3", "x", dtype=dtype)
+    q = rotation_quaternions(rng, 4 * n, dtype)
+    products = qn.mul(
+        qn.mul(left[:, None].astype(F64), qn.normalize(q.astype(F64))[:, None, None]),
+        right.astype(F64),
+    )
+    key = np.sort(np.abs(products[..., 0]).reshape(len(q), -1), axis=-1)
+    q = q[key[:, -1] - key[:, -2] > 1e-4][:n]
+    assert len(q) == n
+    return q, np.broadcast_to(left, (n, *left.shape)), np.broadcast_to(right, (n, *right.shape))
+
+
+SYMMETRY_CASES = [
+    Case(
+        "reduce",
+        sample_reduce,
+        qn.reduce,
+        oracle.reduce,
+        False,
+        {F64: 5, F32: 5},
+        "three normalizations and two products (sums of four products, which may "
+        "cancel) of which the largest |w| is chosen: the product's accuracy",
+    ),
+]
+CASES += SYMMETRY_CASES
 BY_NAME = {case.name: case for case in CASES}
 
 
