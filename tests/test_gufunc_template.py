@@ -61,6 +61,7 @@ def test_each_loop_has_the_operand_types_of_its_kernel():
     i64 = np.dtype(np.int64).char  # "l" or "q", by platform
     assert T.component.types == [f"f{i64}->f", f"d{i64}->d"]  # q, an int64 index -> one component
     assert T.has_nan.types == ["f->?", "d->?"]  # a bool output
+    assert T.largest_of.types == [f"f->{i64}f", f"d->{i64}d"]  # an int64 output beside a float one
     assert _gufuncs.mul.types == ["ff->f", "dd->d"]
 
 
@@ -120,6 +121,23 @@ def test_int64_and_bool_operands():
     result = T.has_nan(q)
     assert result.dtype == np.bool_
     assert_array_equal(result, [False, True])
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_int64_results(dtype):
+    q = np.array([[1.0, 4.0, 3.0, 4.0], [-5.0, -6.0, -7.0, -8.0], [0.0, 1.0, 2.0, 3.0]], dtype=dtype)
+    index, value = T.largest_of(q)
+    assert index.dtype == np.int64
+    assert value.dtype == dtype
+    assert_array_equal(index, [1, 0, 3])  # the first of equal ones
+    assert_array_equal(value, [4.0, -5.0, 3.0])
+    # Through call (by the type signature, as for bool results), and strided or
+    # transposed batches: the same.
+    index, value = call(T.largest_of, None, ("q", q.T.copy().T[::-1]))
+    assert index.dtype == np.int64
+    assert_array_equal(index, [3, 0, 1])
+    index, value = call(T.largest_of, None, ("q", q.astype(np.float64).tolist()))
+    assert_array_equal(index, [1, 0, 3])
 
 
 def report_negative(x):

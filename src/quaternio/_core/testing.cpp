@@ -67,6 +67,17 @@ template <class T> inline void has_nan(const Quat<T>& q, bool& r)
     r = is_nan(q.w) || is_nan(q.x) || is_nan(q.y) || is_nan(q.z);
 }
 
+// "(4)->(),()": the index of the largest component (the first of equal ones;
+// NaN compares as larger than any number) and that component (int64 and
+// float results together).
+template <class T> inline void largest_of(const Quat<T>& q, std::int64_t& index, T& r)
+{
+    const T c[4] = {q.w, q.x, q.y, q.z};
+    index = 0;
+    for (std::int64_t i = 1; i < 4; ++i) index = select(order_key(c[i]) > order_key(c[index]), i, index);
+    r = c[index];
+}
+
 // "(4),()->(4)": -q where the mask holds (bool input: any non-zero byte is true).
 template <class T> inline void negate_where(const Quat<T>& q, const bool& mask, Quat<T>& r)
 {
@@ -88,6 +99,7 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC_WITH("thrice", scaled, thrice, "thrice(q): 3 q (a test of per-gufunc parameters)."),
     QIO_GUFUNC(component, "component(q, index): one component (a test of int64 operands)."),
     QIO_GUFUNC(has_nan, "has_nan(q): any component NaN (a test of bool outputs)."),
+    QIO_GUFUNC(largest_of, "largest_of(q): index and value of the largest component (a test of int64 outputs)."),
     QIO_GUFUNC(negate_where, "negate_where(q, mask): -q where mask (a test of bool inputs)."),
     QIO_GUFUNC(report_negative, "report_negative(x): x, reporting a condition for x < 0 (a test of conditions)."),
 };
