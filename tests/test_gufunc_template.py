@@ -125,7 +125,9 @@ def test_int64_and_bool_operands():
 
 @pytest.mark.parametrize("dtype", [np.float32, np.float64])
 def test_int64_results(dtype):
-    q = np.array([[1.0, 4.0, 3.0, 4.0], [-5.0, -6.0, -7.0, -8.0], [0.0, 1.0, 2.0, 3.0]], dtype=dtype)
+    q = np.array(
+        [[1.0, 4.0, 3.0, 4.0], [-5.0, -6.0, -7.0, -8.0], [0.0, 1.0, 2.0, 3.0]], dtype=dtype
+    )
     index, value = T.largest_of(q)
     assert index.dtype == np.int64
     assert value.dtype == dtype

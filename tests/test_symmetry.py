@@ -125,7 +125,7 @@ def test_rotation_group_quaternion_classmethod():
 def test_rotation_group_bad_names(name):
     with pytest.raises(ValueError, match=r"^name "):
         qn.rotation_group(name)
-    with pytest.raises(ValueError, match="(?i)group"):  # SciPy refuses them too
+    with pytest.raises(ValueError, match=r"(?i)group"):  # SciPy refuses them too
         Rotation.create_group(name)
 
 
@@ -372,3 +372,17 @@ def test_reduce_bad_groups():
                 qn.reduce(q, **{label: bad})
     with pytest.raises(ValueError, match=r"^q must have shape \(\.\.\., 4\); got shape \(3,\)$"):
         qn.reduce([1.0, 0, 0], qn.rotation_group("C2"))
+
+
+def test_reduce_with_indices_stays_lazy_on_dask():
+    da = pytest.importorskip("dask.array")
+    q = qn.random(100, rng=6)
+    g = qn.rotation_group("O")
+    p, i, j = qn.reduce(da.from_array(q, chunks=30), g, g, return_indices=True)
+    assert isinstance(p, da.Array)
+    assert i.dtype == j.dtype == np.int64
+    expected = qn.reduce(q, g, g, return_indices=True)
+    for lazy, eager in zip((p, i, j), expected, strict=True):
+        np.testing.assert_array_equal(lazy.compute(), eager)
+    with pytest.raises(TypeError, match=r"^out= is not supported with Dask arrays"):
+        qn.reduce(da.from_array(q), g, return_indices=True, out=np.zeros((100, 4)))
