@@ -193,9 +193,15 @@ def reduce(
     symmetries (the misorientation of two crystals, say). The angle of ``p`` is
     ``2 acos |w|``, so ``p`` maximizes ``|w|`` over the pairs. Every
     quaternion is read as a rotation, ``q / ‖q‖``; ``p`` is a unit quaternion
-    with ``w ≥ 0`` (SciPy leaves the sign of ``w`` as it comes out). The pairs
-    are searched left major, and of pairs with equal ``|w|`` the first
-    ``(i, j)`` is kept, as in SciPy. ``None`` is the identity alone.
+    with ``w ≥ 0`` (SciPy leaves the sign of ``w`` as it comes out). ``None``
+    is the identity alone.
+
+    Ties: pairs whose ``|w|`` lies within 32 ulps of 1 (the rounding of the
+    products) of the largest count as equal, and the first of them in the
+    order ``(i, j)``, left major, is kept, as NumPy's ``argmax`` keeps the
+    first. With both groups given, exact ties are the rule, not the exception
+    (``|w|`` of ``l q r`` depends on ``r l`` alone): there SciPy's indices are
+    chosen by its rounding and may differ from these, for the same angle.
 
     Degenerate input: a zero, infinite or NaN ``q`` gives NaN, as do group
     elements like that (a ``RuntimeWarning`` for zero and infinite ones, as in
