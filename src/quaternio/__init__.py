@@ -17,7 +17,16 @@ True
 from typing import TYPE_CHECKING
 
 # The module functions, one private module per family (each lists its own in __all__).
-from . import _algebra, _conversions, _euler, _interpolation, _keyframes, _kinematics, _rotation
+from . import (
+    _algebra,
+    _conversions,
+    _euler,
+    _interpolation,
+    _keyframes,
+    _kinematics,
+    _rotation,
+    _symmetry,
+)
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
 from ._euler import *  # noqa: F403
@@ -29,6 +38,7 @@ from ._quaternion import i as i
 from ._quaternion import j as j
 from ._quaternion import k as k
 from ._rotation import *  # noqa: F403
+from ._symmetry import *  # noqa: F403
 from ._version import __version__ as __version__
 
 if not TYPE_CHECKING:
@@ -48,4 +58,5 @@ if not TYPE_CHECKING:
         *_interpolation.__all__,
         *_kinematics.__all__,
         *_keyframes.__all__,
+        *_symmetry.__all__,
     ]

@@ -89,7 +89,8 @@ extern const GufuncTable conversion_gufuncs;
 extern const GufuncTable euler_gufuncs;
 extern const GufuncTable interpolation_gufuncs;
 extern const GufuncTable kinematics_gufuncs;
-extern const GufuncTable testing_gufuncs;
 extern const GufuncTable keyframes_gufuncs;
+extern const GufuncTable symmetry_gufuncs;
+extern const GufuncTable testing_gufuncs;
 
 }  // namespace qio
