@@ -5,6 +5,7 @@ py.install_sources(
   '_docstrings.py',
   '_euler.py',
   '_interpolation.py',
+  '_keyframes.py',
   '_kinematics.py',
   '_notation.py',
   '_quaternion.py',
@@ -12,7 +13,6 @@ py.install_sources(
   '_symmetry.py',
   '_validation.py',
   '_gufuncs.pyi',
-  '_keyframes.py',
   'py.typed',
   subdir: 'quaternio',
 )

@@ -1,6 +1,7 @@
 // The registration tables: one row per gufunc, filled by the family files
 // (algebra.cpp, rotation.cpp, conversions.cpp, euler.cpp, interpolation.cpp,
-// kinematics.cpp, testing.cpp) and read by module.cpp. A row names a kernel template and gives a docstring; its
+// kinematics.cpp, keyframes.cpp, symmetry.cpp, testing.cpp) and read by
+// module.cpp. A row names a kernel template and gives a docstring; its
 // signature, operand types and loops are derived from the kernel.
 #pragma once
 
