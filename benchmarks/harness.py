@@ -101,6 +101,9 @@ class Op:
     )
     takes_out: bool = True  # False: the function allocates its result (random)
     same_values: bool = True  # False: random draws, compared with quaternio's by shape only
+    # How quaternio's call reads where it is not a call of one function on the
+    # arguments (a class built and called, a tuple result taken apart).
+    text: str = ""
 
 
 @dataclass(frozen=True)
@@ -180,6 +183,8 @@ def quaternio_cell(op: Op, data: Inputs, out: Array | None) -> Cell:
 
 def call_text(op: Op, out: Array | None) -> str:
     """How quaternio's call reads: ``qn.to_euler(q, seq='ZYX', out=)``."""
+    if op.text:
+        return op.text
     function: Callable[..., Any] = op.function
     fixed: tuple[Any, ...] = ()
     named: Mapping[str, Any] = {}

@@ -108,6 +108,7 @@ def _hold_scipy(d: Data) -> SimpleNamespace:
         r1=rotation(d.q1),
         xyzw_raw=qn.to_xyzw(d.q_raw),  # SciPy's layout of normalize's input
         keys=rotation(keys),
+        keyframe_rotations=rotation(d.keyframes),
         key_times=np.arange(2 * pairs),
         at=2 * np.arange(pairs) + d.t,
     )
@@ -175,6 +176,12 @@ SCIPY = Peer(
         "angular_velocity": (
             Call(
                 "(rp.inv() * rq).as_rotvec() / dt", lambda s: (s.rp.inv() * s.rq).as_rotvec() / s.dt
+            ),
+        ),
+        "Slerp": (
+            Call(
+                "Slerp(keyframe_times, keyframes)(times)",
+                lambda s: Slerp(s.keyframe_times, s.keyframe_rotations)(s.times),
             ),
         ),
     },

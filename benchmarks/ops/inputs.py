@@ -22,6 +22,9 @@ SEED = 20240601
 SLERP_T = 0.375
 
 DT = 0.01  # integrate's step: a 100 Hz gyroscope
+KEYFRAMES = 1000  # the keyframes of the keyframe interpolators (fewer for small N)
+# The fields that are not one value per item: first() keeps them whole.
+_NOT_PER_ITEM = ("n", "q1", "t", "dt", "keyframe_times", "keyframes")
 
 QUATERNIONS = ("p", "q", "q_raw", "q_near", "q1", "half_rotvec")  # the fields that are quaternions
 
@@ -45,6 +48,9 @@ class Data:
     euler: Array  # intrinsic z-y'-x'' angles (yaw, pitch, roll) of q (N, 3)
     t: float  # slerp's parameter, one for all pairs
     omega: Array  # angular velocities (N, 3), radians per unit of time
+    keyframe_times: Array  # K keyframe times 0, 1, ..., K − 1 (K,)
+    keyframes: Array  # K unit quaternions (K, 4), each within 1 radian of the one before
+    times: Array  # N times within the keyframes' (N,)
     dt: float  # the time step of integrate and angular_velocity, one for all items
 
     @property
@@ -53,7 +59,7 @@ class Data:
 
     def first(self) -> Data:
         """The first item alone: (4,), (3,) and (3, 3) arrays and a NumPy scalar angle."""
-        batched = {k: v[0] for k, v in vars(self).items() if k not in ("n", "q1", "t", "dt")}
+        batched = {k: v[0] for k, v in vars(self).items() if k not in _NOT_PER_ITEM}
         return replace(self, n=1, **batched)
 
     def held_as(self, wrap: Any, **extra: Any) -> SimpleNamespace:
@@ -84,6 +90,12 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
     # the arc: in float32, libraries computing in float64 would then differ by a sign.
     near = np.where(np.sum(p * q, axis=-1, keepdims=True) < 0, -q, q) + 1e-3 * p
     q_near = near / np.linalg.norm(near, axis=-1, keepdims=True)
+    # A smooth path: each keyframe turned from the one before by up to a radian.
+    k = max(2, min(KEYFRAMES, n // 10))
+    steps = qn.from_rotvec(unit(rng, k - 1, 3) * rng.uniform(0, 1, (k - 1, 1)))
+    keyframes = [unit(rng, 1, 4)[0]]
+    for step in steps:
+        keyframes.append(qn.mul(keyframes[-1], step))
     return Data(
         n=n,
         p=cast(p),
@@ -101,4 +113,7 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
         t=SLERP_T,
         omega=cast(rng.standard_normal((n, 3))),
         dt=DT,
+        keyframe_times=np.arange(k, dtype=np.float64),
+        keyframes=cast(keyframes),
+        times=rng.uniform(0, k - 1, n),
     )
