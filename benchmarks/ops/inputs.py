@@ -114,6 +114,6 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
         omega=cast(rng.standard_normal((n, 3))),
         dt=DT,
         keyframe_times=np.arange(k, dtype=np.float64),
-        keyframes=cast(keyframes),
+        keyframes=cast(np.array(keyframes)),
         times=rng.uniform(0, k - 1, n),
     )
