@@ -18,8 +18,10 @@ from typing import TYPE_CHECKING
 
 # The module functions, one private module per family (each lists its own in __all__).
 from . import _algebra, _conversions, _euler, _rotation
+from . import _estimation
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
+from ._estimation import *  # noqa: F403
 from ._euler import *  # noqa: F403
 from ._quaternion import Quaternion as Quaternion  # `as`: re-exported, for type checkers
 from ._quaternion import i as i
@@ -42,4 +44,5 @@ if not TYPE_CHECKING:
         *_rotation.__all__,
         *_conversions.__all__,
         *_euler.__all__,
+        *_estimation.__all__,
     ]

@@ -88,5 +88,6 @@ extern const GufuncTable rotation_gufuncs;
 extern const GufuncTable conversion_gufuncs;
 extern const GufuncTable euler_gufuncs;
 extern const GufuncTable testing_gufuncs;
+extern const GufuncTable estimation_gufuncs;
 
 }  // namespace qio
