@@ -17,7 +17,14 @@ specification in ``twins.py``) and adds only what cannot be read off them:
   naming all the gufunc's inputs in order, and ``dimensions`` the named core
   dimensions that the fixed arguments fix (``n = len(seq)``);
 * ``sizes``: the sizes of named core dimensions worth trying, where the
-  function does not take them all.
+  function does not take them all;
+* ``accepts``: the core shape an operand has for the function where it is not
+  the gufunc's (``mean`` takes ``q`` of shape ``(..., 4)`` and makes the axes it
+  averages over the gufunc's ``n``; its weights broadcast, a scalar too): the
+  shape its messages name and the bad values it is tested with;
+* ``refuses``: for values the function refuses although their shapes are
+  right (negative weights), the pattern of its ValueError; the tests that
+  draw values where it may happen then expect that error.
 
 Everything else is derived: the operand names from the function's positional
 parameters, which of them may be left out (a default of None), whether it takes
@@ -255,6 +262,9 @@ class Row:
     inputs: tuple[str, ...] = ()  # the gufunc's inputs by name, where constants are among them
     dimensions: Mapping[str, int] = field(default_factory=dict)  # named dimensions fixed
     sizes: tuple[int, ...] = (3, 1, 0)  # the sizes of named dimensions worth trying
+    accepts: Mapping[str, Core] = field(default_factory=dict)  # the function's own core shapes
+    # operands by name (float64) -> the pattern of the ValueError for refused values, or None
+    refuses: Callable[[Mapping[str, Array]], str | None] | None = None
 
     @property
     def name(self) -> str:
@@ -405,7 +415,8 @@ class Row:
 
     def accepted_shapes(self, operand: str) -> str:
         """How the library's messages name the shapes ``operand`` may have."""
-        cores = [dict(self.form)[operand], *([self.also[operand]] if operand in self.also else [])]
+        own = self.accepts.get(operand, dict(self.form)[operand])
+        cores = [own, *([self.also[operand]] if operand in self.also else [])]
         return " or ".join(shape_text(c) for c in cores)
 
 
@@ -485,6 +496,100 @@ GEOMETRY_ROWS = [
     ),
 ]
 
+# ---------------------------------------------------------------- estimation
+
+
+# Non-negative weights (the first n of eight draws: n is at most 3 here).
+WEIGHTS = Domain((8,), lambda w, core: np.abs(w[..., : core[0]]))
+
+
+def _negative_weights(args: Mapping[str, Array]) -> str | None:
+    weights = args.get("weights")
+    with np.errstate(invalid="ignore"):
+        negative = weights is not None and bool(np.any(np.asarray(weights) < 0))
+    return r"^weights must not be negative$" if negative else None
+
+
+def _near_sign_change(q: Array, size: Any) -> Any:
+    # Canonical (w >= 0): where w is within the rounding the result may have (as
+    # large as float32's), either sign is right, so anything goes.
+    return np.abs(q[..., :1]) <= 1e-5 * size
+
+
+def _mean_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The eigenvector of the largest eigenvalue, to rounding of ‖M‖ over the gap
+    # to the next one (M from unit quaternions and non-negative weights).
+    q, w = args["q"], args.get("weights")
+    if w is None:
+        w = np.ones(q.shape[:-1])
+    shape = np.broadcast_shapes(q.shape[:-1], w.shape)
+    with np.errstate(all="ignore"):
+        u = twins.normalize(np.broadcast_to(q, (*shape, 4)))
+        w = np.broadcast_to(w, shape)
+        m = np.einsum("...n,...ni,...nj->...ij", w / np.max(np.abs(w), -1, keepdims=True), u, u)
+        values = np.linalg.eigvalsh(np.where(np.isfinite(m), m, 0))
+        size = 4 + 8 * values[..., -1] / (values[..., -1] - values[..., -2])
+    size = np.nan_to_num(size, nan=np.inf, posinf=np.inf)[..., None]
+    return [np.where(_near_sign_change(results[0], size), np.inf, size)]
+
+
+def _align_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The eigenvector to rounding of B (Σ w |a||b|) over the gap of Davenport's
+    # matrix, 2 (s2 + s3); with one pair or an infinite weight (the shortest arc,
+    # then a turn) to the sums' rounding over the length of (sines, cosines),
+    # roughly: both as the product's size over its gap. rssd: the rounding of the
+    # residuals, Σ w (|a| + |b|)², over 2 rssd, or that square root where rssd is
+    # small, times the rotation's condition.
+    a, b, w = args["a"], args["b"], args.get("weights")
+    if w is None:
+        w = np.ones(a.shape[-2:-1])
+    shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], w.shape)
+    a, b, w = np.broadcast_to(a, (*shape, 3)), np.broadcast_to(b, (*shape, 3)), np.broadcast_to(w, shape)
+    infinite = np.isinf(w).any(axis=-1)
+    with np.errstate(all="ignore"):
+        w = np.where(np.isinf(w), 0, w)
+        la, lb = np.linalg.norm(a, axis=-1), np.linalg.norm(b, axis=-1)
+        size = np.sum(w * la * lb, axis=-1)
+        big = np.einsum("...n,...ni,...nj->...ij", w, a, b)
+        s = np.linalg.svd(np.where(np.isfinite(big), big, 0), compute_uv=False)
+        d = np.sign(np.linalg.det(np.where(np.isfinite(big), big, 0)))
+        gap = s[..., 1] + d * s[..., 2]
+        condition = 4 + 8 * size / gap
+        condition = np.where(shape[-1] == 1, 4.0, condition)
+        # An infinite weight: the turn about the primary vector, whose condition
+        # this does not know; anything goes there (test_estimation.py checks it).
+        condition = np.where(infinite, np.inf, condition)
+        condition = np.nan_to_num(condition, nan=np.inf, posinf=np.inf)
+        residuals = np.sqrt(np.sum(w * (la + lb) ** 2, axis=-1))
+    q_size = condition[..., None]
+    q_size = np.where(_near_sign_change(results[0], q_size), np.inf, q_size)
+    return [q_size, (residuals * condition)[..., None]]
+
+
+ESTIMATION_ROWS = [
+    Row(
+        qn.mean,
+        _gufuncs.mean,
+        twins.mean,
+        bound=_mean_bound,
+        domain={"weights": WEIGHTS},
+        fixed={"axis": -1},
+        sizes=(3, 1),
+        accepts={"q": (4,), "weights": ()},
+        refuses=_negative_weights,
+    ),
+    Row(
+        qn.align_vectors,
+        _gufuncs.align_vectors,
+        twins.align_vectors,
+        bound=_align_bound,
+        domain={"weights": WEIGHTS},
+        fixed={"return_sensitivity": False},
+        sizes=(3, 1),
+        refuses=_negative_weights,
+    ),
+]
+
 ROWS: dict[str, Row] = {
     row.name: row
     for row in [
@@ -561,6 +666,7 @@ ROWS: dict[str, Row] = {
         Row(qn.from_mrp, _gufuncs.from_mrp, twins.from_mrp),
         Row(qn.to_mrp, _gufuncs.to_mrp, twins.to_mrp),
         *GEOMETRY_ROWS,
+        *ESTIMATION_ROWS,
     ]
 }
 NAMES = sorted(ROWS)
@@ -630,7 +736,7 @@ def bad_operands(row: Row, operand: str, value: Array) -> Iterator[tuple[str, An
     ``value`` is a valid value for it (one item); each bad value is to be passed
     in its place, the other operands valid.
     """
-    core = dict(row.form)[operand]
+    core = row.accepts.get(operand, dict(row.form)[operand])
     must = rf"^{operand} must"
     if core and isinstance(core[-1], int):
         wrong = np.ones((2, *value.shape[:-1], core[-1] + 1))

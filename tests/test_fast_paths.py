@@ -74,6 +74,12 @@ def test_module_functions_on_one_item_match_the_gufunc(rng, name, dtype):
             if trial % 2:
                 args = [sprinkle(rng, a, dtype) for a in args]
             args = [np.asarray(a, dtype=dtype) for a in args]
+            if row.refuses is not None and (
+                pattern := row.refuses(dict(zip(row.operands, args, strict=True)))
+            ):  # values the function refuses (negative weights): the gufunc gives NaN
+                with pytest.raises(ValueError, match=pattern):
+                    row.call(*args)
+                continue
             # The gufunc on a batch of one, then the batch axis dropped, is the reference.
             batch = [a[np.newaxis] for a in args]
             expected = ufunc_item(row.call_gufunc, batch)

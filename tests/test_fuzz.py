@@ -426,6 +426,12 @@ def _check_agreement(call: Call, got: tuple[Any, ...], expected: tuple[np.ndarra
 def test_agrees_with_its_twin(name, data):
     call = data.draw(calls(name), label="call")
     before = [np.asarray(a).tobytes() for a in call.operands]
+    if call.row.refuses is not None:  # values the function refuses (negative weights)
+        named = {n: np.asarray(a, dtype=F64) for (n, _), a in zip(call.form, call.operands, strict=True)}
+        if (pattern := call.row.refuses(named)) is not None:
+            with pytest.raises(ValueError, match=pattern):
+                _invoke(call)
+            return
     expected = _twin(call)
 
     got = _invoke(call)

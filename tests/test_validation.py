@@ -259,12 +259,13 @@ def test_batches_that_do_not_broadcast_are_named(rng, name):
     names = ", ".join(row.operands[:-1]) + " and " + row.operands[-1]
     shapes = re.escape(", ".join(str(a.shape) for a in args))
     pattern = rf"^{names} do not broadcast together: shapes {shapes}$"
-    out = np.full(np.shape(row.call(*[a[:1] for a in args])), 7.0)
     cases = [("no out=", lambda: row.call(*args), ValueError, pattern)]
-    if row.takes_out:
+    if row.takes_out:  # (one result: a function with several takes no out=)
+        out = np.full(np.shape(row.call(*[a[:1] for a in args])), 7.0)
         cases.append(("out=", lambda: row.call(*args, out=out), ValueError, pattern))
     check_all(cases)
-    assert (out == 7.0).all()
+    if row.takes_out:
+        assert (out == 7.0).all()
 
 
 @pytest.mark.skipif(np.dtype(np.longdouble).itemsize <= 8, reason="long double is double here")

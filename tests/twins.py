@@ -766,3 +766,117 @@ def approx_equal(p: Array, q: Array, atol: Array | None = None, degrees: bool = 
         atol = np.deg2rad(atol)
     theta = angle_between(p.astype(np.float64), q.astype(np.float64))
     return np.asarray(theta < atol)
+
+
+# ---------------------------------------------------------------- estimation
+
+
+def _unit_exponent(x: Array, axis: tuple[int, ...]) -> Array:
+    """e, the exponent of the largest |x| over ``axis`` (kept), so that x 2^-e has
+    its largest in [1, 2); 0 where that is zero, infinite or NaN (NaN entries are
+    passed over, an infinite one is not)."""
+    with np.errstate(invalid="ignore"):
+        largest = np.max(np.where(np.isnan(x), 0, np.abs(x)), axis=axis, keepdims=True, initial=0)
+    usable = np.isfinite(largest) & (largest != 0)
+    return np.where(usable, np.frexp(np.where(usable, largest, 1))[1] - 1, 0)
+
+
+def _weighted_outer(w: Array, a: Array, b: Array) -> Array:
+    """Σ_n w_n a_n b_nᵀ over the second to last axis, in the arrays' dtype."""
+    return np.einsum("...n,...ni,...nj->...ij", w, a, b)
+
+
+def mean(q: Array, weights: Array | None = None, axis: int = -1) -> Array:
+    """The canonical eigenvector of the largest eigenvalue of M = Σ w q̂ q̂ᵀ (NumPy's
+    eigh), over the last batch axis (the registry's ``axis=-1``).
+
+    The weights are scaled by a power of two to a largest of [1, 2). NaN: a
+    negative or infinite weight, all weights zero, a zero or infinite q (which
+    normalize makes NaN), NaN anywhere.
+    """
+    assert axis == -1
+    if weights is None:
+        weights = np.ones(q.shape[:-1], dtype=q.dtype)
+    shape = np.broadcast_shapes(q.shape[:-1], weights.shape)
+    q, w = np.broadcast_to(q, (*shape, 4)), np.broadcast_to(weights, shape)
+    u = normalize(q)
+    refused = np.any((w < 0) | np.isinf(w), axis=-1)
+    k = np.ldexp(w, -_unit_exponent(w, (-1,)))
+    m = _weighted_outer(k, u, u)
+    trace = np.trace(m, axis1=-2, axis2=-1)
+    bad = refused | (trace == 0) | ~np.isfinite(m).all(axis=(-2, -1))
+    m = np.where(bad[..., None, None], np.eye(4, dtype=q.dtype), m)
+    _, vectors = np.linalg.eigh(m)
+    v = canonical(vectors[..., :, -1])
+    return np.where(bad[..., None], _constant(v, np.nan), v)
+
+
+def _versor(axis: list[Array], angle: Array) -> Array:
+    """(cos θ/2, sin θ/2 û) for a unit û; all NaN where û is NaN."""
+    c, s = np.cos(angle / 2), np.sin(angle / 2)
+    return _stack([np.where(np.isnan(axis[0]), axis[0], c), *[u * s for u in axis]])
+
+
+def align_vectors(
+    a: Array, b: Array, weights: Array | None = None, return_sensitivity: bool = False
+) -> tuple[Array, Array]:
+    """Kabsch's rotation from NumPy's SVD of B = Σ w a bᵀ (U diag(1, 1, det) Vᵀ, its
+    quaternion by from_matrix), canonical; with one pair or one infinite weight the
+    shortest arc from the primary b to its a, then the turn about a by
+    atan2(Σ w (c × a)·â, Σ w (c·a − (c·â)(a·â))) over the others (c = the rotated b);
+    rssd = √(Σ w ‖a − q b q⁻¹‖²), infinite weights counting 0.
+
+    The weights, the a and the b are scaled by powers of two (largest finite
+    weight, largest |component| of a, of b: to [1, 2)) for B; a and b by one
+    common power for the residuals. NaN: a negative weight, more than one
+    infinite weight, B = 0 (no pair counts), non-finite B, NaN anywhere.
+    """
+    assert not return_sensitivity
+    dtype = a.dtype
+    if weights is None:
+        weights = np.ones(a.shape[-2:-1], dtype=dtype)
+    shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], weights.shape)
+    a, b = np.broadcast_to(a, (*shape, 3)), np.broadcast_to(b, (*shape, 3))
+    w = np.broadcast_to(weights, shape)
+    n = shape[-1]
+    infinite = np.isinf(w)
+    count = infinite.sum(axis=-1)
+    negative = np.any(w < 0, axis=-1)
+    fixed = (count == 1) | (n == 1)
+    ew = _unit_exponent(np.where(infinite, 0, w), (-1,))
+    ea, eb = _unit_exponent(a, (-2, -1)), _unit_exponent(b, (-2, -1))
+    ev = _unit_exponent(np.concatenate([a, b], axis=-1), (-2, -1))
+    ws, sa, sb = np.ldexp(w, -ew), np.ldexp(a, -ea), np.ldexp(b, -eb)
+    # The general case.
+    big_b = _weighted_outer(ws, sa, sb)
+    nothing = (big_b == 0).all(axis=(-2, -1)) & ~fixed
+    usable = np.isfinite(big_b).all(axis=(-2, -1)) & ~nothing
+    u, _, vt = np.linalg.svd(np.where(usable[..., None, None], big_b, np.eye(3, dtype=dtype)))
+    d = np.sign(np.linalg.det(u @ vt))
+    u[..., :, 2] *= d[..., None]
+    general = canonical(from_matrix(u @ vt))
+    general = np.where(usable[..., None], general, _constant(general, np.nan))
+    # One pair, or one infinite weight.
+    p = np.where(count == 1, np.argmax(infinite, axis=-1), 0)[..., None, None]
+    ap = np.take_along_axis(a, p, axis=-2)[..., 0, :]
+    bp = np.take_along_axis(b, p, axis=-2)[..., 0, :]
+    first = from_two_vectors(bp, ap)
+    axis = _direction(_parts(ap))
+    secondary = np.where(np.arange(n) == p[..., 0], _constant(ws, 0), ws)
+    c = _parts(rotate(first[..., None, :], sb))
+    sa_ = _parts(sa)
+    axis_ = [x[..., None] for x in axis]
+    sines = _dot(_cross(c, sa_), axis_)
+    cosines = _dot(c, sa_) - _dot(c, axis_) * _dot(sa_, axis_)
+    phi = np.arctan2(np.sum(secondary * sines, axis=-1), np.sum(secondary * cosines, axis=-1))
+    special = canonical(mul(_versor(axis, phi), first))
+    q = np.where(fixed[..., None], special, general)
+    undefined = negative | (count > 1) | (n == 0)
+    q = np.where(undefined[..., None], _constant(q, np.nan), q)
+    # The residuals.
+    wr = np.where(infinite, _constant(ws, 0), ws)
+    residual = np.ldexp(a, -ev) - rotate(q[..., None, :], np.ldexp(b, -ev))
+    ssd = np.sum(wr * np.sum(residual * residual, axis=-1), axis=-1)
+    ew, ev = ew[..., 0], ev[..., 0, 0]  # rssd = √(ssd 2^ew) 2^ev
+    rssd = np.ldexp(np.sqrt(np.ldexp(ssd, ew % 2)), ew // 2 + ev)
+    return q, np.where(undefined | nothing, _constant(rssd, np.nan), rssd)

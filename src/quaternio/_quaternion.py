@@ -21,7 +21,7 @@ from typing import Any, SupportsIndex, overload
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike
 
-from . import _algebra, _conversions, _euler, _rotation
+from . import _algebra, _conversions, _estimation, _euler, _rotation
 from ._gufuncs import QuaternionBase
 from ._notation import format_quaternion, parse_quaternion
 from ._validation import (
@@ -264,6 +264,42 @@ class Quaternion(QuaternionBase):
         True
         """
         return cls._wrap(_rotation.from_two_vectors(a, b))
+
+    @classmethod
+    def align_vectors(
+        cls,
+        a: ArrayLike,
+        b: ArrayLike,
+        weights: ArrayLike | None = None,
+        return_sensitivity: bool = False,
+    ) -> tuple[Any, ...]:
+        """The rotation that best maps ``b`` onto ``a``, with its rssd (and sensitivity).
+
+        ``(Quaternion, rssd)`` or ``(Quaternion, rssd, sensitivity)``, as SciPy's
+        ``Rotation.align_vectors``; see :func:`quaternio.align_vectors`.
+
+        Parameters
+        ----------
+        a, b : array_like, shape (..., n, 3)
+            Target vectors and the vectors to rotate onto them.
+        weights : array_like, shape (..., n), optional
+            Non-negative weights; equal by default.
+        return_sensitivity : bool, optional
+            Also return the sensitivity matrix.
+
+        Returns
+        -------
+        tuple
+            The rotation as a Quaternion, then the arrays rssd (and sensitivity).
+
+        Examples
+        --------
+        >>> q, rssd = Quaternion.align_vectors([[0, 1, 0]], [[1, 0, 0]])
+        >>> bool(np.allclose(q.rotate([1, 0, 0]), [0, 1, 0]))
+        True
+        """
+        q, *rest = _estimation.align_vectors(a, b, weights, return_sensitivity)
+        return (cls._wrap(q), *rest)
 
     @classmethod
     def look_at(
@@ -738,6 +774,31 @@ class Quaternion(QuaternionBase):
         return _scalar_or_array(
             np.asarray(_rotation.angle_between(self._q, array, degrees=degrees))
         )
+
+    def mean(
+        self, weights: ArrayLike | None = None, axis: int | tuple[int, ...] | None = None
+    ) -> Quaternion:
+        """The chordal L2 mean of this batch of rotations; see :func:`quaternio.mean`.
+
+        Parameters
+        ----------
+        weights : array_like, optional
+            Non-negative weights, broadcast against the batch shape.
+        axis : int or tuple of int, optional
+            The batch axes to average over; all of them by default.
+
+        Returns
+        -------
+        Quaternion
+            Of the batch axes not averaged over.
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle([0, 0, 1], [10, 30], degrees=True)
+        >>> q.mean().approx_equal(Quaternion.from_axis_angle([0, 0, 1], 20, degrees=True))
+        True
+        """
+        return type(self)._wrap(_estimation.mean(self._q, weights, axis))
 
     def approx_equal(
         self, other: Quaternion | ArrayLike, atol: float | None = None, degrees: bool = False

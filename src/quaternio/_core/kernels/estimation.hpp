@@ -115,6 +115,15 @@ template <class T> inline Quat<T> top_vector(const Decomposition<T>& e, int k)
 
 }  // namespace eigen
 
+// The sums and the eigenproblem are computed in double for float input too:
+// forming M or B in float would round away what the eigenvector is sensitive
+// to (B of two nearly parallel pairs, s2 << s1, keeps its s2 only in double),
+// and the cost is the same for one item. Results are rounded once at the end.
+using Wide = double;
+template <class T> inline Quat<Wide> wide(const Quat<T>& q) { return {Wide(q.w), Wide(q.x), Wide(q.y), Wide(q.z)}; }
+template <class T> inline Vec3<Wide> wide(const Vec3<T>& v) { return {Wide(v.x), Wide(v.y), Wide(v.z)}; }
+template <class T> inline Quat<T> narrow(const Quat<Wide>& q) { return {T(q.w), T(q.x), T(q.y), T(q.z)}; }
+
 // ---------------------------------------------------------------- the mean
 
 // The chordal L2 mean of rotations (Markley, Cheng, Crassidis and Oshman, J.
@@ -131,35 +140,35 @@ template <class T> inline Quat<T> top_vector(const Decomposition<T>& e, int k)
 template <class T> inline void mean(const Rows<Quat<T>>& q, const Rows<T>& w, Quat<T>& r)
 {
     const npy_intp n = q.size();
-    Bits<T> largest_weight = 0;
+    Bits<Wide> largest_weight = 0;
     bool refused = false;
     for (npy_intp i = 0; i < n; ++i) {
-        const T wi = w[i];
+        const Wide wi = w[i];
         largest_weight = larger(largest_weight, magnitude_or_zero(wi));
         refused = refused || (!is_nan(wi) && order_key(wi) < 0) || is_infinite(wi);
     }
-    const T factor = unit_binade_factor<T>(largest_weight);
-    T m[10] = {};  // the upper triangle of M, row by row
+    const Wide factor = unit_binade_factor<Wide>(largest_weight);
+    Wide m[10] = {};  // the upper triangle of M, row by row
     for (npy_intp i = 0; i < n; ++i) {
-        Quat<T> u;
-        normalize(q[i], u);
-        const T k = w[i] * factor;
-        const T c[4] = {u.w, u.x, u.y, u.z};
+        Quat<Wide> u;
+        normalize(wide(q[i]), u);
+        const Wide k = w[i] * factor;
+        const Wide c[4] = {u.w, u.x, u.y, u.z};
         int index = 0;
         for (int a = 0; a < 4; ++a) {
-            const T ka = k * c[a];
+            const Wide ka = k * c[a];
             for (int b = a; b < 4; ++b) m[index++] += ka * c[b];
         }
     }
-    Mat4<T> full;
+    Mat4<Wide> full;
     int index = 0;
     for (int a = 0; a < 4; ++a)
         for (int b = a; b < 4; ++b) full.m[a][b] = full.m[b][a] = m[index++];
-    const T trace = m[0] + m[4] + m[7] + m[9];
-    const eigen::Decomposition<T> e = eigen::jacobi(full);
-    const Quat<T> v = eigen::top_vector(e, eigen::largest(e));
-    const T k = one_or_invalid<T>(refused || is_zero(trace));
-    r = {v.w * k, v.x * k, v.y * k, v.z * k};
+    const Wide trace = m[0] + m[4] + m[7] + m[9];
+    const eigen::Decomposition<Wide> e = eigen::jacobi(full);
+    const Quat<Wide> v = eigen::top_vector(e, eigen::largest(e));
+    const Wide k = one_or_invalid<Wide>(refused || is_zero(trace));
+    r = narrow<T>({v.w * k, v.x * k, v.y * k, v.z * k});
 }
 
 // ---------------------------------------------------------------- alignment
@@ -221,98 +230,98 @@ template <class T> struct Alignment {
 // one infinite weight, B = 0 (no weight, or nothing to align: every rotation
 // is optimal), a zero or infinite primary vector. NaN input gives NaN.
 template <class T>
-inline Alignment<T> align(const Rows<Vec3<T>>& a, const Rows<Vec3<T>>& b, const Rows<T>& w, bool with_sensitivity)
+inline Alignment<Wide> align(const Rows<Vec3<T>>& a, const Rows<Vec3<T>>& b, const Rows<T>& w, bool with_sensitivity)
 {
     const npy_intp n = a.size();
-    Bits<T> wmax = 0, amax = 0, bmax = 0;
+    Bits<Wide> wmax = 0, amax = 0, bmax = 0;
     bool negative = false;
     int infinite = 0;
     npy_intp primary = 0;
-    T wsum_scaled = T(0);
+    Wide wsum_scaled = Wide(0);
     for (npy_intp i = 0; i < n; ++i) {
-        const T wi = w[i];
+        const Wide wi = Wide(w[i]);
         const bool inf_i = is_infinite(wi);
         negative = negative || (!is_nan(wi) && order_key(wi) < 0);
         infinite += int(inf_i);
         primary = select(inf_i, i, primary);
-        wmax = larger(wmax, select(inf_i, Bits<T>(0), magnitude_or_zero(wi)));
-        amax = larger(amax, max_magnitude(a[i]));
-        bmax = larger(bmax, max_magnitude(b[i]));
+        wmax = larger(wmax, select(inf_i, Bits<Wide>(0), magnitude_or_zero(wi)));
+        amax = larger(amax, max_magnitude(wide(a[i])));
+        bmax = larger(bmax, max_magnitude(wide(b[i])));
     }
-    const T fw = unit_binade_factor<T>(wmax), fa = unit_binade_factor<T>(amax), fb = unit_binade_factor<T>(bmax);
-    const T fv = unit_binade_factor<T>(larger(amax, bmax));  // one scale for a and b: the residuals
+    const Wide fw = unit_binade_factor<Wide>(wmax), fa = unit_binade_factor<Wide>(amax), fb = unit_binade_factor<Wide>(bmax);
+    const Wide fv = unit_binade_factor<Wide>(larger(amax, bmax));  // one scale for a and b: the residuals
     const bool fixed = n == 1 || infinite == 1;
-    Alignment<T> r;
-    Mat3<T> bm = {};
+    Alignment<Wide> r;
+    Mat3<Wide> bm = {};
     if (!fixed) {
         for (npy_intp i = 0; i < n; ++i) {
-            const T wi = w[i] * fw;
+            const Wide wi = Wide(w[i]) * fw;
             wsum_scaled += wi;
-            const Vec3<T> ai = scale(a[i], fa), bi = scale(b[i], fb);
-            const T ac[3] = {ai.x * wi, ai.y * wi, ai.z * wi}, bc[3] = {bi.x, bi.y, bi.z};
+            const Vec3<Wide> ai = scale(wide(a[i]), fa), bi = scale(wide(b[i]), fb);
+            const Wide ac[3] = {ai.x * wi, ai.y * wi, ai.z * wi}, bc[3] = {bi.x, bi.y, bi.z};
             for (int x = 0; x < 3; ++x)
                 for (int y = 0; y < 3; ++y) bm.m[x][y] += ac[x] * bc[y];
         }
-        const eigen::Decomposition<T> e = eigen::jacobi(davenport(bm));
+        const eigen::Decomposition<Wide> e = eigen::jacobi(davenport(bm));
         const int top = eigen::largest(e);
         r.q = eigen::top_vector(e, top);
         if (with_sensitivity) {
-            const T values[4] = {e.values[0], e.values[1], e.values[2], e.values[3]};
-            const T l1 = choose(top, values);
-            T s[3], zeta = T(1) / T(8);
+            const Wide values[4] = {e.values[0], e.values[1], e.values[2], e.values[3]};
+            const Wide l1 = choose(top, values);
+            Wide s[3], zeta = Wide(1) / Wide(8);
             for (int k = 0, j = 0; k < 4; ++k) {
                 if (k == top) continue;
-                s[j++] = (l1 + values[k]) / T(2);
+                s[j++] = (l1 + values[k]) / Wide(2);
                 zeta *= l1 - values[k];
             }
-            const T kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0];
+            const Wide kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0];
             // mean(w) / zeta in the original units: B was multiplied by fw fa fb,
             // zeta by its cube, kappa and B B^T by its square, sum w by fw.
-            const T k = wsum_scaled / T(n) / zeta * fa * fb;
+            const Wide k = wsum_scaled / Wide(n) / zeta * fa * fb;
             for (int x = 0; x < 3; ++x)
                 for (int y = 0; y < 3; ++y) {
-                    const T bbt = bm.m[x][0] * bm.m[y][0] + bm.m[x][1] * bm.m[y][1] + bm.m[x][2] * bm.m[y][2];
-                    r.sensitivity.m[x][y] = k * (select(x == y, kappa, T(0)) + bbt);
+                    const Wide bbt = bm.m[x][0] * bm.m[y][0] + bm.m[x][1] * bm.m[y][1] + bm.m[x][2] * bm.m[y][2];
+                    r.sensitivity.m[x][y] = k * (select(x == y, kappa, Wide(0)) + bbt);
                 }
         }
     } else {
         const npy_intp p = select(infinite == 1, primary, npy_intp(0));
-        Quat<T> first;
-        from_two_vectors(b[p], a[p], first);  // which scales them itself
-        const Vec3<T> axis = direction(a[p]);
-        T sin_sum = T(0), cos_sum = T(0);
+        Quat<Wide> first;
+        from_two_vectors(wide(b[p]), wide(a[p]), first);  // which scales them itself
+        const Vec3<Wide> axis = direction(wide(a[p]));
+        Wide sin_sum = Wide(0), cos_sum = Wide(0);
         for (npy_intp i = 0; i < n; ++i) {
-            const T wi = select(i == p, T(0), w[i] * fw);
-            Vec3<T> c;
-            const Vec3<T> ai = scale(a[i], fa);
-            rotate(first, scale(b[i], fb), c);
+            const Wide wi = select(i == p, Wide(0), Wide(w[i]) * fw);
+            Vec3<Wide> c;
+            const Vec3<Wide> ai = scale(wide(a[i]), fa);
+            rotate(first, scale(wide(b[i]), fb), c);
             sin_sum += wi * dot(cross(c, ai), axis);
             cos_sum += wi * (dot(c, ai) - dot(c, axis) * dot(ai, axis));
         }
-        const Quat<T> turn = versor(axis, std::atan2(sin_sum, cos_sum));
-        Quat<T> q;
+        const Quat<Wide> turn = versor(axis, std::atan2(sin_sum, cos_sum));
+        Quat<Wide> q;
         mul(turn, first, q);
         canonical(q, r.q);
-        const T nan = with_sensitivity ? undefined<T>() : T(0);
+        const Wide nan = with_sensitivity ? undefined<Wide>() : Wide(0);
         for (int x = 0; x < 3; ++x)
             for (int y = 0; y < 3; ++y) r.sensitivity.m[x][y] = nan;
     }
     // The residuals, with a and b both scaled by fv and the weights by fw.
-    T ssd = T(0);
+    Wide ssd = Wide(0);
     for (npy_intp i = 0; i < n; ++i) {
-        const T wi = select(is_infinite(w[i]), T(0), w[i] * fw);
-        Vec3<T> c;
-        rotate(r.q, scale(b[i], fv), c);
-        const Vec3<T> ai = scale(a[i], fv);
-        const Vec3<T> d = {ai.x - c.x, ai.y - c.y, ai.z - c.z};
+        const Wide wi = select(is_infinite(Wide(w[i])), Wide(0), Wide(w[i]) * fw);
+        Vec3<Wide> c;
+        rotate(r.q, scale(wide(b[i]), fv), c);
+        const Vec3<Wide> ai = scale(wide(a[i]), fv);
+        const Vec3<Wide> d = {ai.x - c.x, ai.y - c.y, ai.z - c.z};
         ssd += wi * dot(d, d);
     }
-    const T undo_w = T(1) / fw, undo_v = T(1) / fv;  // powers of two
+    const Wide undo_w = Wide(1) / fw, undo_v = Wide(1) / fv;  // powers of two
     r.rssd = std::sqrt(ssd) * std::sqrt(undo_w) * undo_v;
     const bool nothing = !fixed && is_zero(bm.m[0][0]) && is_zero(bm.m[0][1]) && is_zero(bm.m[0][2]) &&
                          is_zero(bm.m[1][0]) && is_zero(bm.m[1][1]) && is_zero(bm.m[1][2]) &&
                          is_zero(bm.m[2][0]) && is_zero(bm.m[2][1]) && is_zero(bm.m[2][2]);
-    const T k = one_or_invalid<T>(n == 0 || negative || infinite > 1 || nothing);
+    const Wide k = one_or_invalid<Wide>(n == 0 || negative || infinite > 1 || nothing);
     r.q = {r.q.w * k, r.q.x * k, r.q.y * k, r.q.z * k};
     r.rssd *= k;
     for (int x = 0; x < 3; ++x)
@@ -324,9 +333,9 @@ inline Alignment<T> align(const Rows<Vec3<T>>& a, const Rows<Vec3<T>>& b, const 
 template <class T>
 inline void align_vectors(const Rows<Vec3<T>>& a, const Rows<Vec3<T>>& b, const Rows<T>& w, Quat<T>& q, T& rssd)
 {
-    const Alignment<T> r = align(a, b, w, false);
-    q = r.q;
-    rssd = r.rssd;
+    const Alignment<Wide> r = align(a, b, w, false);
+    q = narrow<T>(r.q);
+    rssd = T(r.rssd);
 }
 
 // (n,3),(n,3),(n)->(4),(),(3,3): the same and SciPy's sensitivity matrix.
@@ -334,10 +343,11 @@ template <class T>
 inline void align_vectors_sensitivity(const Rows<Vec3<T>>& a, const Rows<Vec3<T>>& b, const Rows<T>& w, Quat<T>& q,
                                       T& rssd, Mat3<T>& sensitivity)
 {
-    const Alignment<T> r = align(a, b, w, true);
-    q = r.q;
-    rssd = r.rssd;
-    sensitivity = r.sensitivity;
+    const Alignment<Wide> r = align(a, b, w, true);
+    q = narrow<T>(r.q);
+    rssd = T(r.rssd);
+    for (int x = 0; x < 3; ++x)
+        for (int y = 0; y < 3; ++y) sensitivity.m[x][y] = T(r.sensitivity.m[x][y]);
 }
 
 }  // namespace qio
