@@ -541,3 +541,59 @@ def angle_between(p: Any, q: Any) -> Mp:
 def approx_equal(p: Any, q: Any, atol: Any) -> Mp:
     """angle_between(p, q) < atol, as 1 or 0."""
     return mpmath.mpf(int(angle_between(p, q) < exact(atol)))
+
+
+# ---------------------------------------------------------------- estimation
+
+
+def _canonical(q: Sequence[Mp]) -> list[Mp]:
+    lead = next((c for c in q if c != 0), mpmath.mpf(1))
+    return [-c for c in q] if lead < 0 else list(q)
+
+
+@at_high_precision
+def mean(q: Any, weights: Any) -> Mp:
+    """The unit eigenvector (w ≥ 0) of the largest eigenvalue of Σ wᵢ q̂ᵢ q̂ᵢᵀ, from
+    mpmath's symmetric eigensolver at 60 digits."""
+    units = [normalize(item) for item in q]
+    w = exact(weights)
+    m = mpmath.matrix(4, 4)
+    for wi, u in zip(w, units, strict=True):
+        for i in range(4):
+            for j in range(4):
+                m[i, j] += wi * u[i] * u[j]
+    values, vectors = mpmath.eigsy(m)
+    k = max(range(4), key=lambda i: values[i])
+    return _canonical([vectors[i, k] for i in range(4)])
+
+
+@at_high_precision
+def _kabsch(a: Any, b: Any, weights: Any) -> list[list[Mp]]:
+    """R = U diag(1, 1, det U V) V of the SVD B = U S V of B = Σ w a bᵀ (Kabsch)."""
+    a, b, w = exact(a), exact(b), exact(weights)
+    big = mpmath.matrix(3, 3)
+    for wi, ai, bi in zip(w, a, b, strict=True):
+        for i in range(3):
+            for j in range(3):
+                big[i, j] += wi * ai[i] * bi[j]
+    u, _, v = mpmath.svd_r(big)
+    d = mpmath.det(u * v)
+    r = u * mpmath.diag([1, 1, d]) * v
+    return [[r[i, j] for j in range(3)] for i in range(3)]
+
+
+@at_high_precision
+def align_vectors(a: Any, b: Any, weights: Any) -> Mp:
+    """The quaternion (w ≥ 0) of Kabsch's rotation: SVD, not Davenport's matrix."""
+    return _canonical(from_matrix(_kabsch(a, b, weights)))
+
+
+@at_high_precision
+def align_vectors_rssd(a: Any, b: Any, weights: Any) -> Mp:
+    """√(Σ w ‖a − R b‖²) for Kabsch's R."""
+    r = _kabsch(a, b, weights)
+    total = mpmath.mpf(0)
+    for wi, ai, bi in zip(exact(weights), exact(a), exact(b), strict=True):
+        rb = [mpmath.fsum(r[i][j] * bi[j] for j in range(3)) for i in range(3)]
+        total += wi * mpmath.fsum((ai[i] - rb[i]) ** 2 for i in range(3))
+    return mpmath.sqrt(total)

@@ -563,7 +563,8 @@ def _align_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[An
         residuals = np.sqrt(np.sum(w * (la + lb) ** 2, axis=-1))
     q_size = condition[..., None]
     q_size = np.where(_near_sign_change(results[0], q_size), np.inf, q_size)
-    return [q_size, (residuals * condition)[..., None]]
+    rssd_size = np.nan_to_num(residuals * condition, nan=np.inf)  # 0 × inf: unknown
+    return [q_size, rssd_size[..., None]]
 
 
 ESTIMATION_ROWS = [

@@ -65,8 +65,13 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     angle                       1.25 /  2.00          1.42 /  2.01        3
     angle_between               1.94 /  4.09          2.27 /  3.54        6
     approx_equal                0                     0                   0
+    mean                        2.43 /  4.14†         0.50 /  0.50†       6 (f32: 1)
+    align_vectors               3.63 /  5.95†         0.50 /  0.50†       8 (f32: 1)
+    align_vectors rssd          19.66 / 67.84†        0.49 /  0.50†       100 (f32: 1)
 
-(* on 3000 samples, not 16000.)
+(* on 3000 samples, not 16000; † on 2000. The estimation kernels compute in
+double for float32 input too, so their float32 results are correctly rounded
+but for the rare double rounding: bound 1.)
 """
 
 from __future__ import annotations
@@ -881,6 +886,89 @@ GEOMETRY_CASES = [
     ),
 ]
 CASES += GEOMETRY_CASES
+
+
+# ---------------------------------------------------------------- estimation
+
+
+def sample_mean(rng, n, dtype, k=5):
+    """Sets of k rotations within 0.5 rad of a random centre, each of either sign and
+    a norm from 10^-3 to 10^3, with weights in [0.1, 2]: the largest eigenvalue
+    well apart from the next (the eigenvector's condition is their gap)."""
+    centre = rotations(rng, n, F64)
+    offsets = versors(rng.normal(size=(n * k, 3)), rng.uniform(0, 0.5, n * k)).reshape(n, k, 4)
+    q = hamilton(centre[:, None], offsets)
+    q *= rng.choice([-1.0, 1.0], (n, k, 1)) * 10.0 ** rng.uniform(-3, 3, (n, k, 1))
+    return q.astype(dtype), rng.uniform(0.1, 2, (n, k)).astype(dtype)
+
+
+def sample_align(rng, n, dtype, k=6, noise=0.1, noisy=0.5):
+    """k random vectors b (norms 1/3 .. 3) and a = R b plus noise of ``noise`` times
+    |b| (a fraction ``noisy`` of them; the others a = R b rounded), weights in [0.1, 2]; only
+    problems whose condition Σ w |a||b| / (s2 + s3) (the rotation's sensitivity to
+    rounding of B, s the singular values of B) is at most 8: the bound is in ULPs
+    times that (test_estimation.py tests ill-conditioned problems against SciPy)."""
+    m = 4 * n
+    b = rng.normal(size=(m, k, 3)) * 10.0 ** rng.uniform(-0.5, 0.5, (m, k, 1))
+    r = rotations(rng, m, F64)
+    a = hamilton_rotate(r, b)
+    size = np.linalg.norm(b, axis=-1, keepdims=True)
+    h = int(m * noisy)
+    a[:h] += noise * size[:h] * rng.normal(size=(h, k, 3))
+    w = rng.uniform(0.1, 2, (m, k))
+    big = np.einsum("...n,...ni,...nj->...ij", w, a, b)
+    s = np.linalg.svd(big, compute_uv=False)
+    total = np.sum(w * np.linalg.norm(a, axis=-1) * size[..., 0], axis=-1)
+    keep = np.flatnonzero(total / (s[:, 1] + np.sign(np.linalg.det(big)) * s[:, 2]) <= 8)
+    keep = np.sort(rng.permutation(keep)[:n])  # noisy ones first, as drawn
+    return a[keep].astype(dtype), b[keep].astype(dtype), w[keep].astype(dtype)
+
+
+def sample_align_noisy(rng, n, dtype):
+    """sample_align's noisy problems only: there rssd is the size of the noise."""
+    return sample_align(rng, n, dtype, noisy=1.0)
+
+
+def hamilton_rotate(q, v):
+    """q v q⁻¹ in float64 NumPy for unit q of shape (n, 4) and v of shape (n, k, 3)."""
+    p = np.concatenate([np.zeros(v.shape[:-1] + (1,)), v], axis=-1)
+    conj = q * np.array([1, -1, -1, -1])
+    return hamilton(hamilton(q[:, None], p), conj[:, None])[..., 1:]
+
+
+ESTIMATION_CASES = [
+    Case(
+        "mean",
+        sample_mean,
+        lambda q, w: qn.mean(q, w, axis=-1),
+        oracle.mean,
+        False,
+        {F64: 6, F32: 1},
+        "M summed in double from the normalized quaternions, cyclic Jacobi to "
+        "convergence: rounding of ‖M‖ over the gap of its two largest eigenvalues",
+    ),
+    Case(
+        "align_vectors",
+        sample_align,
+        lambda a, b, w: qn.align_vectors(a, b, w)[0],
+        oracle.align_vectors,
+        False,
+        {F64: 8, F32: 1},
+        "B summed in double, Davenport's K, cyclic Jacobi: rounding of Σ w|a||b| over "
+        "the gap 2(s2 + s3); half noise-free (then to rounding of the data)",
+    ),
+    Case(
+        "align_vectors rssd",
+        sample_align_noisy,
+        lambda a, b, w: qn.align_vectors(a, b, w)[1],
+        oracle.align_vectors_rssd,
+        False,
+        {F64: 100, F32: 1},
+        "the residuals a − R b summed directly: each rounded to eps |a|, which is "
+        "10 times the residual here (noise 0.1 |b|)",
+    ),
+]
+CASES += ESTIMATION_CASES
 BY_NAME = {case.name: case for case in CASES}
 
 

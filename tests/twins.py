@@ -868,7 +868,8 @@ def align_vectors(
     axis_ = [x[..., None] for x in axis]
     sines = _dot(_cross(c, sa_), axis_)
     cosines = _dot(c, sa_) - _dot(c, axis_) * _dot(sa_, axis_)
-    phi = np.arctan2(np.sum(secondary * sines, axis=-1), np.sum(secondary * cosines, axis=-1))
+    sine, cosine = np.sum(secondary * sines, axis=-1), np.sum(secondary * cosines, axis=-1)
+    phi = np.where((sine == 0) & (cosine == 0), _constant(sine, 0), np.arctan2(sine, cosine))
     special = canonical(mul(_versor(axis, phi), first))
     q = np.where(fixed[..., None], special, general)
     undefined = negative | (count > 1) | (n == 0)

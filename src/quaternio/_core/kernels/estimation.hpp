@@ -29,7 +29,8 @@ namespace eigen {
 // ||a|| (the one branch on a value: lanes will sweep until all lanes are done),
 // at most max_sweeps of them. The caller scales a to entries of order 1 (a
 // power of two, exact) so that no square over- or underflows. NaN entries give
-// NaN quietly.
+// NaN quietly (and infinite ones NaN with the invalid flag): all values and
+// vectors NaN.
 constexpr int max_sweeps = 12;
 
 template <class T> struct Decomposition {
@@ -84,7 +85,13 @@ template <class T> inline Decomposition<T> jacobi(Mat4<T> a)
                 }
             }
     }
-    for (int k = 0; k < 4; ++k) r.values[k] = a.m[k][k];
+    // A NaN (or infinite) entry stops the sweeps at once (no order to compare
+    // with) and makes everything NaN: total - total is 0 or NaN.
+    const T poison = total - total;
+    for (int k = 0; k < 4; ++k) {
+        r.values[k] = a.m[k][k] + poison;
+        for (int i = 0; i < 4; ++i) r.vectors[i][k] += poison;
+    }
     return r;
 }
 
@@ -298,7 +305,9 @@ inline Alignment<Wide> align(const Rows<Vec3<T>>& a, const Rows<Vec3<T>>& b, con
             sin_sum += wi * dot(cross(c, ai), axis);
             cos_sum += wi * (dot(c, ai) - dot(c, axis) * dot(ai, axis));
         }
-        const Quat<Wide> turn = versor(axis, std::atan2(sin_sum, cos_sum));
+        // No other pair (or none that counts): no turn (atan2(0, -0) would be pi).
+        const bool none = is_zero(sin_sum) && is_zero(cos_sum);
+        const Quat<Wide> turn = versor(axis, select(none, Wide(0), std::atan2(sin_sum, cos_sum)));
         Quat<Wide> q;
         mul(turn, first, q);
         canonical(q, r.q);
