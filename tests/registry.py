@@ -544,7 +544,11 @@ def _align_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[An
     if w is None:
         w = np.ones(a.shape[-2:-1])
     shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], w.shape)
-    a, b, w = np.broadcast_to(a, (*shape, 3)), np.broadcast_to(b, (*shape, 3)), np.broadcast_to(w, shape)
+    a, b, w = (
+        np.broadcast_to(a, (*shape, 3)),
+        np.broadcast_to(b, (*shape, 3)),
+        np.broadcast_to(w, shape),
+    )
     infinite = np.isinf(w).any(axis=-1)
     with np.errstate(all="ignore"):
         w = np.where(np.isinf(w), 0, w)

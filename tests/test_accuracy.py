@@ -931,7 +931,7 @@ def sample_align_noisy(rng, n, dtype):
 
 def hamilton_rotate(q, v):
     """q v q⁻¹ in float64 NumPy for unit q of shape (n, 4) and v of shape (n, k, 3)."""
-    p = np.concatenate([np.zeros(v.shape[:-1] + (1,)), v], axis=-1)
+    p = np.concatenate([np.zeros((*v.shape[:-1], 1)), v], axis=-1)
     conj = q * np.array([1, -1, -1, -1])
     return hamilton(hamilton(q[:, None], p), conj[:, None])[..., 1:]
 

@@ -195,7 +195,7 @@ def test_mean_refuses_bad_arguments(rng):
         qn.mean(np.zeros((0, 4)))
     with pytest.raises(ValueError, match=r"^q holds no rotations to average"):
         qn.mean(np.zeros((3, 0, 4)), axis=1)
-    assert qn.mean(np.zeros((0, 3, 4)) + [1, 0, 0, 0], axis=1).shape == (0, 4)
+    assert qn.mean([*np.zeros((0, 3, 4)), 1, 0, 0, 0], axis=1).shape == (0, 4)
     with pytest.raises(ValueError, match=r"^q must have shape \(\.\.\., 4\); got shape \(3, 3\)"):
         qn.mean(np.ones((3, 3)))
 
@@ -229,7 +229,8 @@ def test_quaternion_mean_is_the_module_function(rng):
     w = rng.uniform(0, 1, (3, 5))
     assert_array_equal(Quaternion(q).mean(w, axis=1).array, qn.mean(q, w, axis=1))
     single = Quaternion(q).mean()
-    assert isinstance(single, Quaternion) and single.shape == ()
+    assert isinstance(single, Quaternion)
+    assert single.shape == ()
     assert_array_equal(single.array, qn.mean(q))
 
 
@@ -247,7 +248,9 @@ def test_align_vectors_equals_scipys_on_noisy_problems(rng):
     a = rotated(q, b) + 0.1 * rng.normal(size=(count, n, 3))
     w = rng.uniform(0.1, 2, (count, n))
     got, rssd, sensitivity = qn.align_vectors(a, b, w, return_sensitivity=True)
-    expected = [Rotation.align_vectors(a[i], b[i], w[i], return_sensitivity=True) for i in range(count)]
+    expected = [
+        Rotation.align_vectors(a[i], b[i], w[i], return_sensitivity=True) for i in range(count)
+    ]
     assert rotation_distance(got, [scipy_quaternions(e[0]) for e in expected]).max() < 1e-13
     # SciPy's rssd is √(Σ w (|a|² + |b|²) − 2 Σ s): about half the digits of a small one
     assert_allclose(rssd, [e[1] for e in expected], rtol=1e-9)
@@ -349,12 +352,17 @@ def test_align_vectors_near_degenerate_problems(rng):
     # forming B can (SciPy's SVD the same; 1e-6 rad apart loses all digits).
     q = qn.random(200, rng=rng)
     first = rng.normal(size=(200, 3))
-    second = first + 1e-3 * np.linalg.norm(first, axis=-1, keepdims=True) * rng.normal(size=(200, 3))
+    second = first + 1e-3 * np.linalg.norm(first, axis=-1, keepdims=True) * rng.normal(
+        size=(200, 3)
+    )
     b = np.stack([first, second], axis=1)
     got, _ = qn.align_vectors(rotated(q, b), b)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
-        scipy = [scipy_quaternions(Rotation.align_vectors(rotated(q[i], b[i]), b[i])[0]) for i in range(200)]
+        scipy = [
+            scipy_quaternions(Rotation.align_vectors(rotated(q[i], b[i]), b[i])[0])
+            for i in range(200)
+        ]
     assert rotation_distance(got, q).max() < 1e-6  # (1e-10 typically)
     assert rotation_distance(scipy, q).max() > rotation_distance(got, q).max() / 100
 
@@ -363,7 +371,9 @@ def test_align_vectors_batches_equal_their_items(rng):
     a, b = rng.normal(size=(2, 4, 3, 5, 3))
     w = rng.uniform(0.1, 2, (3, 5))
     q, rssd, sensitivity = qn.align_vectors(a, b, w, return_sensitivity=True)
-    assert q.shape == (4, 3, 4) and rssd.shape == (4, 3) and sensitivity.shape == (4, 3, 3, 3)
+    assert q.shape == (4, 3, 4)
+    assert rssd.shape == (4, 3)
+    assert sensitivity.shape == (4, 3, 3, 3)
     for i, j in np.ndindex(4, 3):
         item = qn.align_vectors(a[i, j], b[i, j], w[j], return_sensitivity=True)
         assert_array_equal(q[i, j], item[0])
@@ -378,7 +388,9 @@ def test_align_vectors_float32(rng):
     a = rotated(q, b) + 0.01 * rng.normal(size=(100, 6, 3))
     got, rssd = qn.align_vectors(a.astype(np.float32), b.astype(np.float32))
     assert got.dtype == rssd.dtype == np.float32
-    reference, _ = qn.align_vectors(a.astype(np.float32).astype(float), b.astype(np.float32).astype(float))
+    reference, _ = qn.align_vectors(
+        a.astype(np.float32).astype(float), b.astype(np.float32).astype(float)
+    )
     assert_allclose(got, reference, rtol=0, atol=1.2e-7)  # rounded once from double
 
 
@@ -387,7 +399,8 @@ def test_align_vectors_degenerate_input_gives_nan_with_a_warning():
     for weights in ([0.0, 0.0], [np.inf, np.inf]):
         with pytest.warns(RuntimeWarning, match="invalid"):
             q, rssd = qn.align_vectors(a, a, weights)
-        assert np.isnan(q).all() and np.isnan(rssd)
+        assert np.isnan(q).all()
+        assert np.isnan(rssd)
     with pytest.warns(RuntimeWarning, match="invalid"):
         q, _ = qn.align_vectors([[0.0, 0, 0]], [[1.0, 0, 0]])  # no direction to align
     assert np.isnan(q).all()
@@ -398,7 +411,9 @@ def test_align_vectors_degenerate_input_gives_nan_with_a_warning():
 
 def test_align_vectors_refuses_bad_arguments(rng):
     a, b = rng.normal(size=(2, 4, 3))
-    with pytest.raises(ValueError, match=r"^a and b must have the same length along their dimension n"):
+    with pytest.raises(
+        ValueError, match=r"^a and b must have the same length along their dimension n"
+    ):
         qn.align_vectors(a, b[:3])
     with pytest.raises(ValueError, match=r"^a and weights must have the same length along"):
         qn.align_vectors(a, b, np.ones(3))
@@ -406,7 +421,9 @@ def test_align_vectors_refuses_bad_arguments(rng):
         qn.align_vectors(a, b, [1.0, 2.0, -1e-300, 1.0])
     with pytest.raises(ValueError, match=r"^weights must have shape \(\.\.\., n\); got shape \(\)"):
         qn.align_vectors(a, b, 1.0)
-    with pytest.raises(ValueError, match=r"^b must have shape \(\.\.\., n, 3\); got shape \(4, 4\)"):
+    with pytest.raises(
+        ValueError, match=r"^b must have shape \(\.\.\., n, 3\); got shape \(4, 4\)"
+    ):
         qn.align_vectors(a, np.ones((4, 4)))
     with pytest.raises(ValueError, match=r"^a, b and weights do not broadcast together"):
         qn.align_vectors(np.ones((2, 4, 3)), np.ones((3, 4, 3)))
@@ -420,10 +437,9 @@ def test_align_vectors_of_dask_arrays_stays_lazy(rng):
     w = rng.uniform(0.1, 2, (20, 7))
     lazy = [da.from_array(x, chunks=(5, 3, 3)) for x in (a, b)]
     q, rssd, sensitivity = qn.align_vectors(*lazy, da.from_array(w, chunks=(5, 3)), True)
-    assert isinstance(q, da.Array) and isinstance(sensitivity, da.Array)
-    for got, want in zip(
-        (q, rssd, sensitivity), qn.align_vectors(a, b, w, True), strict=True
-    ):
+    assert isinstance(q, da.Array)
+    assert isinstance(sensitivity, da.Array)
+    for got, want in zip((q, rssd, sensitivity), qn.align_vectors(a, b, w, True), strict=True):
         assert_array_equal(got.compute(), want)
 
 

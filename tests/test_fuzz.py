@@ -427,7 +427,9 @@ def test_agrees_with_its_twin(name, data):
     call = data.draw(calls(name), label="call")
     before = [np.asarray(a).tobytes() for a in call.operands]
     if call.row.refuses is not None:  # values the function refuses (negative weights)
-        named = {n: np.asarray(a, dtype=F64) for (n, _), a in zip(call.form, call.operands, strict=True)}
+        named = {
+            n: np.asarray(a, dtype=F64) for (n, _), a in zip(call.form, call.operands, strict=True)
+        }
         if (pattern := call.row.refuses(named)) is not None:
             with pytest.raises(ValueError, match=pattern):
                 _invoke(call)

@@ -17,8 +17,7 @@ True
 from typing import TYPE_CHECKING
 
 # The module functions, one private module per family (each lists its own in __all__).
-from . import _algebra, _conversions, _euler, _rotation
-from . import _estimation
+from . import _algebra, _conversions, _estimation, _euler, _rotation
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
 from ._estimation import *  # noqa: F403

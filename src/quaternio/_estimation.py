@@ -47,7 +47,7 @@ def _axes(axis: object, ndim: int) -> tuple[int, ...]:
     if any(isinstance(a, bool | np.bool_) for a in items):
         raise TypeError(f"axis must be None, an int or a tuple of ints; got {axis!r}")
     try:
-        indices = [operator.index(a) for a in items]  # type: ignore[call-overload]
+        indices = [operator.index(a) for a in items]
     except TypeError:
         raise TypeError(f"axis must be None, an int or a tuple of ints; got {axis!r}") from None
     for a in indices:
