@@ -195,7 +195,7 @@ def test_mean_refuses_bad_arguments(rng):
         qn.mean(np.zeros((0, 4)))
     with pytest.raises(ValueError, match=r"^q holds no rotations to average"):
         qn.mean(np.zeros((3, 0, 4)), axis=1)
-    assert qn.mean([*np.zeros((0, 3, 4)), 1, 0, 0, 0], axis=1).shape == (0, 4)
+    assert qn.mean(np.zeros((0, 3, 4)), axis=1).shape == (0, 4)  # no sets: no result
     with pytest.raises(ValueError, match=r"^q must have shape \(\.\.\., 4\); got shape \(3, 3\)"):
         qn.mean(np.ones((3, 3)))
 
