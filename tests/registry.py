@@ -550,8 +550,19 @@ def _align_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[An
         np.broadcast_to(w, shape),
     )
     infinite = np.isinf(w).any(axis=-1)
+
+    def largest_of(x: Array, axes: tuple[int, ...]) -> Array:
+        m = np.max(np.where(np.isfinite(x), np.abs(x), 0), axis=axes, keepdims=True, initial=0)
+        return np.where(m > 0, m, 1)
+
     with np.errstate(all="ignore"):
+        # Each problem scaled to its largest a, b and weight: the condition does
+        # not depend on the scale, and nothing underflows or overflows (a at
+        # 1e-200 squared would be 0).
         w = np.where(np.isinf(w), 0, w)
+        kw, ka, kb = largest_of(w, (-1,)), largest_of(a, (-2, -1)), largest_of(b, (-2, -1))
+        km = np.maximum(ka, kb)
+        w, a, b = w / kw, a / ka, b / kb
         la, lb = np.linalg.norm(a, axis=-1), np.linalg.norm(b, axis=-1)
         size = np.sum(w * la * lb, axis=-1)
         big = np.einsum("...n,...ni,...nj->...ij", w, a, b)
@@ -564,7 +575,8 @@ def _align_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[An
         # this does not know; anything goes there (test_estimation.py checks it).
         condition = np.where(infinite, np.inf, condition)
         condition = np.nan_to_num(condition, nan=np.inf, posinf=np.inf)
-        residuals = np.sqrt(np.sum(w * (la + lb) ** 2, axis=-1))
+        lengths = la * (ka[..., 0] / km[..., 0]) + lb * (kb[..., 0] / km[..., 0])
+        residuals = np.sqrt(np.sum(w * lengths**2, axis=-1) * kw[..., 0]) * km[..., 0, 0]
     q_size = condition[..., None]
     q_size = np.where(_near_sign_change(results[0], q_size), np.inf, q_size)
     rssd_size = np.nan_to_num(residuals * condition, nan=np.inf)  # 0 × inf: unknown

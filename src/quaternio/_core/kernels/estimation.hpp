@@ -27,8 +27,9 @@ namespace eigen {
 // (Wilkinson; Schönhage for multiple eigenvalues), four or five sweeps for a
 // double 4x4. The sweeps stop when the off-diagonal entries are below eps^2
 // ||a|| (the one branch on a value: lanes will sweep until all lanes are done),
-// at most max_sweeps of them. The caller scales a to entries of order 1 (a
-// power of two, exact) so that no square over- or underflows. NaN entries give
+// at most max_sweeps of them. a is first scaled by a power of two (exact) to a
+// largest entry in [1, 2), so that no square over- or underflows (the
+// eigenvalues are scaled back). NaN entries give
 // NaN quietly (and infinite ones NaN with the invalid flag): all values and
 // vectors NaN.
 constexpr int max_sweeps = 12;
@@ -43,6 +44,14 @@ template <class T> inline Decomposition<T> jacobi(Mat4<T> a)
     Decomposition<T> r;
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) r.vectors[i][j] = T(i == j);
+    // Scaled by the power of two that brings the largest entry to [1, 2)
+    // (exact): no square below over- or underflows, whatever the caller's scale.
+    Bits<T> largest_entry = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) largest_entry = larger(largest_entry, magnitude_or_zero(a.m[i][j]));
+    const T factor = unit_binade_factor<T>(largest_entry);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) a.m[i][j] *= factor;
     constexpr T eps = std::numeric_limits<T>::epsilon();
     T total = T(0);
     for (int i = 0; i < 4; ++i)
@@ -89,7 +98,7 @@ template <class T> inline Decomposition<T> jacobi(Mat4<T> a)
     // with) and makes everything NaN: total - total is 0 or NaN.
     const T poison = total - total;
     for (int k = 0; k < 4; ++k) {
-        r.values[k] = a.m[k][k] + poison;
+        r.values[k] = a.m[k][k] / factor + poison;
         for (int i = 0; i < 4; ++i) r.vectors[i][k] += poison;
     }
     return r;
