@@ -563,7 +563,9 @@ def _align_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[An
         kw, ka, kb = largest_of(w, (-1,)), largest_of(a, (-2, -1)), largest_of(b, (-2, -1))
         km = np.maximum(ka, kb)
         w, a, b = w / kw, a / ka, b / kb
-        la, lb = np.linalg.norm(a, axis=-1), np.linalg.norm(b, axis=-1)
+        # (hypot: a component of 1e-300 beside 1 has a length, not an underflow)
+        la = np.hypot(np.hypot(a[..., 0], a[..., 1]), a[..., 2])
+        lb = np.hypot(np.hypot(b[..., 0], b[..., 1]), b[..., 2])
         size = np.sum(w * la * lb, axis=-1)
         big = np.einsum("...n,...ni,...nj->...ij", w, a, b)
         s = np.linalg.svd(np.where(np.isfinite(big), big, 0), compute_uv=False)
