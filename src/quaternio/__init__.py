@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 from . import (
     _algebra,
     _conversions,
+    _estimation,
     _euler,
     _interpolation,
     _keyframes,
@@ -29,6 +30,7 @@ from . import (
 )
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
+from ._estimation import *  # noqa: F403
 from ._euler import *  # noqa: F403
 from ._interpolation import *  # noqa: F403
 from ._keyframes import *  # noqa: F403
@@ -59,4 +61,5 @@ if not TYPE_CHECKING:
         *_kinematics.__all__,
         *_keyframes.__all__,
         *_symmetry.__all__,
+        *_estimation.__all__,
     ]

@@ -1,6 +1,6 @@
 // The registration tables: one row per gufunc, filled by the family files
 // (algebra.cpp, rotation.cpp, conversions.cpp, euler.cpp, interpolation.cpp,
-// kinematics.cpp, keyframes.cpp, symmetry.cpp, testing.cpp) and read by
+// kinematics.cpp, keyframes.cpp, estimation.cpp, symmetry.cpp, testing.cpp) and read by
 // module.cpp. A row names a kernel template and gives a docstring; its
 // signature, operand types and loops are derived from the kernel.
 #pragma once
@@ -91,6 +91,7 @@ extern const GufuncTable euler_gufuncs;
 extern const GufuncTable interpolation_gufuncs;
 extern const GufuncTable kinematics_gufuncs;
 extern const GufuncTable keyframes_gufuncs;
+extern const GufuncTable estimation_gufuncs;
 extern const GufuncTable symmetry_gufuncs;
 extern const GufuncTable testing_gufuncs;
 
