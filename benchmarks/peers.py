@@ -88,6 +88,13 @@ QUATERNION = Peer(
         "angular_velocity": (
             Call("p.angular_velocity(q, dt)", lambda h: h.p.angular_velocity(h.q, h.dt)),
         ),
+        "mean": (Call("q.mean()", lambda h: h.q.mean()),),
+        "align_vectors": (
+            Call(
+                "Quaternion.align_vectors(a, b)[0]",
+                lambda h: qn.Quaternion.align_vectors(h.v_turned, h.v)[0],
+            ),
+        ),
     },
 )
 
@@ -184,6 +191,13 @@ SCIPY = Peer(
                 lambda s: Slerp(s.keyframe_times, s.keyframe_rotations)(s.times),
             ),
         ),
+        "mean": (Call("rq.mean()", lambda s: s.rq.mean()),),
+        "align_vectors": (
+            Call(
+                "Rotation.align_vectors(a, b)[0]",
+                lambda s: Rotation.align_vectors(s.v_turned, s.v)[0],
+            ),
+        ),
     },
     lacks={
         "conj": "no conjugate; a Rotation's inverse is one (see inv)",
@@ -271,6 +285,7 @@ NUMPY_QUATERNION = Peer(
     lacks={
         "from_euler": "Euler angles in the z-y-z convention only",
         "to_euler": "Euler angles in the z-y-z convention only",
+        "mean": "mean_rotor_in_chordal_metric averages signed quaternions (q and −q differ)",
     },
 )
 

@@ -85,10 +85,15 @@ def test_declarations_are_consistent(load: Callable[[], ModuleType]) -> None:
     assert len(set(bench.OP_NAMES)) == len(bench.OPS)
     assert len({p.name for p in bench.PEERS}) == len(bench.PEERS)
     for op in bench.OPS:
-        # quaternio's call is a public module function (or one with arguments fixed).
+        # quaternio's call is a public module function (or one with arguments fixed),
+        # or a call its text spells out, of a public name (a class built and called).
         function = op.function.func if isinstance(op.function, functools.partial) else op.function
-        assert function.__name__ in qn.__all__
-        assert getattr(qn, function.__name__) is function
+        if op.text:
+            assert op.text.startswith("qn."), op.name
+            assert op.text.removeprefix("qn.").split("(")[0] in qn.__all__, op.name
+        else:
+            assert function.__name__ in qn.__all__
+            assert getattr(qn, function.__name__) is function
         assert set(op.args) <= set(inputs.Data.__dataclass_fields__)
         assert set(op.tolerance) == {np.dtype(np.float64), np.dtype(np.float32)}, op.name
     for peer in bench.PEERS:

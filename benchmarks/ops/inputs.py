@@ -51,6 +51,7 @@ class Data:
     keyframe_times: Array  # K keyframe times 0, 1, ..., K − 1 (K,)
     keyframes: Array  # K unit quaternions (K, 4), each within 1 radian of the one before
     times: Array  # N times within the keyframes' (N,)
+    v_turned: Array  # v turned by q1, with noise of 0.01 (N, 3): align_vectors finds q1
     dt: float  # the time step of integrate and angular_velocity, one for all items
 
     @property
@@ -90,6 +91,7 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
     # the arc: in float32, libraries computing in float64 would then differ by a sign.
     near = np.where(np.sum(p * q, axis=-1, keepdims=True) < 0, -q, q) + 1e-3 * p
     q_near = near / np.linalg.norm(near, axis=-1, keepdims=True)
+    v = rng.standard_normal((n, 3))
     # A smooth path: each keyframe turned from the one before by up to a radian.
     k = max(2, min(KEYFRAMES, n // 10))
     steps = qn.from_rotvec(unit(rng, k - 1, 3) * rng.uniform(0, 1, (k - 1, 1)))
@@ -103,7 +105,7 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
         q_raw=cast(rng.standard_normal((n, 4))),
         q_near=cast(q_near),
         q1=cast(unit(rng, 1, 4)[0]),
-        v=cast(rng.standard_normal((n, 3))),
+        v=cast(v),
         m=qn.to_matrix(cast(q)),  # the to_matrix row checks these against every peer
         axis=cast(axis),
         angle=cast(angle),
@@ -116,4 +118,5 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
         keyframe_times=np.arange(k, dtype=np.float64),
         keyframes=cast(np.array(keyframes)),
         times=rng.uniform(0, k - 1, n),
+        v_turned=cast(qn.rotate(unit(rng, 1, 4)[0], v) + 0.01 * rng.standard_normal((n, 3))),
     )
