@@ -218,10 +218,12 @@ def test_mean_of_dask_arrays_stays_lazy(rng):
         result = qn.mean(lazy_q, lazy_w, axis=axis)
         assert isinstance(result, da.Array)
         assert_array_equal(result.compute(), qn.mean(q, w, axis=axis))
-    # a negative weight in a chunk: NaN (with the invalid flag), not an error
+    # a negative weight in a chunk: NaN (with the invalid flag), not an error; in
+    # this thread, where the errstate holds (Dask's worker threads do not inherit
+    # it on every Dask version)
     bad = da.from_array(-w, chunks=(3, 10))
     with np.errstate(invalid="ignore"):
-        assert np.isnan(qn.mean(lazy_q, bad, axis=1).compute()).all()
+        assert np.isnan(qn.mean(lazy_q, bad, axis=1).compute(scheduler="synchronous")).all()
 
 
 def test_quaternion_mean_is_the_module_function(rng):

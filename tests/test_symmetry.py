@@ -190,7 +190,8 @@ def test_reduce_of_a_single_rotation_agrees_with_scipy():
     assert p.shape == (4,)
     assert i.shape == ()
     assert j is None
-    assert tj is None
+    # SciPy 1.17 gives None for the missing group's index too; earlier ones 0.
+    assert tj is None or np.all(np.asarray(tj) == 0)
     assert int(i) == int(np.asarray(ti).reshape(-1)[0])  # SciPy gives shape (1,)
     assert same_rotation(p, qn.from_xyzw(theirs.as_quat()), 1e-15)
 
