@@ -564,6 +564,9 @@ def power(q: Array, t: Array) -> Array:
     s, e, theta, direction = polar(q)
     one = _constant(theta, 1)
     m = np.power(_sum_of_squares(s), t / 2) * np.power(np.ldexp(one, e), t)
+    # For a large |t| one factor may overflow where the other underflows (inf × 0):
+    # ‖q‖ᵗ itself is then 0 or inf, and pow of the norm gives it.
+    m = np.where(np.isnan(m), np.power(norm(q), t), m)
     angle = np.where(theta == 0, theta, t * theta)
     sin, cos = np.sin(angle), np.cos(angle)
     k = np.where(sin == 0, sin, m * sin)
