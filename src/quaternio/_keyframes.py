@@ -19,7 +19,11 @@ from numpy.typing import ArrayLike
 
 from . import _gufuncs
 from ._algebra import conj, mul, normalize
-from ._conversions import from_axis_angle, from_rotvec, to_rotvec  # noqa: F401  (the doctests use from_axis_angle)
+from ._conversions import (
+    from_axis_angle,  # noqa: F401  (the doctests use it)
+    from_rotvec,
+    to_rotvec,
+)
 from ._quaternion import Quaternion
 from ._validation import FloatArray, as_array, call
 
