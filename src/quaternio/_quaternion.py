@@ -779,7 +779,7 @@ class Quaternion(QuaternionBase):
         -------
         float or ndarray, shape (...)
         """
-        array = other._q if isinstance(other, Quaternion) else other
+        array = _array_of(other)
         return _scalar_or_array(
             np.asarray(_rotation.angle_between(self._q, array, degrees=degrees))
         )
@@ -837,7 +837,7 @@ class Quaternion(QuaternionBase):
         >>> q.approx_equal(-q), q.approx_equal(Quaternion.identity())
         (True, False)
         """
-        array = other._q if isinstance(other, Quaternion) else other
+        array = _array_of(other)
         equal = np.asarray(_rotation.approx_equal(self._q, array, atol, degrees=degrees))
         return bool(equal) if equal.ndim == 0 else equal
 
@@ -865,7 +865,7 @@ class Quaternion(QuaternionBase):
         >>> print(Quaternion.identity().slerp(q, 0.5).to_rotvec(degrees=True).round(9))
         [ 0.  0. 45.]
         """
-        array = other._q if isinstance(other, Quaternion) else other
+        array = _array_of(other)
         return self._wrap(_rotation.slerp(self._q, array, t))
 
     def nlerp(self, other: Quaternion | ArrayLike, t: ArrayLike) -> Quaternion:
@@ -884,7 +884,7 @@ class Quaternion(QuaternionBase):
         -------
         Quaternion
         """
-        array = other._q if isinstance(other, Quaternion) else other
+        array = _array_of(other)
         return self._wrap(_interpolation.nlerp(self._q, array, t))
 
     def integrate(self, omega: ArrayLike, dt: ArrayLike, frame: str = "body") -> Quaternion:
@@ -934,7 +934,7 @@ class Quaternion(QuaternionBase):
         -------
         ndarray, shape (..., 3)
         """
-        array = other._q if isinstance(other, Quaternion) else other
+        array = _array_of(other)
         return _kinematics.angular_velocity(self._q, array, dt, frame)
 
     def _rotate(self, v: ArrayLike) -> FloatArray:
@@ -1196,6 +1196,12 @@ class Quaternion(QuaternionBase):
             return self._wrap(_symmetry.reduce(self._q, a, b))
         p, i, j = _symmetry.reduce(self._q, a, b, return_indices=True)
         return self._wrap(p), i, j
+
+
+def _array_of(other: Quaternion | ArrayLike) -> Any:
+    """The array of a Quaternion, or any other operand as it is (the module
+    function checks it)."""
+    return other._q if isinstance(other, Quaternion) else other
 
 
 def _indexed_axes(key: object) -> int:
