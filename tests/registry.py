@@ -60,7 +60,7 @@ Form = tuple[tuple[str, Core], ...]  # the operands of one way of calling, with 
 Bound = Callable[[Mapping[str, Array], Sequence[Array]], Sequence[Any]]
 
 # The public names that are not module functions; every other name in __all__ needs a row.
-NOT_FUNCTIONS = frozenset({"Quaternion", "i", "j", "k", "__version__"}) | {
+NOT_FUNCTIONS = frozenset({"Quaternion", "i", "j", "k", "__version__", "dual"}) | {
     # The keyframe interpolators are classes, tested in tests/test_keyframes.py.
     "RotationSpline",
     "Slerp",
@@ -303,7 +303,8 @@ class Row:
 
     @property
     def name(self) -> str:
-        return self.function.__name__
+        """The public name: ``mul``, or ``dual.mul`` for a function of ``quaternio.dual``."""
+        return qualified_name(self.function)
 
     def call(self, *operands: Any, **kwargs: Any) -> Any:
         """The function on these operands (positional, in order) and the fixed arguments."""
@@ -797,7 +798,19 @@ NOT_ELEMENTWISE = frozenset({"random", "identity", "rotation_group"})
 
 
 def public_functions() -> set[str]:
-    return set(qn.__all__) - NOT_FUNCTIONS - NOT_ELEMENTWISE
+    """The public functions' names, those of ``quaternio.dual`` as ``dual.mul``."""
+    return (set(qn.__all__) - NOT_FUNCTIONS - NOT_ELEMENTWISE) | {f"dual.{name}" for name in qn.dual.__all__}
+
+
+def public(name: str) -> Any:
+    """The public object of a name of ``public_functions()``: ``dual.mul`` is ``qn.dual.mul``."""
+    namespace, _, name = name.rpartition(".")
+    return getattr(getattr(qn, namespace) if namespace else qn, name)
+
+
+def qualified_name(function: Callable[..., Any]) -> str:
+    """``function``'s public name (``mul``, ``dual.mul``)."""
+    return f"dual.{function.__name__}" if function.__module__ == qn.dual.__name__ else function.__name__
 
 
 # ---------------------------------------------------------------- the single-item path
@@ -885,7 +898,7 @@ def bad_operands(row: Row, operand: str, value: Array) -> Iterator[tuple[str, An
 def bad_outs(row: Row, batch: tuple[int, ...]) -> Iterator[tuple[str, Any, type, str]]:
     """``(label, bad out=, exception type, message pattern)`` for a call of result batch ``batch``."""
     if row.out_core is None:
-        pattern = rf"^{row.name}\(\) got an unexpected keyword argument 'out'$"
+        pattern = rf"^{row.function.__name__}\(\) got an unexpected keyword argument 'out'$"
         yield "no out=", np.empty((*batch, 4)), TypeError, pattern
         return
     shape = (*batch, *concrete(row.out_core, {n: SIZE for n in row.dimension_names}))

@@ -28,6 +28,7 @@ from registry import (
     as_tuple,
     concrete,
     parse_signature,
+    public,
     public_functions,
 )
 
@@ -41,7 +42,7 @@ F32, F64 = np.dtype(np.float32), np.dtype(np.float64)
 def test_every_public_function_has_a_row():
     assert public_functions() == set(ROWS)
     for name, row in ROWS.items():
-        assert row.function is getattr(qn, name)
+        assert row.function is public(name)
         assert row.gufunc.nin == len(row.input_names)
         assert row.gufunc.nout == len(row.result_cores)
         # out= for a single float result (a bool one, approx_equal's, has none)

@@ -43,6 +43,10 @@ from ._rotation import *  # noqa: F403
 from ._symmetry import *  # noqa: F403
 from ._version import __version__ as __version__
 
+# Rigid motions: a namespace of their own (quaternio.dual.mul, ...), whose names
+# would otherwise clash with the quaternion functions.
+from . import dual as dual  # noqa: E402  (after the families: it builds on them)
+
 if not TYPE_CHECKING:
     # The families' own __all__ lists, joined. Hidden from type checkers, which
     # read only a literal __all__ and would then export nothing else; without
@@ -50,6 +54,7 @@ if not TYPE_CHECKING:
     __all__ = [
         "Quaternion",
         "__version__",
+        "dual",
         "i",
         "j",
         "k",

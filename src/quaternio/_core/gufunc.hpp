@@ -165,6 +165,37 @@ template <class T> struct Layout<Vec3<T>> : VectorLayout<T, 3> {
     }
 };
 
+// A dual quaternion as one core dimension of 8: the real part (w, x, y, z), then the dual part.
+template <class T> struct Layout<DualQuat<T>> : VectorLayout<T, 8> {
+    template <bool Packed> static DualQuat<T> load(const char* p, const npy_intp* core, npy_intp = 0)
+    {
+        const npy_intp s = Layout::template stride<Packed>(core);
+        return {{read<T>(p, 0), read<T>(p, s), read<T>(p, 2 * s), read<T>(p, 3 * s)},
+                {read<T>(p, 4 * s), read<T>(p, 5 * s), read<T>(p, 6 * s), read<T>(p, 7 * s)}};
+    }
+    template <bool Packed> static void store(char* p, const npy_intp* core, const DualQuat<T>& q)
+    {
+        const npy_intp s = Layout::template stride<Packed>(core);
+        write(p, 0, q.real.w), write(p, s, q.real.x), write(p, 2 * s, q.real.y), write(p, 3 * s, q.real.z);
+        write(p, 4 * s, q.dual.w), write(p, 5 * s, q.dual.x), write(p, 6 * s, q.dual.y), write(p, 7 * s, q.dual.z);
+    }
+};
+
+// Exponential coordinates as one core dimension of 6: the rotation vector, then rho.
+template <class T> struct Layout<Twist<T>> : VectorLayout<T, 6> {
+    template <bool Packed> static Twist<T> load(const char* p, const npy_intp* core, npy_intp = 0)
+    {
+        const npy_intp s = Layout::template stride<Packed>(core);
+        return {{read<T>(p, 0), read<T>(p, s), read<T>(p, 2 * s)}, {read<T>(p, 3 * s), read<T>(p, 4 * s), read<T>(p, 5 * s)}};
+    }
+    template <bool Packed> static void store(char* p, const npy_intp* core, const Twist<T>& v)
+    {
+        const npy_intp s = Layout::template stride<Packed>(core);
+        write(p, 0, v.rotvec.x), write(p, s, v.rotvec.y), write(p, 2 * s, v.rotvec.z);
+        write(p, 3 * s, v.rho.x), write(p, 4 * s, v.rho.y), write(p, 5 * s, v.rho.z);
+    }
+};
+
 // Two core dimensions (rows, columns) of an N x N matrix: Mat3 and Mat4.
 template <class T, int N, class M> struct MatrixLayout {
     using Scalar = T;

@@ -110,7 +110,7 @@ int exec_module(PyObject* module)
     for (const qio::GufuncTable* table :
          {&qio::algebra_gufuncs, &qio::rotation_gufuncs, &qio::conversion_gufuncs, &qio::euler_gufuncs,
           &qio::interpolation_gufuncs, &qio::kinematics_gufuncs, &qio::keyframes_gufuncs,
-          &qio::estimation_gufuncs, &qio::symmetry_gufuncs, &qio::testing_gufuncs}) {
+          &qio::estimation_gufuncs, &qio::symmetry_gufuncs, &qio::dual_gufuncs, &qio::testing_gufuncs}) {
         PyObject* target = status == 0 ? table_module(module, *table) : nullptr;
         if (target == nullptr) status = -1;
         for (std::size_t i = 0; status == 0 && i < table->count; ++i) status = add_row(target, single, table->rows[i]);

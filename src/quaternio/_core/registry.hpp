@@ -75,6 +75,9 @@ constexpr GufuncSpec make_spec(const char* name, const char* doc,
 // A table row for kernel template K, instantiated for float and double, named K.
 #define QIO_GUFUNC(K, doc) ::qio::make_spec<&::qio::K<float>, &::qio::K<double>>(#K, doc)
 // A row named `name` for kernel template K with the per-gufunc Parameters `parameters`.
+// A kernel of a namespace inside qio, registered as space_K: qio::dual::mul as dual_mul.
+#define QIO_GUFUNC_OF(space, K, doc) \
+    ::qio::make_spec<&::qio::space::K<float>, &::qio::space::K<double>>(#space "_" #K, doc)
 #define QIO_GUFUNC_WITH(name, K, parameters, doc) \
     ::qio::make_spec<&::qio::K<float>, &::qio::K<double>>(name, doc, &(parameters))
 
@@ -93,6 +96,7 @@ extern const GufuncTable kinematics_gufuncs;
 extern const GufuncTable keyframes_gufuncs;
 extern const GufuncTable estimation_gufuncs;
 extern const GufuncTable symmetry_gufuncs;
+extern const GufuncTable dual_gufuncs;
 extern const GufuncTable testing_gufuncs;
 
 }  // namespace qio

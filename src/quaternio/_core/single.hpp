@@ -78,6 +78,14 @@ template <class T> struct CoreShape<Vec3<T>> {
     static constexpr int ndim = 1;
     static constexpr npy_intp dims[1] = {3};
 };
+template <class T> struct CoreShape<DualQuat<T>> {
+    static constexpr int ndim = 1;
+    static constexpr npy_intp dims[1] = {8};
+};
+template <class T> struct CoreShape<Twist<T>> {
+    static constexpr int ndim = 1;
+    static constexpr npy_intp dims[1] = {6};
+};
 template <class T> struct CoreShape<Mat3<T>> {
     static constexpr int ndim = 2;
     static constexpr npy_intp dims[2] = {3, 3};

@@ -39,6 +39,12 @@ template <class T> struct Quat { T w, x, y, z; };
 template <class T> struct Vec3 { T x, y, z; };
 template <class T> struct Mat3 { T m[3][3]; };  // m[row][col]
 template <class T> struct Mat4 { T m[4][4]; };  // m[row][col]
+// A dual quaternion real + eps dual (eps^2 = 0): a rigid motion when real is a
+// unit quaternion and dual = t real / 2, t the translation (as a pure quaternion).
+template <class T> struct DualQuat { Quat<T> real, dual; };
+// Exponential coordinates of a rigid motion, (rotation vector, rho), SciPy's
+// RigidTransform.as_exp_coords order: the twist whose exponential it is.
+template <class T> struct Twist { Vec3<T> rotvec, rho; };
 
 // ---------------------------------------------------------------- lane model
 
@@ -59,6 +65,10 @@ template <class T> inline Quat<T> select(bool mask, const Quat<T>& a, const Quat
 template <class T> inline Vec3<T> select(bool mask, const Vec3<T>& a, const Vec3<T>& b)
 {
     return {select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)};
+}
+template <class T> inline DualQuat<T> select(bool mask, const DualQuat<T>& a, const DualQuat<T>& b)
+{
+    return {select(mask, a.real, b.real), select(mask, a.dual, b.dual)};
 }
 // choose(index, candidates): candidates[index], for a choice among more than
 // two values. For one item it is one indexed load (nested selects of whole

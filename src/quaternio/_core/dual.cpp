@@ -1,0 +1,29 @@
+// Gufunc table of the dual family (kernels/dual.hpp): rigid motions as unit
+// dual quaternions, registered as dual_<kernel> (quaternio.dual.<kernel>).
+#include "registry.hpp"
+// (after Python.h, which registry.hpp includes first)
+#include "kernels/dual.hpp"
+
+namespace qio {
+
+static GufuncSpec rows[] = {
+    QIO_GUFUNC_OF(dual, from_rotation_translation,
+                  "dual_from_rotation_translation(q, t): q + eps t q / 2, q normalized. "
+                  "See quaternio.dual.from_rotation_translation."),
+    QIO_GUFUNC_OF(dual, to_rotation_translation,
+                  "dual_to_rotation_translation(dq): (rotation, translation). "
+                  "See quaternio.dual.to_rotation_translation."),
+    QIO_GUFUNC_OF(dual, mul, "dual_mul(a, b): the motion b, then a. See quaternio.dual.mul."),
+    QIO_GUFUNC_OF(dual, conj, "dual_conj(dq): conj(r) + eps conj(d). See quaternio.dual.conj."),
+    QIO_GUFUNC_OF(dual, inv, "dual_inv(dq): r^-1 - eps r^-1 d r^-1. See quaternio.dual.inv."),
+    QIO_GUFUNC_OF(dual, normalize, "dual_normalize(dq): unit real part, dual part perpendicular to it. "
+                                   "See quaternio.dual.normalize."),
+    QIO_GUFUNC_OF(dual, transform, "dual_transform(dq, p): R p + t. See quaternio.dual.transform."),
+    QIO_GUFUNC_OF(dual, to_homogeneous, "dual_to_homogeneous(dq): [R t; 0 1]. See quaternio.dual.to_homogeneous."),
+    QIO_GUFUNC_OF(dual, from_homogeneous,
+                  "dual_from_homogeneous(H): the motion of [R t; 0 1]. See quaternio.dual.from_homogeneous."),
+};
+
+const GufuncTable dual_gufuncs = {"", rows, sizeof(rows) / sizeof(rows[0])};
+
+}  // namespace qio
