@@ -191,7 +191,9 @@ def call_text(op: Op, out: Array | None) -> str:
     if isinstance(op.function, functools.partial):
         function, fixed, named = op.function.func, op.function.args, op.function.keywords
     arguments = [*map(repr, fixed), *op.args, *(f"{k}={v!r}" for k, v in named.items())]
-    return f"qn.{function.__name__}({', '.join(arguments)}{', out=' if out is not None else ''})"
+    # quaternio.dual's functions are spelled as their users call them: qn.dual.mul.
+    namespace = "dual." if function.__module__ == "quaternio.dual" else ""
+    return f"qn.{namespace}{function.__name__}({', '.join(arguments)}{', out=' if out is not None else ''})"
 
 
 def disagreement(op: Op, peer: Peer, result: Any, reference: Array) -> tuple[str, str]:

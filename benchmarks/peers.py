@@ -27,6 +27,7 @@ import quaternio as qn
 _transform = optional("scipy.spatial.transform")
 Rotation: Any = getattr(_transform, "Rotation", None)
 Slerp: Any = getattr(_transform, "Slerp", None)
+RigidTransform: Any = getattr(_transform, "RigidTransform", None)  # SciPy 1.16 and later
 quaternion = optional("quaternion")
 quaternionic = optional("quaternionic")
 rowan = optional("rowan")
@@ -118,7 +119,35 @@ def _hold_scipy(d: Data) -> SimpleNamespace:
         keyframe_rotations=rotation(d.keyframes),
         key_times=np.arange(2 * pairs),
         at=2 * np.arange(pairs) + d.t,
+        **_rigid_transforms(d),
     )
+
+
+def _rigid_transforms(d: Data) -> dict[str, Any]:
+    """The rigid motions as SciPy's RigidTransform, where SciPy has it."""
+    if RigidTransform is None:
+        return {}
+    def rigid(dq: Array) -> Any:
+        return RigidTransform.from_dual_quat(dq, scalar_first=True)
+
+    return {"ta": rigid(d.dq_a), "tb": rigid(d.dq_b), "t1": rigid(d.dq1)}
+
+
+def _scipy_as_wxyz(result: Any) -> Array:
+    """A Rotation's quaternion, or a RigidTransform's dual quaternion, scalar first."""
+    if RigidTransform is not None and isinstance(result, RigidTransform):
+        dual_quaternion: Array = result.as_dual_quat(scalar_first=True)
+        return dual_quaternion
+    return qn.from_xyzw(result.as_quat())
+
+
+# SciPy's rigid motions: RigidTransform, where the installed SciPy has it.
+_SCIPY_RIGID = {
+    "dual_mul": (Call("ta * tb", lambda s: s.ta * s.tb),),
+    "dual_transform": (Call("ta.apply(v)", lambda s: s.ta.apply(s.v)),),
+    "dual_transform1": (Call("t1.apply(v)", lambda s: s.t1.apply(s.v)),),
+}
+_NO_RIGID = "RigidTransform needs SciPy 1.16 or later"
 
 
 # SciPy's from_matrix skips its orthogonalization with assume_valid=True, where it has it.
@@ -138,7 +167,7 @@ SCIPY = Peer(
     "scipy",
     Rotation,
     hold=_hold_scipy,
-    as_wxyz=lambda r: qn.from_xyzw(r.as_quat()),
+    as_wxyz=_scipy_as_wxyz,
     calls={
         "mul": (Call("rp * rq", lambda s: s.rp * s.rq),),  # composition
         # SciPy normalizes when it builds a Rotation: the construction is the op.
@@ -198,8 +227,10 @@ SCIPY = Peer(
                 lambda s: Rotation.align_vectors(s.v_turned, s.v)[0],
             ),
         ),
+        **(_SCIPY_RIGID if RigidTransform is not None else {}),
     },
     lacks={
+        **({} if RigidTransform is not None else dict.fromkeys(_SCIPY_RIGID, _NO_RIGID)),
         "conj": "no conjugate; a Rotation's inverse is one (see inv)",
         "exp": "no quaternion exponential (from_rotvec is exp(r/2) of rotations)",
         "log": "no quaternion logarithm (as_rotvec is 2 log q of rotations)",
@@ -406,4 +437,45 @@ ROWAN = Peer(
     lacks={"from_rotvec": "no rotation-vector constructor (see from_axis_angle)"},
 )
 
-PEERS: tuple[Peer, ...] = (QUATERNION, SCIPY, NUMPY_QUATERNION, QUATERNIONIC, ROWAN)
+def _hold_numpy(d: Data) -> SimpleNamespace:
+    # The motions as the 4x4 homogeneous matrices H = [R t; 0 1] a NumPy user holds,
+    # their blocks R and t, and the points as (p, 1).
+    h = SimpleNamespace(**{name: qn.dual.to_homogeneous(getattr(d, name)) for name in ("dq_a", "dq_b", "dq1")})
+    return SimpleNamespace(
+        **vars(d),
+        ha=h.dq_a,
+        hb=h.dq_b,
+        h1=h.dq1,
+        ra=np.ascontiguousarray(h.dq_a[..., :3, :3]),
+        ta=np.ascontiguousarray(h.dq_a[..., :3, 3]),
+        r1_t=np.ascontiguousarray(h.dq1[:3, :3].T),
+        t1=np.ascontiguousarray(h.dq1[:3, 3]),
+        v_h=np.concatenate([d.v, np.ones((*d.v.shape[:-1], 1), d.v.dtype)], axis=-1),
+    )
+
+
+# Plain NumPy on homogeneous matrices: what rigid motions cost without a library.
+NUMPY = Peer(
+    "NumPy",
+    "numpy",
+    np,
+    hold=_hold_numpy,
+    # A product of homogeneous matrices is read back as a dual quaternion (untimed).
+    as_wxyz=lambda h: qn.dual.from_homogeneous(h),
+    calls={
+        "dual_mul": (Call("ha @ hb", lambda n: n.ha @ n.hb),),
+        "dual_transform": (
+            Call("(ha @ v_h[..., None])[..., :3, 0]", lambda n: (n.ha @ n.v_h[..., None])[..., :3, 0]),
+            Call(
+                "np.einsum('nij,nj->ni', r, v) + t",
+                lambda n: np.einsum("...ij,...j->...i", n.ra, n.v) + n.ta,
+            ),
+        ),
+        "dual_transform1": (
+            Call("(v_h @ h1.T)[..., :3]", lambda n: (n.v_h @ n.h1.T)[..., :3]),
+            Call("v @ r1.T + t1", lambda n: n.v @ n.r1_t + n.t1),
+        ),
+    },
+)
+
+PEERS: tuple[Peer, ...] = (QUATERNION, SCIPY, NUMPY_QUATERNION, QUATERNIONIC, ROWAN, NUMPY)

@@ -17,8 +17,12 @@ from typing import Any
 
 import numpy as np
 import pytest
+from registry import public, qualified_name
 
 import quaternio as qn
+
+# The names a benchmark may call quaternio by: ``mul``, ``Slerp``, ``dual.mul``.
+PUBLIC = {*qn.__all__, *(f"dual.{name}" for name in qn.dual.__all__)}
 
 BENCHMARKS = Path(__file__).resolve().parent.parent / "benchmarks"
 # Tiny sizes, and every dtype and code path (--quick also times the slow peer calls).
@@ -90,10 +94,9 @@ def test_declarations_are_consistent(load: Callable[[], ModuleType]) -> None:
         function = op.function.func if isinstance(op.function, functools.partial) else op.function
         if op.text:
             assert op.text.startswith("qn."), op.name
-            assert op.text.removeprefix("qn.").split("(")[0] in qn.__all__, op.name
+            assert op.text.removeprefix("qn.").split("(")[0] in PUBLIC, op.name
         else:
-            assert function.__name__ in qn.__all__
-            assert getattr(qn, function.__name__) is function
+            assert public(qualified_name(function)) is function, op.name
         assert set(op.args) <= set(inputs.Data.__dataclass_fields__)
         assert set(op.tolerance) == {np.dtype(np.float64), np.dtype(np.float32)}, op.name
     for peer in bench.PEERS:

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from harness import Op
 
-from . import algebra, conversions, estimation, euler, keyframes, kinematics, rotation
+from . import algebra, conversions, dual, estimation, euler, keyframes, kinematics, rotation
 
-FAMILIES = (algebra, rotation, conversions, euler, kinematics, keyframes, estimation)
+FAMILIES = (algebra, rotation, conversions, euler, kinematics, keyframes, estimation, dual)
 OPS: tuple[Op, ...] = tuple(op for family in FAMILIES for op in family.OPS)
 OP_NAMES = tuple(op.name for op in OPS)

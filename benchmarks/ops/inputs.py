@@ -23,8 +23,9 @@ SLERP_T = 0.375
 
 DT = 0.01  # integrate's step: a 100 Hz gyroscope
 KEYFRAMES = 1000  # the keyframes of the keyframe interpolators (fewer for small N)
+BONES = 4  # the bones blended at each vertex in skinning
 # The fields that are not one value per item: first() keeps them whole.
-_NOT_PER_ITEM = ("n", "q1", "t", "dt", "keyframe_times", "keyframes")
+_NOT_PER_ITEM = ("n", "q1", "t", "dt", "keyframe_times", "keyframes", "dq1")
 
 QUATERNIONS = ("p", "q", "q_raw", "q_near", "q1", "half_rotvec")  # the fields that are quaternions
 
@@ -53,6 +54,11 @@ class Data:
     times: Array  # N times within the keyframes' (N,)
     v_turned: Array  # v turned by q1, with noise of 0.01 (N, 3): align_vectors finds q1
     dt: float  # the time step of integrate and angular_velocity, one for all items
+    dq_a: Array  # unit dual quaternions (N, 8): rigid motions of p with translations
+    dq_b: Array  # unit dual quaternions (N, 8): rigid motions of q with translations
+    dq1: Array  # one rigid motion (8,): transform1 moves every point by it
+    bones: Array  # the BONES motions blended at each vertex (N, BONES, 8), signs random
+    bone_weights: Array  # their weights (N, BONES), positive, summing to 1
 
     @property
     def dtype(self) -> np.dtype[Any]:
@@ -98,6 +104,20 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
     keyframes = [unit(rng, 1, 4)[0]]
     for step in steps:
         keyframes.append(qn.mul(keyframes[-1], step))
+
+    # The rigid motions draw from a generator of their own, so the fields above
+    # stay what they were before they existed.
+    rigid = np.random.default_rng([seed, 8])
+
+    def motions(rotations: Array) -> Array:
+        translations = rigid.standard_normal((*rotations.shape[:-1], 3))
+        return qn.dual.from_rotation_translation(rotations, translations)
+
+    # A vertex's bones move it alike (near rotations), as neighbouring bones of a skinned mesh.
+    bone_rotations = qn.mul(q[:, None], qn.from_rotvec(0.3 * rigid.standard_normal((n, BONES, 3))))
+    bones = motions(bone_rotations) * rigid.choice([-1.0, 1.0], (n, BONES, 1))
+    bone_weights = rigid.uniform(0.05, 1, (n, BONES))
+    dq_a, dq_b, dq1 = motions(p), motions(q), motions(unit(rigid, 1, 4)[0])
     return Data(
         n=n,
         p=cast(p),
@@ -119,4 +139,9 @@ def make_data(n: int, dtype: np.dtype[Any], seed: int = SEED) -> Data:
         keyframes=cast(np.array(keyframes)),
         times=rng.uniform(0, k - 1, n),
         v_turned=cast(qn.rotate(unit(rng, 1, 4)[0], v) + 0.01 * rng.standard_normal((n, 3))),
+        dq_a=cast(dq_a),
+        dq_b=cast(dq_b),
+        dq1=cast(dq1),
+        bones=cast(bones),
+        bone_weights=cast(bone_weights / bone_weights.sum(axis=-1, keepdims=True)),
     )

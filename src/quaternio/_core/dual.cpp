@@ -6,6 +6,10 @@
 
 namespace qio {
 
+// One motion moving many points derives its matrix once.
+template <> struct Staged<&dual::transform<float>> : StagedAs<&dual::affine_of<float>, &dual::apply_affine<float>> {};
+template <> struct Staged<&dual::transform<double>> : StagedAs<&dual::affine_of<double>, &dual::apply_affine<double>> {};
+
 static GufuncSpec rows[] = {
     QIO_GUFUNC_OF(dual, from_rotation_translation,
                   "dual_from_rotation_translation(q, t): q + eps t q / 2, q normalized. "

@@ -303,6 +303,21 @@ template <class... Ps> struct ScalarOf<std::tuple<Ps...>> {
         ((std::is_void_v<ScalarOfOne<Ps>> || std::is_same_v<ScalarOfOne<Ps>, type>) && ...);
 };
 
+// A kernel that first derives something from its first input alone (a matrix
+// from a rotation) may say so, so that the loop derives it once where that input
+// is broadcast over the others (one motion moving N points): a specialization
+//   template <> struct Staged<&kernel<T>> : StagedAs<&prepare<T>, &apply<T>> {};
+// beside the table row, with kernel(in0, rest...) defined as
+// apply(prepare(in0), rest...), so either way gives the same bits.
+template <auto Kernel> struct Staged {
+    static constexpr bool defined = false;
+};
+template <auto Prepare, auto Apply> struct StagedAs {
+    static constexpr bool defined = true;
+    static constexpr auto prepare = Prepare;
+    static constexpr auto apply = Apply;
+};
+
 template <auto Kernel> struct Gufunc;
 
 template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
@@ -455,17 +470,35 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
         // they could (for all the compiler knows) change with every store to the
         // outputs, and what the kernel derives from them could not leave the loop.
         const auto parameters = loaded_parameters(data);
+        // A staged kernel's first stage, where its first input is the fixed one.
+        constexpr bool staged = Fixed == 0 && Staged<Kernel>::defined;
+        const auto prepared = prepare_fixed<staged>(first);
         for (npy_intp item = 0; item < n; ++item) {
             std::tuple<Value<Arg<I>>...> values{
                 (int(I) == Fixed ? std::get<I>(first)
                                  : load<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), length[I]))...};
-            if constexpr (has_parameters)
+            if constexpr (staged)
+                apply_prepared(prepared, values, std::make_index_sequence<std::size_t(nargs - 1)>{});
+            else if constexpr (has_parameters)
                 Kernel(parameters, std::get<I>(values)...);
             else
                 Kernel(std::get<I>(values)...);
             (store<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), std::get<I>(values)), ...);
             ((ptr[I] += step[I]), ...);
         }
+    }
+
+    template <bool IsStaged, class Tuple> static auto prepare_fixed(const Tuple& first)
+    {
+        if constexpr (IsStaged)
+            return Staged<Kernel>::prepare(std::get<0>(first));
+        else
+            return 0;  // unused
+    }
+    template <class P, class Tuple, std::size_t... J>
+    static void apply_prepared(const P& prepared, Tuple& values, std::index_sequence<J...>)
+    {
+        Staged<Kernel>::apply(prepared, std::get<J + 1>(values)...);
     }
 
     static auto loaded_parameters(const LoopData* data)

@@ -112,15 +112,25 @@ template <class T> inline void normalize(const DualQuat<T>& dq, DualQuat<T>& r)
     r = {unit, add(d, scaled(unit, -dot4(unit, d)))};
 }
 
-// R p + t, R the rotation matrix of r / ||r||: one matrix per motion, so that
-// one motion broadcast over many points costs a matrix product per point.
+// transform in two stages: the matrix and translation a motion derives alone
+// (once per motion where one moves many points: see Staged in gufunc.hpp), then
+// R p + t for each point.
+template <class T> struct Affine {
+    Mat3<T> m;
+    Vec3<T> t;
+};
+template <class T> inline Affine<T> affine_of(const DualQuat<T>& dq) { return {rotation_block(dq.real), translation_of(dq)}; }
+template <class T> inline void apply_affine(const Affine<T>& f, const Vec3<T>& p, Vec3<T>& r)
+{
+    const auto& a = f.m.m;
+    r = {a[0][0] * p.x + a[0][1] * p.y + a[0][2] * p.z + f.t.x, a[1][0] * p.x + a[1][1] * p.y + a[1][2] * p.z + f.t.y,
+         a[2][0] * p.x + a[2][1] * p.y + a[2][2] * p.z + f.t.z};
+}
+
+// R p + t, R the rotation matrix of r / ||r|| (as to_matrix) and t the translation.
 template <class T> inline void transform(const DualQuat<T>& dq, const Vec3<T>& p, Vec3<T>& r)
 {
-    const Mat3<T> m = rotation_block(dq.real);
-    const Vec3<T> t = translation_of(dq);
-    const auto& a = m.m;
-    r = {a[0][0] * p.x + a[0][1] * p.y + a[0][2] * p.z + t.x, a[1][0] * p.x + a[1][1] * p.y + a[1][2] * p.z + t.y,
-         a[2][0] * p.x + a[2][1] * p.y + a[2][2] * p.z + t.z};
+    apply_affine(affine_of(dq), p, r);
 }
 
 // H = [R t; 0 0 0 1], as qio::to_homogeneous(q, t) of the rotation and translation.
