@@ -281,6 +281,11 @@ def _angular_velocity_bound(args: Mapping[str, Array], results: Sequence[Array])
 # ---------------------------------------------------------------- the row
 
 
+def qualified_name(function: Callable[..., Any]) -> str:
+    """``function``'s public name (``mul``, ``dual.mul``)."""
+    return f"dual.{function.__name__}" if function.__module__ == qn.dual.__name__ else function.__name__
+
+
 @dataclass(frozen=True)
 class Row:
     """One public function: what is declared, and what is derived from it (properties)."""
@@ -806,11 +811,6 @@ def public(name: str) -> Any:
     """The public object of a name of ``public_functions()``: ``dual.mul`` is ``qn.dual.mul``."""
     namespace, _, name = name.rpartition(".")
     return getattr(getattr(qn, namespace) if namespace else qn, name)
-
-
-def qualified_name(function: Callable[..., Any]) -> str:
-    """``function``'s public name (``mul``, ``dual.mul``)."""
-    return f"dual.{function.__name__}" if function.__module__ == qn.dual.__name__ else function.__name__
 
 
 # ---------------------------------------------------------------- the single-item path
