@@ -127,6 +127,7 @@ def _rigid_transforms(d: Data) -> dict[str, Any]:
     """The rigid motions as SciPy's RigidTransform, where SciPy has it."""
     if RigidTransform is None:
         return {}
+
     def rigid(dq: Array) -> Any:
         return RigidTransform.from_dual_quat(dq, scalar_first=True)
 
@@ -437,10 +438,13 @@ ROWAN = Peer(
     lacks={"from_rotvec": "no rotation-vector constructor (see from_axis_angle)"},
 )
 
+
 def _hold_numpy(d: Data) -> SimpleNamespace:
     # The motions as the 4x4 homogeneous matrices H = [R t; 0 1] a NumPy user holds,
     # their blocks R and t, and the points as (p, 1).
-    h = SimpleNamespace(**{name: qn.dual.to_homogeneous(getattr(d, name)) for name in ("dq_a", "dq_b", "dq1")})
+    h = SimpleNamespace(
+        **{name: qn.dual.to_homogeneous(getattr(d, name)) for name in ("dq_a", "dq_b", "dq1")}
+    )
     return SimpleNamespace(
         **vars(d),
         ha=h.dq_a,
@@ -465,7 +469,9 @@ NUMPY = Peer(
     calls={
         "dual_mul": (Call("ha @ hb", lambda n: n.ha @ n.hb),),
         "dual_transform": (
-            Call("(ha @ v_h[..., None])[..., :3, 0]", lambda n: (n.ha @ n.v_h[..., None])[..., :3, 0]),
+            Call(
+                "(ha @ v_h[..., None])[..., :3, 0]", lambda n: (n.ha @ n.v_h[..., None])[..., :3, 0]
+            ),
             Call(
                 "np.einsum('nij,nj->ni', r, v) + t",
                 lambda n: np.einsum("...ij,...j->...i", n.ra, n.v) + n.ta,

@@ -283,7 +283,11 @@ def _angular_velocity_bound(args: Mapping[str, Array], results: Sequence[Array])
 
 def qualified_name(function: Callable[..., Any]) -> str:
     """``function``'s public name (``mul``, ``dual.mul``)."""
-    return f"dual.{function.__name__}" if function.__module__ == qn.dual.__name__ else function.__name__
+    return (
+        f"dual.{function.__name__}"
+        if function.__module__ == qn.dual.__name__
+        else function.__name__
+    )
 
 
 @dataclass(frozen=True)
@@ -804,7 +808,9 @@ NOT_ELEMENTWISE = frozenset({"random", "identity", "rotation_group"})
 
 def public_functions() -> set[str]:
     """The public functions' names, those of ``quaternio.dual`` as ``dual.mul``."""
-    return (set(qn.__all__) - NOT_FUNCTIONS - NOT_ELEMENTWISE) | {f"dual.{name}" for name in qn.dual.__all__}
+    return (set(qn.__all__) - NOT_FUNCTIONS - NOT_ELEMENTWISE) | {
+        f"dual.{name}" for name in qn.dual.__all__
+    }
 
 
 def public(name: str) -> Any:
