@@ -28,6 +28,10 @@ from . import (
     _rotation,
     _symmetry,
 )
+
+# Rigid motions: a namespace of their own (quaternio.dual.mul, ...), whose names
+# would otherwise clash with the quaternion functions.
+from . import dual as dual
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
 from ._estimation import *  # noqa: F403
@@ -42,10 +46,6 @@ from ._quaternion import k as k
 from ._rotation import *  # noqa: F403
 from ._symmetry import *  # noqa: F403
 from ._version import __version__ as __version__
-
-# Rigid motions: a namespace of their own (quaternio.dual.mul, ...), whose names
-# would otherwise clash with the quaternion functions.
-from . import dual as dual  # noqa: E402  (after the families: it builds on them)
 
 if not TYPE_CHECKING:
     # The families' own __all__ lists, joined. Hidden from type checkers, which
