@@ -244,6 +244,19 @@ def test_named_dimensions_through_dask(rng):
     assert_allclose(lazy.compute(), np.einsum("bni,n->bi", q, w), rtol=1e-12)
 
 
+def test_a_staged_kernel_runs_its_first_stage_once_where_its_first_input_is_broadcast():
+    # stage_count gives each item the number of first stages run when it was computed.
+    x = np.zeros(50)
+    once = T.stage_count(np.ones(3), x)  # a broadcast over x: stride 0
+    assert np.all(once == once[0])
+    each = T.stage_count(np.ones((50, 3)), x)  # one a per item
+    assert_array_equal(np.diff(each), np.ones(49))
+    assert each[0] == once[0] + 1
+    # Broadcast, but not as the first input's stride-0 loop (x strided): once per item.
+    strided = T.stage_count(np.ones(3), np.zeros(100)[::2])
+    assert_array_equal(np.diff(strided), np.ones(49))
+
+
 def test_canonical_is_reachable_from_every_layer():
     # The function added through the four touch points: kernel, table row,
     # typed function, test registry row.

@@ -1,7 +1,7 @@
 // Gufuncs that exercise the loop template itself (tests/test_gufunc_template.py),
 // registered in the submodule quaternio._gufuncs._testing and nowhere public:
 // variable-length core dimensions, per-gufunc Parameters, bool and int64
-// operands, and the condition (warning) channel. Their kernels are here, not
+// operands, the condition (warning) channel, and staged kernels. Their kernels are here, not
 // in kernels/, because they are not part of the library's mathematics.
 #include <cstdint>
 
@@ -91,6 +91,22 @@ template <class T> inline void report_negative(const T& x, T& r)
     r = x;
 }
 
+// "(3),()->()": a staged kernel whose first stage counts its runs (per thread):
+// r is the count at the time of the item's first stage, so a stage run once
+// per loop gives every item the same count, and once per item counts up.
+template <class T> struct Counted {
+    T count;
+};
+template <class T> inline Counted<T> count_stage(const Vec3<T>&)
+{
+    thread_local std::int64_t runs = 0;
+    return {T(++runs)};
+}
+template <class T> inline void counted_apply(const Counted<T>& c, const T&, T& r) { r = c.count; }
+template <class T> inline void stage_count(const Vec3<T>& a, const T& x, T& r) { counted_apply(count_stage(a), x, r); }
+template <> struct Staged<&stage_count<float>> : StagedAs<&count_stage<float>, &counted_apply<float>> {};
+template <> struct Staged<&stage_count<double>> : StagedAs<&count_stage<double>, &counted_apply<double>> {};
+
 static GufuncSpec rows[] = {
     QIO_GUFUNC(weighted_sum, "weighted_sum(q, w): sum of w_i q_i (a test of variable-length dimensions)."),
     QIO_GUFUNC(running_sum, "running_sum(q): running sums (a test of variable-length outputs)."),
@@ -102,6 +118,7 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC(largest_of, "largest_of(q): index and value of the largest component (a test of int64 outputs)."),
     QIO_GUFUNC(negate_where, "negate_where(q, mask): -q where mask (a test of bool inputs)."),
     QIO_GUFUNC(report_negative, "report_negative(x): x, reporting a condition for x < 0 (a test of conditions)."),
+    QIO_GUFUNC(stage_count, "stage_count(a, x): the count of first stages run (a test of staged kernels)."),
 };
 
 const GufuncTable testing_gufuncs = {"_testing", rows, sizeof(rows) / sizeof(rows[0])};
