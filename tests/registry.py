@@ -205,8 +205,10 @@ def _to_davenport_bound(order: str, seq: str | None = None) -> Bound:
         with np.errstate(divide="ignore", invalid="ignore"):
             size = np.pi + whole / np.hypot(a, b) + whole / np.hypot(c, d)
         unit = 180 / np.pi if "degrees" in args else 1.0
-        # An angle within rounding of ±π may come out as either end of [−π, π).
-        near_cut = np.any(np.abs(np.abs(results[0]) - np.pi * unit) < 1e-9 * unit, axis=-1)
+        # An angle within rounding of ±π may come out as either end of [−π, π): within
+        # a few float32 roundings of π (the dtype is not known here; float32's covers both).
+        cut = 8 * np.finfo(np.float32).eps * np.pi * unit
+        near_cut = np.any(np.abs(np.abs(results[0]) - np.pi * unit) < cut, axis=-1)
         size = np.where(np.isnan(size) | near_cut, np.inf, size)
         return [unit * size[..., None]]
 
