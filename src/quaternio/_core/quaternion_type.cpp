@@ -26,22 +26,9 @@ namespace {
 
 using QuaternionObject = ValueObject<Quat>;
 
-PyTypeObject* base_type = nullptr;  // set by add_quaternion_base
-
-QuaternionObject* as_quaternion(PyObject* o)
-{
-    return PyObject_TypeCheck(o, base_type) ? reinterpret_cast<QuaternionObject*>(o) : nullptr;
-}
-
-// The general-case methods of the Python subclass, by name (interned at import).
+// The general-case methods of the Python subclass.
 enum Method { MUL, RMUL, TRUEDIV, RTRUEDIV, ROTATE, METHOD_COUNT };
-const char* const method_names[METHOD_COUNT] = {"_mul", "_rmul", "_truediv", "_rtruediv", "_rotate"};
-PyObject* method_name_objects[METHOD_COUNT] = {};
-
-PyObject* call_method(PyObject* self, Method method, PyObject* arg)
-{
-    return PyObject_CallMethodOneArg(self, method_name_objects[method], arg);
-}
+GeneralMethods<METHOD_COUNT> general = {{"_mul", "_rmul", "_truediv", "_rtruediv", "_rotate"}};
 
 char array_slot_name[] = "_q";
 PyGetSetDef getset[] = {
@@ -71,52 +58,24 @@ template <class T> PyObject* binary(QuaternionObject* p, QuaternionObject* q, bo
 
 PyObject* product(PyObject* a, PyObject* b, bool divide)
 {
-    QuaternionObject* p = as_quaternion(a);
-    QuaternionObject* q = as_quaternion(b);
-    // Only for quaternio.Quaternion itself (QuaternionBase's direct subclass):
-    // its Python methods return a Quaternion whatever the operands' class, so a
-    // user's subclass takes them, and keeps its own __new__ and __init__ in play.
-    if (p != nullptr && q != nullptr && p->type != 0 && p->type == q->type && Py_TYPE(a)->tp_base == base_type) {
+    QuaternionObject* p = QuaternionObject::of(a);
+    QuaternionObject* q = QuaternionObject::of(b);
+    // Only for quaternio.Quaternion itself (see is_public_class).
+    if (p != nullptr && q != nullptr && p->type != 0 && p->type == q->type && QuaternionObject::is_public_class(a)) {
         PyObject* r = p->type == NPY_DOUBLE ? binary<double>(p, q, divide) : binary<float>(p, q, divide);
         if (r != nullptr || PyErr_Occurred()) return r;
     }
-    if (p != nullptr) return call_method(a, divide ? TRUEDIV : MUL, b);
-    return call_method(b, divide ? RTRUEDIV : RMUL, a);
+    if (p != nullptr) return general.call(a, divide ? TRUEDIV : MUL, b);
+    return general.call(b, divide ? RTRUEDIV : RMUL, a);
 }
 
 PyObject* nb_multiply(PyObject* a, PyObject* b) { return product(a, b, false); }
 PyObject* nb_true_divide(PyObject* a, PyObject* b) { return product(a, b, true); }
 
-// One vector as the object layer would convert it for a float64 quaternion: a
-// list or tuple of three Python floats or ints. (An ndarray goes through read_item.)
-bool read_sequence(PyObject* v, Vec3<double>& out)
-{
-    if (!(PyList_CheckExact(v) || PyTuple_CheckExact(v)) || PySequence_Fast_GET_SIZE(v) != 3) return false;
-    double c[3];
-    for (Py_ssize_t i = 0; i < 3; ++i) {
-        PyObject* item = PySequence_Fast_GET_ITEM(v, i);
-        if (PyFloat_CheckExact(item)) {
-            c[i] = PyFloat_AS_DOUBLE(item);
-        } else if (PyLong_CheckExact(item)) {
-            int overflow = 0;
-            const long long n = PyLong_AsLongLongAndOverflow(item, &overflow);
-            // Beyond 2^53 the conversion could round differently from NumPy's.
-            if (overflow != 0 || n > (1LL << 53) || n < -(1LL << 53)) return false;
-            c[i] = double(n);
-        } else {
-            return false;
-        }
-    }
-    out = {c[0], c[1], c[2]};
-    return true;
-}
-
 template <class T> PyObject* rotate_single(QuaternionObject* self, PyObject* v)
 {
     Vec3<T> vec;
-    bool read = read_item(v, vec);
-    if constexpr (std::is_same_v<T, double>) read = read || read_sequence(v, vec);
-    if (!read) return nullptr;
+    if (!read_vector(v, vec)) return nullptr;
     Quat<T> q = self->inline_value<T>();
     Vec3<T> r;
     if (!run_quietly(rotate<T>, q, vec, r)) return nullptr;
@@ -130,7 +89,7 @@ PyObject* method_rotate(PyObject* o, PyObject* v)
     if (self->type == NPY_DOUBLE) r = rotate_single<double>(self, v);
     if (self->type == NPY_FLOAT) r = rotate_single<float>(self, v);
     if (r != nullptr || PyErr_Occurred()) return r;
-    return call_method(o, ROTATE, v);
+    return general.call(o, ROTATE, v);
 }
 
 PyMethodDef methods[] = {
@@ -163,12 +122,9 @@ PyTypeObject quaternion_base_type = [] {
 
 int add_quaternion_base(PyObject* module)
 {
-    for (int m = 0; m < METHOD_COUNT; ++m) {
-        if (method_name_objects[m] == nullptr) method_name_objects[m] = PyUnicode_InternFromString(method_names[m]);
-        if (method_name_objects[m] == nullptr) return -1;
-    }
+    if (general.intern() < 0) return -1;
     if (PyType_Ready(&quaternion_base_type) < 0) return -1;
-    base_type = &quaternion_base_type;
+    QuaternionObject::base_class = &quaternion_base_type;
     return PyModule_AddObjectRef(module, "QuaternionBase", reinterpret_cast<PyObject*>(&quaternion_base_type));
 }
 

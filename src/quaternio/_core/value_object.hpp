@@ -1,6 +1,8 @@
-// The C storage of quaternio's value objects (Quaternion now, DualQuaternion
-// over (..., 8) next): a template over the item type, so that each object
-// type adds only its fast operators (quaternion_type.cpp).
+// The C storage of quaternio's value objects (Quaternion over (..., 4),
+// DualQuaternion over (..., 8)): a template over the item type, so that each
+// object type adds only its fast operators (quaternion_type.cpp,
+// dual_quaternion_type.cpp), and what those share: the call of the Python
+// subclass's general-case methods and the reading of a vector operand.
 //
 // An object holds one read-only float array of shape (..., N) (N the item's
 // component count: 4 for Quat). A single item is also held inline, as N
@@ -17,6 +19,7 @@
 #include <type_traits>
 
 #include "gufunc.hpp"
+#include "single.hpp"
 
 namespace qio {
 
@@ -30,6 +33,21 @@ template <template <class> class Item> struct ValueObject {
     } value;
 
     static constexpr npy_intp components = Layout<Item<double>>::size / npy_intp(sizeof(double));
+
+    // The C base type, once it is ready (set by the add_*_base function that readies it).
+    static inline PyTypeObject* base_class = nullptr;
+
+    // o as this storage, or nullptr for an object of another type.
+    static ValueObject* of(PyObject* o)
+    {
+        return PyObject_TypeCheck(o, base_class) ? reinterpret_cast<ValueObject*>(o) : nullptr;
+    }
+
+    // Whether the fast operators may answer for o: only for the public Python
+    // class itself (the C base's direct subclass). Its Python methods return
+    // that class whatever the operands' class, so a user's subclass takes them,
+    // and keeps its own __new__ and __init__ in play.
+    static bool is_public_class(PyObject* o) { return Py_TYPE(o)->tp_base == base_class; }
 
     template <class T> Item<T>& inline_value()
     {
@@ -170,5 +188,64 @@ template <template <class> class Item> struct ValueObject {
         return t;
     }
 };
+
+// ---------------------------------------------------------------- what the fast operators share
+
+// The general-case methods of the Python subclass, by name, interned once (at import).
+template <int Count> struct GeneralMethods {
+    const char* const names[Count];
+    PyObject* objects[Count] = {};
+
+    int intern()
+    {
+        for (int m = 0; m < Count; ++m) {
+            if (objects[m] == nullptr) objects[m] = PyUnicode_InternFromString(names[m]);
+            if (objects[m] == nullptr) return -1;
+        }
+        return 0;
+    }
+
+    PyObject* call(PyObject* self, int method, PyObject* arg) const
+    {
+        return PyObject_CallMethodOneArg(self, objects[method], arg);
+    }
+};
+
+// One vector as the object layer would convert it for a float64 item: a list
+// or tuple of three Python floats or ints. (An ndarray goes through read_item.)
+inline bool read_sequence(PyObject* v, Vec3<double>& out)
+{
+    if (!(PyList_CheckExact(v) || PyTuple_CheckExact(v)) || PySequence_Fast_GET_SIZE(v) != 3) return false;
+    double c[3];
+    for (Py_ssize_t i = 0; i < 3; ++i) {
+        PyObject* item = PySequence_Fast_GET_ITEM(v, i);
+        if (PyFloat_CheckExact(item)) {
+            c[i] = PyFloat_AS_DOUBLE(item);
+        } else if (PyLong_CheckExact(item)) {
+            int overflow = 0;
+            const long long n = PyLong_AsLongLongAndOverflow(item, &overflow);
+            // Beyond 2^53 the conversion could round differently from NumPy's.
+            if (overflow != 0 || n > (1LL << 53) || n < -(1LL << 53)) return false;
+            c[i] = double(n);
+        } else {
+            return false;
+        }
+    }
+    out = {c[0], c[1], c[2]};
+    return true;
+}
+
+// The one vector operand of a single item of type T (Quaternion.rotate's v,
+// DualQuaternion.transform's point): an ndarray of T of shape (3,), or for
+// float64 also a list or tuple of three Python numbers. False for anything
+// else, which the Python method then converts, checks and broadcasts.
+template <class T> bool read_vector(PyObject* v, Vec3<T>& out)
+{
+    if (read_item(v, out)) return true;
+    if constexpr (std::is_same_v<T, double>)
+        return read_sequence(v, out);
+    else
+        return false;
+}
 
 }  // namespace qio
