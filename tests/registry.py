@@ -61,6 +61,8 @@ Bound = Callable[[Mapping[str, Array], Sequence[Array]], Sequence[Any]]
 
 # The public names that are not module functions; every other name in __all__ needs a row.
 NOT_FUNCTIONS = frozenset({"Quaternion", "i", "j", "k", "__version__", "dual"}) | {
+    # The rigid-motion object, tested in tests/test_dual_quaternion.py.
+    "DualQuaternion",
     # The keyframe interpolators are classes, tested in tests/test_keyframes.py.
     "RotationSpline",
     "Slerp",

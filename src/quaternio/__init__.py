@@ -34,6 +34,7 @@ from . import (
 from . import dual as dual
 from ._algebra import *  # noqa: F403
 from ._conversions import *  # noqa: F403
+from ._dual_quaternion import DualQuaternion as DualQuaternion
 from ._estimation import *  # noqa: F403
 from ._euler import *  # noqa: F403
 from ._interpolation import *  # noqa: F403
@@ -52,6 +53,7 @@ if not TYPE_CHECKING:
     # read only a literal __all__ and would then export nothing else; without
     # one they export what the star imports above re-export, the same names.
     __all__ = [
+        "DualQuaternion",
         "Quaternion",
         "__version__",
         "dual",

@@ -2,7 +2,8 @@
 // tables (algebra.cpp, rotation.cpp, conversions.cpp, euler.cpp; testing.cpp into the
 // submodule _testing) as a NumPy gufunc, their single-item fast paths in the
 // dict `single` (gufunc -> function, see single.hpp), take_conditions (the
-// kernels' warning channel), and QuaternionBase (quaternion_type.cpp).
+// kernels' warning channel), QuaternionBase (quaternion_type.cpp) and
+// DualQuaternionBase (dual_quaternion_type.cpp).
 // Nothing else happens at import: NumPy itself is left unchanged.
 #define PY_SSIZE_T_CLEAN
 // This file imports NumPy's C API; the others use it (meson.build defines
@@ -15,6 +16,7 @@
 #include <string>
 #include <type_traits>
 
+#include "dual_quaternion_type.hpp"
 #include "quaternion_type.hpp"
 #include "registry.hpp"
 
@@ -119,6 +121,7 @@ int exec_module(PyObject* module)
     Py_DECREF(single);
     if (status == 0) status = PyModule_AddFunctions(module, module_methods);
     if (status == 0) status = qio::add_quaternion_base(module);
+    if (status == 0) status = qio::add_dual_quaternion_base(module);
     return status;
 }
 

@@ -1,0 +1,543 @@
+"""``DualQuaternion``: an immutable object over an array of rigid motions.
+
+It holds one float array of shape ``(..., 8)`` (a single motion has shape
+``(8,)``): unit dual quaternions ``r + ε d`` as :mod:`quaternio.dual` stores
+them, the real part ``r`` then the dual part ``d = ½ t r``, scalar first in
+each. It adds no mathematics of its own: composition, inverses, conversions
+and interpolation call the functions of :mod:`quaternio.dual`.
+
+Its storage is the C base class ``DualQuaternionBase``
+(``_core/dual_quaternion_type.cpp``, on the value-object template that
+``Quaternion``'s storage uses too), which keeps a single motion as eight
+numbers and computes ``a * b`` and ``dq.transform(p)`` for single ones with the
+kernels the gufuncs use, at the cost of a C call; every other case comes back
+to the methods here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any, SupportsIndex
+
+import numpy as np
+from numpy.typing import ArrayLike, DTypeLike
+
+from . import _rotation
+from . import dual as _dual
+from ._gufuncs import DualQuaternionBase
+from ._notation import format_quaternion
+from ._quaternion import (
+    _BATCH_DIGITS,
+    _BATCH_ITEMS_SHOWN,
+    Quaternion,
+    _float_dtype,
+    _frozen,
+    _indexed_axes,
+)
+from ._validation import FloatArray, as_array, check_core, computation_dtype
+
+DUAL_QUATERNION = (8,)
+
+
+def _number(value: np.floating[Any]) -> str:
+    """``value`` as Python source that reads back to it (the shortest digits)."""
+    if np.isfinite(value):
+        return repr(float(value)) if value.dtype == np.float64 else str(value)
+    return f"float('{float(value)}')"  # float('inf'), float('-inf'), float('nan')
+
+
+def _dual_array_of(other: DualQuaternion | ArrayLike) -> Any:
+    """The array of a DualQuaternion, or any other operand as it is (the
+    function of quaternio.dual checks it)."""
+    return other._dq if isinstance(other, DualQuaternion) else other
+
+
+class DualQuaternion(DualQuaternionBase):
+    """One rigid motion ``p ↦ R p + t`` as a unit dual quaternion, or a batch of them, immutable.
+
+    The convention is :mod:`quaternio.dual`'s: the eight numbers ``(r, d)``, the
+    rotation's unit quaternion ``r`` and ``d = ½ t r``, scalar first in each
+    (SciPy's ``RigidTransform.as_dual_quat(scalar_first=True)``); ``a * b`` is
+    the motion ``b``, then ``a``, as ``a.to_homogeneous() @ b.to_homogeneous()``.
+    ``dq`` and ``−dq`` are the same motion. The array is kept as given (only
+    copied and frozen): every function reads it as :func:`quaternio.dual.normalize`
+    makes it unit.
+
+    Parameters
+    ----------
+    dq : DualQuaternion or array_like, shape (..., 8)
+        The motions; see :meth:`from_rotation_translation` and
+        :meth:`from_homogeneous` for the other ways to make them.
+    dtype : {float32, float64}, optional
+        Overrides the dtype taken from the input: float32 stays float32,
+        everything else is float64.
+
+    Notes
+    -----
+    ``repr`` of a single motion is Python that reads back to the same numbers;
+    ``str`` writes the two quaternions in the notation of ``Quaternion``,
+    ``r + ε d``. ``==`` is exact and element-wise; :meth:`isclose` compares
+    with tolerances. ``*`` takes only another ``DualQuaternion``.
+
+    Examples
+    --------
+    >>> turn = DualQuaternion.from_rotation_translation([0, 0, 0, 1], [0, 0, 0])
+    >>> shift = DualQuaternion.from_rotation_translation([1, 0, 0, 0], [1, 2, 3])
+    >>> (shift * turn).transform([1, 0, 0])  # a half-turn about z, then the shift
+    array([0., 2., 3.])
+    >>> shift
+    DualQuaternion([1.0, 0.0, 0.0, 0.0, -0.0, 0.5, 1.0, 1.5])
+    """
+
+    # The array lives in DualQuaternionBase (C), which also holds a single motion
+    # inline and runs `*` and transform() on single ones without NumPy; it calls
+    # the methods _mul, _rmul and _transform below otherwise.
+    __slots__ = ()
+    __array_ufunc__ = None  # NumPy operators defer to ours instead of unpacking us
+    __hash__ = None  # type: ignore[assignment]  # compares element-wise, like arrays
+
+    def __init__(
+        self, dq: DualQuaternion | ArrayLike, /, *, dtype: DTypeLike | None = None
+    ) -> None:
+        if isinstance(dq, DualQuaternion):
+            source: Any = dq._dq
+        else:
+            source = as_array("dq", dq)
+            check_core("dq", source, DUAL_QUATERNION)
+        chosen = _float_dtype(dtype, computation_dtype([source], [source]))
+        self._dq = _frozen(np.array(source, dtype=chosen))
+
+    def __reduce__(self) -> tuple[type[DualQuaternion], tuple[FloatArray]]:
+        # Pickle and copy through the constructor, which copies and freezes the array.
+        return (DualQuaternion, (self._dq,))
+
+    @classmethod
+    def _wrap(cls, array: FloatArray) -> DualQuaternion:
+        """A DualQuaternion over a fresh result array, without copying it."""
+        dq = cls.__new__(cls)
+        dq._dq = _frozen(array)
+        return dq
+
+    # ---------------------------------------------------------------- constructors
+
+    @classmethod
+    def identity(
+        cls,
+        shape: SupportsIndex | tuple[SupportsIndex, ...] = (),
+        dtype: DTypeLike = np.float64,
+    ) -> DualQuaternion:
+        """The identity motion ``(1, 0, 0, 0, 0, 0, 0, 0)``, or a batch of them of ``shape``.
+
+        Parameters
+        ----------
+        shape : int or tuple of int, optional
+            The batch shape; ``()`` (the default) for a single motion.
+        dtype : {float64, float32}, optional
+            The dtype of the components.
+
+        Returns
+        -------
+        DualQuaternion
+
+        Examples
+        --------
+        >>> DualQuaternion.identity()
+        DualQuaternion([1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+        """
+        real = _rotation.identity(shape, dtype)
+        return cls._wrap(np.concatenate([real, np.zeros_like(real)], axis=-1))
+
+    @classmethod
+    def from_rotation_translation(cls, q: Quaternion | ArrayLike, t: ArrayLike) -> DualQuaternion:
+        """The motion "rotate by ``q``, then translate by ``t``".
+
+        See :func:`quaternio.dual.from_rotation_translation`.
+
+        Parameters
+        ----------
+        q : Quaternion or array_like, shape (..., 4)
+            The rotation; normalized.
+        t : array_like, shape (..., 3)
+            The translation.
+
+        Returns
+        -------
+        DualQuaternion
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle([0, 0, 1], 90, degrees=True)
+        >>> dq = DualQuaternion.from_rotation_translation(q, [0, 0, 1])
+        >>> dq.transform([1, 0, 0]).round(12)
+        array([0., 1., 1.])
+        """
+        rotation = q._q if isinstance(q, Quaternion) else q
+        return cls._wrap(_dual.from_rotation_translation(rotation, t))
+
+    @classmethod
+    def from_homogeneous(cls, h: ArrayLike) -> DualQuaternion:
+        """The motion of a homogeneous transform ``[R t; 0 0 0 1]``.
+
+        See :func:`quaternio.dual.from_homogeneous`.
+
+        Parameters
+        ----------
+        h : array_like, shape (..., 4, 4)
+            Homogeneous transforms acting on column vectors ``(p, 1)``.
+
+        Returns
+        -------
+        DualQuaternion
+
+        Examples
+        --------
+        >>> h = [[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]]
+        >>> DualQuaternion.from_homogeneous(h).translation
+        array([1., 2., 3.])
+        """
+        return cls._wrap(_dual.from_homogeneous(h))
+
+    @classmethod
+    def from_screw(
+        cls, axis: ArrayLike, angle: ArrayLike, pitch: ArrayLike, moment: ArrayLike
+    ) -> DualQuaternion:
+        """The screw motion about a line; see :func:`quaternio.dual.from_screw`.
+
+        Parameters
+        ----------
+        axis : array_like, shape (..., 3)
+            The line's direction.
+        angle : array_like, shape (...)
+            The rotation about it, radians.
+        pitch : array_like, shape (...)
+            The translation along it per radian.
+        moment : array_like, shape (..., 3)
+            The line's moment (Plücker coordinates).
+
+        Returns
+        -------
+        DualQuaternion
+        """
+        return cls._wrap(_dual.from_screw(axis, angle, pitch, moment))  # type: ignore[attr-defined]
+
+    @classmethod
+    def from_exp_coords(cls, xi: ArrayLike) -> DualQuaternion:
+        """The motion of exponential coordinates; see :func:`quaternio.dual.from_exp_coords`.
+
+        Parameters
+        ----------
+        xi : array_like, shape (..., 6)
+            The rotation vector, then the translational part, as SciPy's
+            ``RigidTransform.from_exp_coords``.
+
+        Returns
+        -------
+        DualQuaternion
+        """
+        return cls._wrap(_dual.from_exp_coords(xi))  # type: ignore[attr-defined]
+
+    @classmethod
+    def blend(cls, dqs: DualQuaternion | ArrayLike, weights: ArrayLike) -> DualQuaternion:
+        """Dual-quaternion linear blending of ``k`` motions; see :func:`quaternio.dual.blend`.
+
+        Parameters
+        ----------
+        dqs : DualQuaternion or array_like, shape (..., k, 8)
+            The motions blended, along the last batch axis.
+        weights : array_like, shape (..., k)
+            Their weights.
+
+        Returns
+        -------
+        DualQuaternion
+        """
+        return cls._wrap(_dual.blend(_dual_array_of(dqs), weights))  # type: ignore[attr-defined]
+
+    # ---------------------------------------------------------------- views
+
+    @property
+    def array(self) -> FloatArray:
+        """The read-only float array of shape ``(..., 8)``: ``(r, d)``, scalar first in each."""
+        return self._dq
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """The batch shape: ``()`` for a single motion."""
+        return self._dq.shape[:-1]
+
+    @property
+    def real(self) -> Quaternion:
+        """The real part ``r``, as stored (the rotation, up to its norm)."""
+        return Quaternion._wrap(self._dq[..., :4].copy())
+
+    @property
+    def dual(self) -> Quaternion:
+        """The dual part ``d``, as stored (``½ t r`` for a unit motion)."""
+        return Quaternion._wrap(self._dq[..., 4:].copy())
+
+    @property
+    def rotation(self) -> Quaternion:
+        """The rotation's unit quaternion ``r / ‖r‖``; see :func:`quaternio.dual.to_rotation_translation`."""
+        q, _ = _dual.to_rotation_translation(self._dq)
+        return Quaternion._wrap(q)
+
+    @property
+    def translation(self) -> FloatArray:
+        """The translation ``t``, shape ``(..., 3)``; see :func:`quaternio.dual.to_rotation_translation`."""
+        _, t = _dual.to_rotation_translation(self._dq)
+        return t
+
+    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> FloatArray:
+        if dtype is None or np.dtype(dtype) == self._dq.dtype:
+            return self._dq.copy() if copy else self._dq
+        if copy is False:
+            raise ValueError(
+                f"cannot give a {np.dtype(dtype)} view of a {self._dq.dtype} DualQuaternion"
+            )
+        result: FloatArray = self._dq.astype(dtype)
+        return result
+
+    def __len__(self) -> int:
+        if not self.shape:
+            raise TypeError("len() of a single dual quaternion")
+        return self.shape[0]
+
+    def __getitem__(self, key: Any) -> DualQuaternion:
+        """Index the batch axes; the component axis is never indexed."""
+        if not self.shape:
+            raise IndexError(
+                "a single dual quaternion cannot be indexed; use .real, .dual or .array"
+            )
+        key = key if isinstance(key, tuple) else (key,)
+        consumed = sum(_indexed_axes(k) for k in key)
+        if consumed > len(self.shape):
+            raise IndexError(
+                f"too many indices for a dual quaternion batch of shape {self.shape}: "
+                f"{consumed} axes indexed"
+            )
+        full = key + ((slice(None),) if any(k is Ellipsis for k in key) else (Ellipsis,))
+        return DualQuaternion._wrap(self._dq[full].copy())
+
+    def __iter__(self) -> Iterator[DualQuaternion]:
+        count = len(self)  # a single one fails here, at iter(), as a 0-d array does
+        return (self[index] for index in range(count))
+
+    def __bool__(self) -> bool:
+        """A single motion is true unless all eight numbers are zero; a batch is ambiguous."""
+        if self.shape:
+            raise ValueError(
+                f"the truth value of a dual quaternion batch of shape {self.shape} is ambiguous"
+            )
+        return bool(np.any(self._dq != 0))
+
+    # ---------------------------------------------------------------- text
+
+    def __str__(self) -> str:
+        if not self.shape:
+            return _dual_text(self._dq, None)
+        return repr(self)
+
+    def __repr__(self) -> str:
+        float64 = self._dq.dtype == np.float64
+        if not self.shape:  # Python that reads back: DualQuaternion(numbers, dtype='float32')
+            numbers = ", ".join(_number(value) for value in self._dq)
+            suffix = "" if float64 else f", dtype='{self._dq.dtype}'"
+            return f"DualQuaternion([{numbers}]{suffix})"
+        suffix = "" if float64 else f", dtype={self._dq.dtype}"
+        flat = self._dq.reshape(-1, 8)
+        if len(flat) > 2 * _BATCH_ITEMS_SHOWN:
+            shown = [*flat[:_BATCH_ITEMS_SHOWN], None, *flat[-_BATCH_ITEMS_SHOWN:]]
+        else:
+            shown = list(flat)
+        items = ["..." if dq is None else _dual_text(dq, _BATCH_DIGITS) for dq in shown]
+        return f"DualQuaternion(shape={self.shape}, [{', '.join(items)}]{suffix})"
+
+    # ---------------------------------------------------------------- algebra
+
+    # The general cases of DualQuaternionBase's `*`: a DualQuaternion, or
+    # NotImplemented for any other operand (then a TypeError).
+
+    def _mul(self, other: object) -> Any:
+        if isinstance(other, DualQuaternion):
+            return DualQuaternion._wrap(_dual.mul(self._dq, other._dq))
+        return NotImplemented
+
+    def _rmul(self, other: object) -> Any:
+        # Only reached for a left operand that is no DualQuaternion.
+        return NotImplemented
+
+    def __eq__(self, other: object) -> Any:
+        if not isinstance(other, DualQuaternion):
+            return NotImplemented
+        equal = np.all(_broadcast_op(np.equal, self._dq, other._dq), axis=-1)
+        return bool(equal) if equal.ndim == 0 else equal
+
+    def __ne__(self, other: object) -> Any:
+        equal = self.__eq__(other)
+        if equal is NotImplemented:
+            return NotImplemented
+        return not equal if isinstance(equal, bool) else ~equal
+
+    def isclose(
+        self,
+        other: DualQuaternion | ArrayLike,
+        rtol: float = 1e-05,
+        atol: float = 1e-08,
+        *,
+        motion: bool = False,
+    ) -> Any:
+        """Component-wise closeness as ``numpy.isclose``, for all eight components.
+
+        With ``motion=True``, ``dq`` and ``−dq`` count as the same (they are the
+        same motion).
+
+        Parameters
+        ----------
+        other : DualQuaternion or array_like
+            Broadcasts against this batch.
+        rtol, atol : float, optional
+            As in ``numpy.isclose``.
+        motion : bool, optional
+            Compare as motions, up to sign.
+
+        Returns
+        -------
+        bool or ndarray of bool, shape (...)
+            A bool for single ones, a bool array for batches.
+        """
+        array = DualQuaternion(other)._dq
+        close = np.isclose(self._dq, array, rtol=rtol, atol=atol).all(axis=-1)
+        if motion:
+            close |= np.isclose(self._dq, -array, rtol=rtol, atol=atol).all(axis=-1)
+        return bool(close) if close.ndim == 0 else close
+
+    def conj(self) -> DualQuaternion:
+        """The conjugate of each part, ``r̄ + ε d̄``; see :func:`quaternio.dual.conj`.
+
+        Returns
+        -------
+        DualQuaternion
+        """
+        return DualQuaternion._wrap(_dual.conj(self._dq))
+
+    def inverse(self) -> DualQuaternion:
+        """The inverse motion ``p ↦ Rᵀ (p − t)``; see :func:`quaternio.dual.inv`.
+
+        Returns
+        -------
+        DualQuaternion
+        """
+        return DualQuaternion._wrap(_dual.inv(self._dq))
+
+    def normalize(self) -> DualQuaternion:
+        """The unit dual quaternion of the same motion; see :func:`quaternio.dual.normalize`.
+
+        Returns
+        -------
+        DualQuaternion
+        """
+        return DualQuaternion._wrap(_dual.normalize(self._dq))
+
+    # ---------------------------------------------------------------- motion
+
+    def _transform(self, points: ArrayLike) -> FloatArray:
+        # transform(points) is DualQuaternionBase's; this is its general case.
+        return _dual.transform(self._dq, points)
+
+    def to_homogeneous(self) -> FloatArray:
+        """The 4x4 homogeneous transform ``[R t; 0 0 0 1]``; see :func:`quaternio.dual.to_homogeneous`.
+
+        Returns
+        -------
+        ndarray, shape (..., 4, 4)
+        """
+        return _dual.to_homogeneous(self._dq)
+
+    def to_rotation_translation(self) -> tuple[Quaternion, FloatArray]:
+        """The rotation and the translation; see :func:`quaternio.dual.to_rotation_translation`.
+
+        Returns
+        -------
+        rotation : Quaternion
+            Unit quaternions.
+        translation : ndarray, shape (..., 3)
+        """
+        q, t = _dual.to_rotation_translation(self._dq)
+        return Quaternion._wrap(q), t
+
+    # ---------------------------------------------------------------- interpolation, screws
+
+    def sclerp(self, other: DualQuaternion | ArrayLike, t: ArrayLike) -> DualQuaternion:
+        """Screw linear interpolation from this motion (``t = 0``) to ``other`` (``t = 1``).
+
+        See :func:`quaternio.dual.sclerp`.
+
+        Parameters
+        ----------
+        other : DualQuaternion or array_like
+            Broadcasts against this batch.
+        t : array_like, shape (...)
+            Where to interpolate.
+
+        Returns
+        -------
+        DualQuaternion
+        """
+        array = _dual_array_of(other)
+        return DualQuaternion._wrap(_dual.sclerp(self._dq, array, t))  # type: ignore[attr-defined]
+
+    def mean(
+        self, weights: ArrayLike | None = None, axis: int | tuple[int, ...] | None = None
+    ) -> DualQuaternion:
+        """The mean of this batch of motions; see :func:`quaternio.dual.mean`.
+
+        Parameters
+        ----------
+        weights : array_like, optional
+            Non-negative weights, broadcast against the batch shape.
+        axis : int or tuple of int, optional
+            The batch axes to average over; all of them by default.
+
+        Returns
+        -------
+        DualQuaternion
+            Of the batch axes not averaged over.
+        """
+        return DualQuaternion._wrap(_dual.mean(self._dq, weights, axis))  # type: ignore[attr-defined]
+
+    def to_screw(self) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """The screw ``(axis, angle, pitch, moment)``; see :func:`quaternio.dual.to_screw`.
+
+        Returns
+        -------
+        axis : ndarray, shape (..., 3)
+        angle : ndarray, shape (...)
+        pitch : ndarray, shape (...)
+        moment : ndarray, shape (..., 3)
+        """
+        axis, angle, pitch, moment = _dual.to_screw(self._dq)  # type: ignore[attr-defined]
+        return axis, angle, pitch, moment
+
+    def to_exp_coords(self) -> FloatArray:
+        """The exponential coordinates, SciPy's ``as_exp_coords``; see :func:`quaternio.dual.to_exp_coords`.
+
+        Returns
+        -------
+        ndarray, shape (..., 6)
+        """
+        xi: FloatArray = _dual.to_exp_coords(self._dq)  # type: ignore[attr-defined]
+        return xi
+
+
+def _dual_text(dq: FloatArray, digits: int | None) -> str:
+    """``(r) + ε(d)`` in the quaternion notation, for one dual quaternion of shape (8,)."""
+    return f"({format_quaternion(dq[:4], digits)}) + ε({format_quaternion(dq[4:], digits)})"
+
+
+def _broadcast_op(op: np.ufunc, a: FloatArray, b: FloatArray) -> Any:
+    try:
+        return op(a, b)
+    except ValueError:
+        raise ValueError(
+            f"dual quaternion batches of shapes {a.shape[:-1]} and {b.shape[:-1]} do not broadcast"
+        ) from None
