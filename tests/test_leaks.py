@@ -1,7 +1,7 @@
 """No memory or reference leaks: every public entry point called in a long loop.
 
 Each entry of ``CASES`` (every public function, made from its row in the test
-registry, and each ``Quaternion`` operator and method) is a list of calls: single
+registry, and each ``Quaternion`` and ``DualQuaternion`` operator and method) is a list of calls: single
 items, batches, ``out=``, and error paths that must raise a named exception (bad
 shapes, bad dtypes, bad ``out=``, malformed text).
 One test per entry makes ``ITERATIONS`` calls in all, cycling through its list:
@@ -37,7 +37,7 @@ import numpy as np
 import pytest
 from registry import ROWS, SCALARS, Row, Sub, bad_operands, bad_outs
 
-from quaternio import Quaternion
+from quaternio import DualQuaternion, Quaternion
 
 try:
     import resource
@@ -84,10 +84,20 @@ class _BadPickle:
 
 BAD_PICKLE = pickle.dumps(_BadPickle())
 
+DQ = np.array([0.5, -1.0, 2.0, 0.25, 0.1, 0.2, -0.3, 0.4])
+DQB = np.linspace(-2.0, 3.0, 16 * 8).reshape(16, 8)
+H = np.array([[0.0, -1.0, 0.0, 1.0], [1.0, 0.0, 0.0, 2.0], [0.0, 0.0, 1.0, 3.0], [0, 0, 0, 1]])
+D = DualQuaternion(DQ)
+DB = DualQuaternion(DQB)
+DB3 = DualQuaternion(np.ones((3, 8)))
+D32 = DualQuaternion(DQ.astype(np.float32))
+DZERO = DualQuaternion(np.zeros(8))
+DPAIR = DualQuaternion(DQB[:2])
+
 SHARED = {
     name: value
     for name, value in globals().items()
-    if isinstance(value, (np.ndarray, Quaternion, bytes)) and name.isupper()
+    if isinstance(value, (np.ndarray, Quaternion, DualQuaternion, bytes)) and name.isupper()
 }
 
 Case = tuple[Callable[[], object], type[BaseException] | None]
@@ -317,7 +327,89 @@ OPERATOR_CASES: dict[str, list[Case]] = {
     ],
 }
 
-CASES = {**{f"qn.{name}": cases for name, cases in FUNCTION_CASES.items()}, **OPERATOR_CASES}
+# ---------------------------------------------------------------- DualQuaternion
+
+DUAL_CASES: dict[str, list[Case]] = {
+    "DualQuaternion *": [
+        ok(lambda: D * D),  # the C fast path
+        ok(lambda: D32 * D32),
+        ok(lambda: DB * D),
+        ok(lambda: D * D32),  # mixed dtypes: the general path
+        ok(lambda: D * DZERO),  # NaN-free, but a zero rotation
+        fails(TypeError, lambda: D * 2.0),
+        fails(TypeError, lambda: 2 * D),
+        fails(TypeError, lambda: D * P),
+        fails(TypeError, lambda: D * None),
+        fails(ValueError, lambda: DB * DB3),
+    ],
+    "DualQuaternion.transform": [
+        ok(lambda: D.transform(V)),  # the C fast path
+        ok(lambda: D.transform(V.tolist())),
+        ok(lambda: D32.transform(V.astype(np.float32))),
+        ok(lambda: D.transform(VB)),
+        ok(lambda: DB.transform(VB)),
+        ok(lambda: DZERO.transform(V)),  # NaN and the invalid flag: the general path
+        fails(ValueError, lambda: D.transform(Q)),
+        fails(TypeError, lambda: D.transform(None)),
+        fails(ValueError, lambda: DB.transform(np.ones((3, 3)))),
+    ],
+    "DualQuaternion(array)": [
+        ok(lambda: DualQuaternion(DQ)),
+        ok(lambda: DualQuaternion(DQB)),
+        ok(lambda: DualQuaternion(DQ.tolist())),
+        ok(lambda: DualQuaternion(D)),
+        ok(lambda: DualQuaternion(DQB, dtype=np.float32)),
+        fails(ValueError, lambda: DualQuaternion(Q)),
+        fails(TypeError, lambda: DualQuaternion(COMPLEX)),
+        fails(TypeError, lambda: DualQuaternion(None)),
+        fails(TypeError, lambda: DualQuaternion(DQ, dtype=np.int32)),
+    ],
+    "DualQuaternion constructors": [
+        ok(lambda: DualQuaternion.from_rotation_translation(Q, V)),
+        ok(lambda: DualQuaternion.from_rotation_translation(P, VB)),
+        ok(lambda: DualQuaternion.from_homogeneous(H)),
+        ok(lambda: DualQuaternion.identity((2, 3))),
+        fails(ValueError, lambda: DualQuaternion.from_rotation_translation(V, V)),
+        fails(ValueError, lambda: DualQuaternion.from_homogeneous(Q)),
+    ],
+    "DualQuaternion methods": [
+        ok(D.inverse),
+        ok(DB.conj),
+        ok(DB.normalize),
+        ok(DZERO.normalize),
+        ok(D.to_homogeneous),
+        ok(DB.to_rotation_translation),
+        ok(lambda: D.rotation),
+        ok(lambda: DB.translation),
+        ok(lambda: DB.real),
+        ok(lambda: D.dual),
+        ok(lambda: D == D),
+        ok(lambda: DB != D),
+        ok(lambda: D == "x"),
+        ok(lambda: DB.isclose(D, motion=True)),
+        fails(ValueError, lambda: DB == DB3),
+        fails(ValueError, lambda: D.isclose(Q)),
+    ],
+    "DualQuaternion str/repr, indexing, pickling": [
+        ok(lambda: str(D)),
+        ok(lambda: repr(D32)),
+        ok(lambda: repr(DB)),
+        ok(lambda: repr(DPAIR)),
+        ok(lambda: DB[3]),
+        ok(lambda: DB[None, 1:5]),
+        ok(lambda: list(DPAIR)),
+        ok(lambda: pickle.loads(pickle.dumps(D))),
+        ok(lambda: pickle.loads(pickle.dumps(DB))),
+        fails(IndexError, lambda: D[0]),
+        fails(IndexError, lambda: DB[0, 0]),
+    ],
+}
+
+CASES = {
+    **{f"qn.{name}": cases for name, cases in FUNCTION_CASES.items()},
+    **OPERATOR_CASES,
+    **DUAL_CASES,
+}
 INPUTS = {f"qn.{name}": inputs for name, inputs in FUNCTION_INPUTS.items()}
 
 

@@ -2,13 +2,13 @@
 
 ``THREADS`` threads start together (a ``threading.Barrier``) and each calls every
 public function (every form of its call in the test registry, float32 on reversed
-views, one item against a batch, ``degrees=``) and the ``Quaternion`` operations
-``ROUNDS`` times, in an order rotated per thread so that different functions overlap
-too. The batches are large
-enough that the compiled loops run with the GIL released, concurrently. Every result
-must equal, bit for bit, the result of the same call made serially beforehand, and
-the shared inputs, which are read-only, must be unchanged afterwards. Nothing here
-measures time.
+views, one item against a batch, ``degrees=``) and the ``Quaternion`` and
+``DualQuaternion`` operations (their C fast paths on single items too) ``ROUNDS``
+times, in an order rotated per thread so that different functions overlap too.
+The batches are large enough that the compiled loops run with the GIL released,
+concurrently. Every result must equal, bit for bit, the result of the same call
+made serially beforehand, and the shared inputs, which are read-only, must be
+unchanged afterwards. Nothing here measures time.
 
 The expected values come from the serial run of quaternio itself: this module tests
 that threads change nothing, the other modules test that the values are right.
@@ -26,7 +26,7 @@ import pytest
 from numpy.testing import assert_array_equal
 from registry import ROWS, Form, Row
 
-from quaternio import Quaternion
+from quaternio import DualQuaternion, Quaternion, dual
 
 THREADS = 8
 ROUNDS = 10
@@ -60,6 +60,12 @@ V = INPUTS["rotate", ""][1]
 P = Quaternion(Q)
 P2 = Quaternion(Q2)
 P1 = Quaternion(Q2[0])
+# Rigid motions: a batch (with the zero quaternion's NaN item), single ones for the C fast paths.
+with np.errstate(invalid="ignore"):
+    M = DualQuaternion(dual.from_rotation_translation(Q, V))
+    M2 = DualQuaternion(dual.from_rotation_translation(Q2, V[::-1]))
+M1 = M2[5]
+M32 = DualQuaternion(M2, dtype=np.float32)
 
 
 def _function_calls(name: str, row: Row) -> dict[str, Callable[[], Any]]:
@@ -106,15 +112,31 @@ CALLS |= {
     "Quaternion(text)": lambda: Quaternion(str(P1)),
     "repr(p)": lambda: repr(P),
     "p[index]": lambda: P[3:-3:5],
+    "a * b": lambda: M * M2,
+    "a * b single": lambda: [M1 * M1 for _ in range(64)],
+    "a * b float32": lambda: M32 * M32,
+    "m.transform(p)": lambda: M.transform(V),
+    "m.transform(p) single": lambda: [M1.transform(V[k]) for k in range(64)],
+    "m.inverse()": lambda: M.inverse(),
+    "m.normalize()": lambda: M.normalize(),
+    "m.to_homogeneous()": lambda: M.to_homogeneous(),
+    "m.rotation, m.translation": lambda: (M.rotation, M.translation),
+    "DualQuaternion.from_homogeneous(h)": lambda: DualQuaternion.from_homogeneous(
+        M2.to_homogeneous()
+    ),
+    "m == m1": lambda: M == M1,
+    "repr(m)": lambda: repr(M),
+    "repr(m1)": lambda: repr(M1),
+    "m[index]": lambda: M[3:-3:5],
 }
 NAMES = list(CALLS)
 
 
 def arrays_of(result: Any) -> list[Any]:
     """The arrays (or strings) a call returned, for comparison."""
-    if isinstance(result, Quaternion):
+    if isinstance(result, (Quaternion, DualQuaternion)):
         return [result.array]
-    if isinstance(result, tuple):
+    if isinstance(result, (tuple, list)):
         return [item for part in result for item in arrays_of(part)]
     return [result if isinstance(result, str) else np.asarray(result)]
 

@@ -19,3 +19,4 @@ assert_type(mul([1, 0, 0, 0], [0, 1, 0, 0]), FloatArray)  # noqa: F405
 assert_type(canonical([1, 0, 0, 0]), FloatArray)  # noqa: F405
 assert_type(to_axis_angle([1, 0, 0, 0]), tuple[FloatArray, FloatArray])  # noqa: F405
 assert_type(Quaternion(1.0), Quaternion)  # noqa: F405
+assert_type(DualQuaternion.identity(), DualQuaternion)  # noqa: F405
