@@ -1,7 +1,7 @@
 # Type stub of the compiled core (src/quaternio/_core/module.cpp): one gufunc per
 # table row, their single-item fast paths, the kernels' condition channel, and
-# the C bases of Quaternion and DualQuaternion. Call the gufuncs through the typed functions in
-# quaternio, which validate. The gufuncs are not listed one by one: each is an
+# the C bases of Quaternion and DualQuaternion. Call the gufuncs through the
+# typed functions in quaternio, which validate. The gufuncs are not listed one by one: each is an
 # np.ufunc named as its kernel, and the tables (_core/*.cpp) are the list.
 from collections.abc import Callable
 from types import ModuleType
