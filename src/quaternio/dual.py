@@ -33,13 +33,18 @@ from ._validation import FloatArray, call
 
 __all__ = [
     "conj",
+    "from_exp_coords",
     "from_homogeneous",
     "from_rotation_translation",
+    "from_screw",
     "inv",
     "mul",
     "normalize",
+    "sclerp",
+    "to_exp_coords",
     "to_homogeneous",
     "to_rotation_translation",
+    "to_screw",
     "transform",
 ]
 
@@ -298,3 +303,235 @@ def from_homogeneous(h: ArrayLike, *, out: FloatArray | None = None) -> FloatArr
     array([ 1. ,  0. ,  0. ,  0. , -0. ,  0.5,  1. ,  1.5])
     """
     return call(_gufuncs.dual_from_homogeneous, out, ("h", h))
+
+
+# ---------------------------------------------------------------- screws, exponential coordinates
+
+
+@fill(_gufuncs.dual_to_exp_coords)
+def to_exp_coords(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """The exponential coordinates ``ξ = (φ, ρ)`` of a motion: SciPy's ``RigidTransform.as_exp_coords``.
+
+    ``φ`` is the rotation vector of ``r`` (as :func:`quaternio.to_rotvec`: the
+    angle ``θ = ‖φ‖`` in ``[0, π]``, so ``dq`` and ``−dq`` give the same ``ξ``),
+    and ``ρ = V(φ)⁻¹ t`` for the translation ``t``, with ``S = [φ]×``::
+
+        V⁻¹ = I − S / 2 + k S²,   k = (1 − (θ/2) cot(θ/2)) / θ²
+
+    so that the 4x4 matrix exponential of ``[S ρ; 0 0]`` is the motion's
+    ``H``. Near ``θ = 0`` ``k`` is its Taylor series (``1/12 + θ²/720 + …``),
+    so small rotations lose no digits; near ``θ = π`` nothing is singular. The
+    identity gives ``0``; a pure translation ``(0, t)``; a zero ``r`` NaN, with
+    a ``RuntimeWarning``. The inverse of :func:`from_exp_coords` for ``θ ≤ π``.
+
+    Parameters
+    ----------
+    dq : array_like, shape (..., 8)
+        Dual quaternions ``(r, d)``.
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 6)
+        ``(φ, ρ)``: the rotation vector, then ``ρ``.
+
+    Examples
+    --------
+    >>> dq = from_rotation_translation([1, 0, 0, 1], [1, 0, 0])  # a quarter turn about z, then x
+    >>> to_exp_coords(dq).round(6)
+    array([0.      , 0.      , 1.570796, 0.785398, 0.785398, 0.      ])
+    """
+    return call(_gufuncs.dual_to_exp_coords, out, ("dq", dq))
+
+
+@fill(_gufuncs.dual_from_exp_coords)
+def from_exp_coords(xi: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """The motion of exponential coordinates ``ξ = (φ, ρ)``: SciPy's ``RigidTransform.from_exp_coords``.
+
+    The rotation is :func:`quaternio.from_rotvec` of ``φ`` and the translation
+    ``t = V(φ) ρ``, with ``θ = ‖φ‖`` and ``S = [φ]×``::
+
+        V = I + (1 − cos θ)/θ² S + (θ − sin θ)/θ³ S²
+
+    the 4x4 matrix exponential of ``[S ρ; 0 0]``; in dual quaternions
+    ``exp((φ + ε ρ) / 2)``. Near ``θ = 0`` the last coefficient is its Taylor
+    series (``1/6 − θ²/120 + …``), so small rotations lose no digits. Any
+    ``φ``, ``θ > π`` too; ``ξ = 0`` gives the identity.
+
+    Parameters
+    ----------
+    xi : array_like, shape (..., 6)
+        ``(φ, ρ)``: a rotation vector, then ``ρ``.
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 8)
+        Unit dual quaternions ``(r, d)``, ``r`` as :func:`quaternio.from_rotvec` gives it.
+
+    Examples
+    --------
+    >>> dq = from_exp_coords([0, 0, np.pi / 2, np.pi / 4, np.pi / 4, 0])
+    >>> to_rotation_translation(dq)[1].round(12)  # the translation
+    array([1., 0., 0.])
+    """
+    return call(_gufuncs.dual_from_exp_coords, out, ("xi", xi))
+
+
+@fill(_gufuncs.dual_to_screw)
+def to_screw(dq: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """The screw of a motion: a turn by ``angle`` about a line, and a shift by ``pitch`` along it.
+
+    Chasles' theorem: every rigid motion is a rotation about a line (the screw
+    axis) followed by a translation along it. The line is given in Plücker
+    coordinates: its unit direction ``axis`` ``l`` and its moment ``m = p × l``
+    for any point ``p`` on it (``l · m = 0``). ``angle`` in ``[0, π]`` and
+    ``axis`` are those of :func:`quaternio.to_axis_angle` of ``r``; with the
+    translation ``t``::
+
+        pitch = t · l,   m = (t × l + cot(angle/2) (t − pitch l)) / 2
+
+    ``pitch`` is the advance along the axis, a length, as in the dual-quaternion
+    literature (Kavan et al. 2008: ``dq = cos(θ̂/2) + sin(θ̂/2) (l + ε m)`` with
+    the dual angle ``θ̂ = angle + ε pitch``); the pitch as length per radian is
+    ``pitch / angle``. Degenerate motions have these answers:
+
+    * pure translation (``angle = 0``, ``t ≠ 0``): no rotation axis; ``axis =
+      t / ‖t‖``, ``pitch = ‖t‖``, ``moment = 0``;
+    * identity: ``angle = 0``, ``pitch = 0``, ``axis = (1, 0, 0)`` (as
+      :func:`quaternio.to_axis_angle` gives it), ``moment = 0``;
+    * half-turn (``angle = π``): ``axis`` and ``−axis`` are the same turn; this
+      gives :func:`quaternio.to_axis_angle`'s, and ``cot(π/2) = 0``.
+
+    Near ``angle = 0`` with ``t`` not along the axis the line lies far away
+    (``‖m‖`` grows as ``1/angle``): the screw is ill-conditioned there, as any
+    computation of it is. A zero ``r`` gives NaN, with a ``RuntimeWarning``.
+    The inverse of :func:`from_screw`.
+
+    Parameters
+    ----------
+    dq : array_like, shape (..., 8)
+        Dual quaternions ``(r, d)``.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        The unit direction ``l`` of the screw axis.
+    angle : ndarray, shape (...)
+        The rotation angle about it, in ``[0, π]``, radians.
+    pitch : ndarray, shape (...)
+        The translation along it, a length.
+    moment : ndarray, shape (..., 3)
+        The moment ``p × l`` of the axis, perpendicular to ``l``.
+
+    Examples
+    --------
+    >>> dq = from_rotation_translation([1, 0, 0, 1], [1, 1, 2])  # quarter turn about z, then shift
+    >>> axis, angle, pitch, moment = to_screw(dq)
+    >>> axis, angle.round(6), pitch, moment.round(12)  # about the line x = 0, y = 1, rising 2
+    (array([0., 0., 1.]), np.float64(1.570796), np.float64(2.0), array([ 1., -0.,  0.]))
+    """
+    axis, angle, pitch, moment = call(_gufuncs.dual_to_screw, None, ("dq", dq))
+    return axis, angle, pitch, moment
+
+
+@fill(_gufuncs.dual_from_screw)
+def from_screw(
+    axis: ArrayLike,
+    angle: ArrayLike,
+    pitch: ArrayLike,
+    moment: ArrayLike,
+    *,
+    out: FloatArray | None = None,
+) -> FloatArray:
+    """The screw motion: a turn by ``angle`` about a line, and a shift by ``pitch`` along it.
+
+    The line has the direction ``l = axis / ‖axis‖`` and the moment ``m``, the
+    part of ``moment`` perpendicular to ``l`` (a part along ``l`` belongs to no
+    line and is dropped), so it passes through ``p = l × m``. With
+    ``s, c = sin, cos(angle/2)`` and ``h = pitch / 2``::
+
+        r = (c, s l),   d = (−h s, s m + h c l)
+
+    the motion ``x ↦ R (x − p) + p + pitch l``. ``pitch`` is a length (the
+    advance along the axis), not per radian: see :func:`to_screw`. Any angle
+    and pitch; a zero or infinite ``axis`` has no direction: NaN, with a
+    ``RuntimeWarning``. The inverse of :func:`to_screw`.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        The direction of the screw axis; normalized here.
+    angle : array_like, shape (...)
+        The rotation angle about it, radians.
+    pitch : array_like, shape (...)
+        The translation along it.
+    moment : array_like, shape (..., 3)
+        The moment ``p × l`` of the axis for a point ``p`` on it.
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 8)
+        Unit dual quaternions ``(r, d)``.
+
+    Examples
+    --------
+    >>> dq = from_screw([0, 0, 2], np.pi / 2, 2, [1, 0, 0])  # the line x = 0, y = 1
+    >>> transform(dq, [0, 1, 0]).round(12)  # a point of the axis only rises
+    array([0., 1., 2.])
+    """
+    return call(
+        _gufuncs.dual_from_screw,
+        out,
+        ("axis", axis),
+        ("angle", angle),
+        ("pitch", pitch),
+        ("moment", moment),
+    )
+
+
+@fill(_gufuncs.dual_sclerp)
+def sclerp(
+    a: ArrayLike, b: ArrayLike, t: ArrayLike, *, out: FloatArray | None = None
+) -> FloatArray:
+    """Screw linear interpolation ``a (a⁻¹ b)ᵗ``: the constant screw motion from ``a`` to ``b``.
+
+    Both are read as :func:`normalize` makes them unit. The relative motion
+    ``a⁻¹ b`` is taken in its exponential coordinates (:func:`to_exp_coords`,
+    whose angle in ``[0, π]`` picks the sign of ``a⁻¹ b`` with ``w ≥ 0``: the
+    shorter of the two paths), scaled by ``t`` and mapped back
+    (:func:`from_exp_coords`)::
+
+        sclerp(a, b, t) = a exp(t log(a⁻¹ b))
+
+    so the motion turns at a constant rate about one fixed screw axis and
+    advances along it at a constant rate. ``t = 0`` gives ``a``, ``t = 1`` gives
+    ``b`` or ``−b`` (the same motion); a pure translation between them moves
+    linearly in ``t``, a pure rotation is :func:`quaternio.slerp` about its fixed
+    axis. ``t`` outside ``[0, 1]`` extrapolates. Where ``a`` and ``b`` are a
+    half-turn apart the shorter path is not determined; this takes the one of
+    :func:`to_exp_coords`. The result is a unit dual quaternion.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (..., 8)
+        Dual quaternions ``(r, d)``, the motions at ``t = 0`` and ``t = 1``.
+    t : array_like, shape (...)
+        Where to interpolate; leading axes of all three broadcast.
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 8)
+
+    Examples
+    --------
+    >>> a = from_rotation_translation([1, 0, 0, 0], [0, 0, 0])
+    >>> b = from_rotation_translation([0, 0, 0, 1], [0, 0, 2])  # half-turn about z, rising 2
+    >>> half = sclerp(a, b, 0.5)
+    >>> q, t = to_rotation_translation(half)
+    >>> q.round(12), t.round(12)  # a quarter turn, half way up
+    (array([0.707107, 0.      , 0.      , 0.707107]), array([0., 0., 1.]))
+    """
+    return call(_gufuncs.dual_sclerp, out, ("a", a), ("b", b), ("t", t))

@@ -22,6 +22,15 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC_OF(dual, to_homogeneous, "dual_to_homogeneous(dq): [R t; 0 1]. See quaternio.dual.to_homogeneous."),
     QIO_GUFUNC_OF(dual, from_homogeneous,
                   "dual_from_homogeneous(H): the motion of [R t; 0 1]. See quaternio.dual.from_homogeneous."),
+    QIO_GUFUNC_OF(dual, to_exp_coords,
+                  "dual_to_exp_coords(dq): (rotation vector, V^-1 t). See quaternio.dual.to_exp_coords."),
+    QIO_GUFUNC_OF(dual, from_exp_coords,
+                  "dual_from_exp_coords(xi): the motion exp(xi). See quaternio.dual.from_exp_coords."),
+    QIO_GUFUNC_OF(dual, to_screw,
+                  "dual_to_screw(dq): (axis, angle, pitch, moment). See quaternio.dual.to_screw."),
+    QIO_GUFUNC_OF(dual, from_screw,
+                  "dual_from_screw(axis, angle, pitch, moment): the screw motion. See quaternio.dual.from_screw."),
+    QIO_GUFUNC_OF(dual, sclerp, "dual_sclerp(a, b, t): a (a^-1 b)^t. See quaternio.dual.sclerp."),
 };
 
 const GufuncTable dual_gufuncs = {"", rows, sizeof(rows) / sizeof(rows[0])};

@@ -149,5 +149,171 @@ template <class T> inline void from_homogeneous(const Mat4<T>& h, DualQuat<T>& r
     r = {unit, dual_part(unit, t)};
 }
 
+// ---------------------------------------------------------------- screws, exponential coordinates
+
+// The exponential coordinates xi = (phi, rho) of a motion (SciPy's
+// RigidTransform.as_exp_coords and from_exp_coords): phi the rotation vector
+// (from_rotvec's), t = V(phi) rho with, for theta = ||phi|| and S = [phi]x,
+//   V = I + k1 S + k2 S^2,          k1 = (1 - cos theta) / theta^2, k2 = (theta - sin theta) / theta^3,
+//   V^-1 = I - S / 2 + k S^2,       k = (1 - a) / theta^2, a = (theta / 2) cot(theta / 2).
+// With S^2 x = phi (phi . x) - theta^2 x these read
+//   t   = (sin theta / theta) rho + k1 phi x rho + k2 (phi . rho) phi,
+//   rho = a t - phi x t / 2 + k (phi . t) phi.
+// k2 and k lose their digits to cancellation near theta = 0, so below theta =
+// 1/4 they are their Taylor series in theta^2 (five terms: the next is below
+// 2^-60 of the first there), where a is 1 - k theta^2; k1 is (sinc(theta/2))^2 / 2,
+// sin theta / theta and sin(theta/2) / (theta/2) are evaluated as they read
+// (accurate to rounding for theta != 0) and 1 at 0. Nothing is divided by
+// zero: the unused side of each select divides by 1. Near theta = pi, cot(theta/2)
+// is near 0 and nothing is singular.
+template <class T> inline bool twist_small_angle(T theta) { return magnitude(theta) < magnitude(T(0.25)); }
+
+template <class T> inline T twist_length(const Vec3<T>& v)
+{
+    Vec3<T> u = v;
+    Rescaling<T> scaling;
+    return direction_length(u, scaling) * scaling.undo;
+}
+
+// sin(x) / x for the sine s of x, 1 at x = 0.
+template <class T> inline T twist_sinc(T s, T x)
+{
+    const bool zero = is_zero(x);
+    return select(zero, T(1), s / select(zero, T(1), x));
+}
+
+// xi = (phi, rho) to the unit dual quaternion r + eps t r / 2, r = from_rotvec(phi), t = V(phi) rho.
+template <class T> inline void from_exp_coords(const Twist<T>& xi, DualQuat<T>& r)
+{
+    Quat<T> q;
+    from_rotvec(xi.rotvec, q);
+    const Vec3<T>& phi = xi.rotvec;
+    const Vec3<T>& rho = xi.rho;
+    const T theta = twist_length(phi);
+    T s, c, sh, ch;
+    sin_cos(theta, s, c);
+    sin_cos(theta / T(2), sh, ch);
+    const bool small = twist_small_angle(theta);
+    const T x2 = theta * theta;
+    const T k2_series =
+        T(1) / T(6) -
+        x2 * (T(1) / T(120) - x2 * (T(1) / T(5040) - x2 * (T(1) / T(362880) - x2 * (T(1) / T(39916800)))));
+    const T safe = select(small, T(1), theta);
+    const T k2 = select(small, k2_series, (safe - s) / (safe * safe * safe));
+    const T half_sinc = twist_sinc(sh, theta / T(2));
+    const T k1 = T(0.5) * half_sinc * half_sinc;
+    const T sinc = twist_sinc(s, theta);
+    const Vec3<T> pr = cross(phi, rho);
+    const T k2d = k2 * dot(phi, rho);
+    const Vec3<T> t = {sinc * rho.x + k1 * pr.x + k2d * phi.x, sinc * rho.y + k1 * pr.y + k2d * phi.y,
+                       sinc * rho.z + k1 * pr.z + k2d * phi.z};
+    r = {q, dual_part(q, t)};
+}
+
+// The exponential coordinates of a motion: phi = to_rotvec(r) (angle in
+// [0, pi], so of r or -r, whichever has w >= 0: the same motion) and
+// rho = V(phi)^-1 t. The identity gives 0; a zero r NaN with the invalid flag.
+template <class T> inline void to_exp_coords(const DualQuat<T>& dq, Twist<T>& r)
+{
+    Vec3<T> phi;
+    to_rotvec(dq.real, phi);
+    const Vec3<T> t = translation_of(dq);
+    const T theta = twist_length(phi);
+    const T half = theta / T(2);
+    T s, c;
+    sin_cos(half, s, c);
+    const bool small = twist_small_angle(theta);
+    const T x2 = theta * theta;
+    const T k_series =
+        T(1) / T(12) +
+        x2 * (T(1) / T(720) + x2 * (T(1) / T(30240) + x2 * (T(1) / T(1209600) + x2 * (T(1) / T(47900160)))));
+    const T safe = select(small, T(1), theta);
+    const T a_closed = half * c / select(small, T(1), s);
+    const T k = select(small, k_series, (T(1) - a_closed) / (safe * safe));
+    const T a = select(small, T(1) - k * x2, a_closed);
+    const Vec3<T> pt = cross(phi, t);
+    const T kd = k * dot(phi, t);
+    const T h = T(0.5);
+    r.rotvec = phi;
+    r.rho = {a * t.x - h * pt.x + kd * phi.x, a * t.y - h * pt.y + kd * phi.y, a * t.z - h * pt.z + kd * phi.z};
+}
+
+// The screw of a motion (Chasles): a rotation by `angle` in [0, pi] about the
+// line with unit direction `axis` and moment `moment` = p x axis (p any point
+// of the line; Pluecker coordinates, axis . moment = 0), and a translation by
+// `pitch` along it (a length: pitch / angle is the advance per radian). With
+// the rotation and axis of to_axis_angle(r) and the translation t:
+//   pitch = t . axis,  moment = (t x axis + cot(angle / 2) (t - pitch axis)) / 2,
+// the second from t = (I - R) p + pitch axis for the point p perpendicular to
+// the axis. Degenerate motions: angle 0 has no axis of rotation, so the axis
+// is t / ||t|| (the pure translation, pitch ||t||) or, for the identity,
+// (1, 0, 0) as to_axis_angle gives it, pitch 0; the moment is 0 for both. At
+// angle = pi the axis is that of to_axis_angle (either sign would do, with the
+// pitch's and moment's signs). A zero r gives NaN with the invalid flag.
+template <class T>
+inline void to_screw(const DualQuat<T>& dq, Vec3<T>& axis, T& angle, T& pitch, Vec3<T>& moment)
+{
+    Vec3<T> u;
+    T theta;
+    to_axis_angle(dq.real, u, theta);
+    const Vec3<T> t = translation_of(dq);
+    const bool translation = is_zero(theta);
+    const bool still = is_zero(t.x) && is_zero(t.y) && is_zero(t.z);
+    const Vec3<T> along = direction(select(still, Vec3<T>{T(1), T(0), T(0)}, t));
+    const Vec3<T> l = select(translation, along, u);
+    const T d = dot(t, l);
+    T s, c;
+    sin_cos(theta / T(2), s, c);
+    const T cot = select(translation, T(0), c / select(translation, T(1), s));
+    const Vec3<T> tl = cross(t, l);
+    const T h = T(0.5);
+    const Vec3<T> m = {h * (tl.x + cot * (t.x - d * l.x)), h * (tl.y + cot * (t.y - d * l.y)),
+                       h * (tl.z + cot * (t.z - d * l.z))};
+    const T zero = select(is_nan(m.x), m.x, T(0));  // a NaN motion stays NaN
+    axis = l;
+    angle = theta;
+    pitch = d;
+    moment = select(translation, Vec3<T>{zero, zero, zero}, m);
+}
+
+// The motion of a screw (Kavan et al. 2008, dual-quaternion form): for the unit
+// axis u = axis / ||axis||, the moment's part m perpendicular to it (the part
+// along u is dropped: no line has it), s, c = sin, cos(angle / 2) and h = pitch / 2,
+//   r = (c, s u),  d = (-h s, s m + h c u),
+// which is r + eps t r / 2 with t = (I - R) (u x m) + pitch u. Any angle and
+// pitch; a zero or infinite axis has no direction: NaN with the invalid flag.
+template <class T>
+inline void from_screw(const Vec3<T>& axis, const T& angle, const T& pitch, const Vec3<T>& moment, DualQuat<T>& r)
+{
+    const Vec3<T> u = direction(axis);
+    const T mu = dot(moment, u);
+    const Vec3<T> m = {moment.x - mu * u.x, moment.y - mu * u.y, moment.z - mu * u.z};
+    T s, c;
+    sin_cos(angle / T(2), s, c);
+    const T h = pitch / T(2);
+    const T hc = h * c;
+    r.real = {select(is_nan(u.x), u.x, c), s * u.x, s * u.y, s * u.z};
+    r.dual = {-h * s, s * m.x + hc * u.x, s * m.y + hc * u.y, s * m.z + hc * u.z};
+}
+
+// Screw linear interpolation a (a^-1 b)^t: the constant screw motion from a (t
+// = 0) to b (t = 1), continued for any real t. Both are read as normalize()
+// makes them unit; the relative motion a^-1 b is taken in its exponential
+// coordinates (angle in [0, pi]: the shorter of the two paths, as of the
+// relative motion with w >= 0), scaled by t and mapped back. A pure translation
+// moves linearly in t, a pure rotation is slerp about its fixed axis.
+template <class T> inline void sclerp(const DualQuat<T>& a, const DualQuat<T>& b, const T& t, DualQuat<T>& r)
+{
+    DualQuat<T> ua, ub, ca, relative, step;
+    normalize(a, ua);
+    normalize(b, ub);
+    conj(ua, ca);
+    mul(ca, ub, relative);
+    Twist<T> xi;
+    to_exp_coords(relative, xi);
+    from_exp_coords(Twist<T>{scale(xi.rotvec, t), scale(xi.rho, t)}, step);
+    mul(ua, step, r);
+}
+
 }  // namespace dual
 }  // namespace qio
