@@ -339,7 +339,7 @@ def to_exp_coords(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray
     --------
     >>> dq = from_rotation_translation([1, 0, 0, 1], [1, 0, 0])  # a quarter turn about z, then x
     >>> to_exp_coords(dq).round(6)
-    array([0.      , 0.      , 1.570796, 0.785398, 0.785398, 0.      ])
+    array([ 0.      ,  0.      ,  1.570796,  0.785398, -0.785398,  0.      ])
     """
     return call(_gufuncs.dual_to_exp_coords, out, ("dq", dq))
 
@@ -371,7 +371,7 @@ def from_exp_coords(xi: ArrayLike, *, out: FloatArray | None = None) -> FloatArr
 
     Examples
     --------
-    >>> dq = from_exp_coords([0, 0, np.pi / 2, np.pi / 4, np.pi / 4, 0])
+    >>> dq = from_exp_coords([0, 0, np.pi / 2, np.pi / 4, -np.pi / 4, 0])
     >>> to_rotation_translation(dq)[1].round(12)  # the translation
     array([1., 0., 0.])
     """
@@ -429,7 +429,7 @@ def to_screw(dq: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray, FloatAr
     >>> dq = from_rotation_translation([1, 0, 0, 1], [1, 1, 2])  # quarter turn about z, then shift
     >>> axis, angle, pitch, moment = to_screw(dq)
     >>> axis, angle.round(6), pitch, moment.round(12)  # about the line x = 0, y = 1, rising 2
-    (array([0., 0., 1.]), np.float64(1.570796), np.float64(2.0), array([ 1., -0.,  0.]))
+    (array([0., 0., 1.]), np.float64(1.570796), np.float64(2.0), array([1., 0., 0.]))
     """
     axis, angle, pitch, moment = call(_gufuncs.dual_to_screw, None, ("dq", dq))
     return axis, angle, pitch, moment
@@ -531,7 +531,7 @@ def sclerp(
     >>> b = from_rotation_translation([0, 0, 0, 1], [0, 0, 2])  # half-turn about z, rising 2
     >>> half = sclerp(a, b, 0.5)
     >>> q, t = to_rotation_translation(half)
-    >>> q.round(12), t.round(12)  # a quarter turn, half way up
+    >>> q.round(6), t.round(12)  # a quarter turn, half way up
     (array([0.707107, 0.      , 0.      , 0.707107]), array([0., 0., 1.]))
     """
     return call(_gufuncs.dual_sclerp, out, ("a", a), ("b", b), ("t", t))
