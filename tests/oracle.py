@@ -691,3 +691,118 @@ def align_vectors_rssd(a: Any, b: Any, weights: Any) -> Mp:
         rb = [mpmath.fsum(r[i][j] * bi[j] for j in range(3)) for i in range(3)]
         total += wi * mpmath.fsum((ai[i] - rb[i]) ** 2 for i in range(3))
     return mpmath.sqrt(total)
+
+
+# ---------------------------------------------------------------- dual: screws, exponential coordinates
+# A motion is its rotation (a unit quaternion) and its translation t, read from
+# r + ε d as 2 vec(d r̄) / ‖r‖²; the exponential map is the 4x4 matrix
+# exponential of [S ρ; 0 0] (mpmath.expm); the screw is Chasles' construction
+# (the point p ⟂ l of the axis solves (I − R) p = t − (t·l) l); sclerp is the
+# literature's a (a⁻¹ b)ᵗ, the power of the relative motion taken on its screw
+# (angle and pitch times t), through dual-quaternion products.
+
+
+def _motion(dq: Sequence[Mp]) -> tuple[list[Mp], list[Mp]]:
+    r, d = list(dq[:4]), list(dq[4:])
+    n2 = _norm2(r)
+    return _scaled(r, 1 / mpmath.sqrt(n2)), _scaled(_product(d, _conj(r))[1:], 2 / n2)
+
+
+def _dual_of(r: Sequence[Mp], t: Sequence[Mp]) -> list[Mp]:
+    return [*r, *_scaled(_product([mpmath.mpf(0), *t], r), mpmath.mpf(1) / 2)]
+
+
+def _dual_product(a: Sequence[Mp], b: Sequence[Mp]) -> list[Mp]:
+    real = _product(a[:4], b[:4])
+    dual = [x + y for x, y in zip(_product(a[:4], b[4:]), _product(a[4:], b[:4]), strict=True)]
+    return [*real, *dual]
+
+
+def _skew(v: Sequence[Mp]) -> list[list[Mp]]:
+    zero = mpmath.mpf(0)
+    return [[zero, -v[2], v[1]], [v[2], zero, -v[0]], [-v[1], v[0], zero]]
+
+
+@at_high_precision
+def dual_from_exp_coords(xi: Any) -> Mp:
+    """The rotation exp(φ/2) (from_rotvec) and the translation column of expm([S ρ; 0 0])."""
+    xi = exact(xi)
+    phi, rho = xi[:3], xi[3:]
+    s = _skew(phi)
+    tau = mpmath.matrix([[*s[i], rho[i]] for i in range(3)] + [[0, 0, 0, 0]])
+    h = mpmath.expm(tau)
+    return _dual_of(from_rotvec(phi), [h[i, 3] for i in range(3)])
+
+
+def _v_matrix(phi: Sequence[Mp]) -> Any:
+    """V = I + (1 − cos θ)/θ² S + (θ − sin θ)/θ³ S² (the series where θ is tiny)."""
+    theta = _length(phi)
+    if theta < mpmath.mpf(10) ** -15:
+        k1 = mpmath.mpf(1) / 2 - theta**2 / 24 + theta**4 / 720
+        k2 = mpmath.mpf(1) / 6 - theta**2 / 120 + theta**4 / 5040
+    else:
+        k1 = (1 - mpmath.cos(theta)) / theta**2
+        k2 = (theta - mpmath.sin(theta)) / theta**3
+    s = mpmath.matrix(_skew(phi))
+    return mpmath.eye(3) + k1 * s + k2 * s * s
+
+
+@at_high_precision
+def dual_to_exp_coords(dq: Any) -> Mp:
+    """(to_rotvec(r), ρ) with V(φ) ρ = t solved (LU)."""
+    r, t = _motion(exact(dq))
+    phi = to_rotvec(r)
+    rho = mpmath.lu_solve(_v_matrix(phi), mpmath.matrix(t))
+    return [*phi, *(rho[i] for i in range(3))]
+
+
+def _screw(r: Sequence[Mp], t: Sequence[Mp]) -> tuple[list[Mp], Mp, Mp, list[Mp]]:
+    axis, angle = to_axis_angle(r)
+    zero = [mpmath.mpf(0)] * 3
+    if angle == 0:
+        length = _length(t)
+        if length == 0:
+            return axis, angle, mpmath.mpf(0), zero
+        return _scaled(t, 1 / length), angle, length, zero
+    pitch = dot(t, axis)
+    rotation = to_matrix(r)
+    a = mpmath.matrix(3, 3)
+    for i in range(3):
+        for j in range(3):
+            a[i, j] = (1 if i == j else 0) - rotation[i][j] + axis[i] * axis[j]
+    p = mpmath.lu_solve(a, mpmath.matrix([t[i] - pitch * axis[i] for i in range(3)]))
+    return axis, angle, pitch, cross([p[i] for i in range(3)], axis)
+
+
+@at_high_precision
+def dual_to_screw(dq: Any) -> tuple[Mp, Mp, Mp, Mp]:
+    return _screw(*_motion(exact(dq)))
+
+
+def _from_screw(axis: Sequence[Mp], angle: Mp, pitch: Mp, moment: Sequence[Mp]) -> list[Mp]:
+    u = _unit(axis)
+    m = [c - dot(moment, u) * ui for c, ui in zip(moment, u, strict=True)]
+    p = cross(u, m)
+    r = [mpmath.cos(angle / 2), *_scaled(u, mpmath.sin(angle / 2))]
+    turned = _sandwich(r, p)
+    return _dual_of(r, [p[i] - turned[i] + pitch * u[i] for i in range(3)])
+
+
+@at_high_precision
+def dual_from_screw(axis: Any, angle: Any, pitch: Any, moment: Any) -> Mp:
+    """The turn about the line through p = l × m⊥, then the shift by pitch along l."""
+    return _from_screw(exact(axis), exact(angle), exact(pitch), exact(moment))
+
+
+@at_high_precision
+def dual_sclerp(a: Any, b: Any, t: Any) -> Mp:
+    """a (a⁻¹ b)ᵗ: the relative motion a⁻¹ b (its sign with w ≥ 0) on its screw
+    (l, θ, d, m), and a times the screw motion (l, t θ, t d, m)."""
+    ua, ub = _dual_of(*_motion(exact(a))), _dual_of(*_motion(exact(b)))
+    inverse = [*_conj(ua[:4]), *_conj(ua[4:])]
+    relative = _dual_product(inverse, ub)
+    if relative[0] < 0:
+        relative = [-c for c in relative]
+    axis, angle, pitch, moment = _screw(*_motion(relative))
+    t = exact(t)
+    return _dual_product(ua, _from_screw(axis, t * angle, t * pitch, moment))

@@ -281,6 +281,15 @@ def _angular_velocity_bound(args: Mapping[str, Array], results: Sequence[Array])
 # ---------------------------------------------------------------- the row
 
 
+def qualified_name(function: Callable[..., Any]) -> str:
+    """``function``'s public name (``mul``, ``dual.mul``)."""
+    return (
+        f"dual.{function.__name__}"
+        if function.__module__ == qn.dual.__name__
+        else function.__name__
+    )
+
+
 @dataclass(frozen=True)
 class Row:
     """One public function: what is declared, and what is derived from it (properties)."""
@@ -799,18 +808,15 @@ NOT_ELEMENTWISE = frozenset({"random", "identity", "rotation_group"})
 
 def public_functions() -> set[str]:
     """The public functions' names, those of ``quaternio.dual`` as ``dual.mul``."""
-    return (set(qn.__all__) - NOT_FUNCTIONS - NOT_ELEMENTWISE) | {f"dual.{name}" for name in qn.dual.__all__}
+    return (set(qn.__all__) - NOT_FUNCTIONS - NOT_ELEMENTWISE) | {
+        f"dual.{name}" for name in qn.dual.__all__
+    }
 
 
 def public(name: str) -> Any:
     """The public object of a name of ``public_functions()``: ``dual.mul`` is ``qn.dual.mul``."""
     namespace, _, name = name.rpartition(".")
     return getattr(getattr(qn, namespace) if namespace else qn, name)
-
-
-def qualified_name(function: Callable[..., Any]) -> str:
-    """``function``'s public name (``mul``, ``dual.mul``)."""
-    return f"dual.{function.__name__}" if function.__module__ == qn.dual.__name__ else function.__name__
 
 
 # ---------------------------------------------------------------- the single-item path
@@ -923,3 +929,131 @@ def bad_outs(row: Row, batch: tuple[int, ...]) -> Iterator[tuple[str, Any, type,
     yield "out read-only", read_only, ValueError, r"^out is read-only$"
     broadcast = np.broadcast_to(np.zeros(shape[len(batch) :]), shape)
     yield "out broadcast", broadcast, ValueError, r"^out is read-only$"
+
+
+# ---------------------------------------------------------------- dual: screws, exponential coordinates
+
+
+def _anything_where_not_finite(size: Any, *vectors: Array, scalars: Sequence[Array] = ()) -> Any:
+    """``size``, infinite (anything goes) for items with a non-finite operand component
+    (``vectors`` with a core axis, ``scalars`` of core shape ()): which components then
+    come out NaN depends on the order of the arithmetic."""
+    bad = np.zeros(np.shape(size)[:-1], dtype=bool)
+    for v in vectors:
+        bad = bad | ~np.isfinite(v).all(axis=-1)
+    for a in scalars:
+        bad = bad | ~np.isfinite(a)
+    return np.where(bad[..., None], np.inf, size)
+
+
+def _motion_translation(dq: Array) -> Array:
+    """The size of the translation t = 2 vec(d r̄) / ‖r‖² as rounding sees it: ‖t‖ and
+    ‖d‖ / ‖r‖ (t's rounding; d along r gives t = 0 of rounded terms), as a column;
+    infinite where d's components reach float32's overflow range or r is below
+    float32's normal range, where the products of vec(d r̄) or the rescaled
+    reciprocal of ‖r‖² may overflow in one order of the arithmetic and not in another."""
+    with np.errstate(all="ignore"):
+        r, d = dq[..., :4], dq[..., 4:]
+        t = largest(twins._twist_motion(dq)[1])
+        size = t + 4 * largest(d) / largest(r)
+        extreme = (largest(d) > 1e36) | (largest(r) < 1e-36)
+        return np.where(extreme, np.inf, size)
+
+
+def _to_exp_coords_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # φ as to_rotvec's (relative to its largest component); ρ = V⁻¹ t, three terms
+    # of the size of t (‖V⁻¹‖ ≤ 1 + π/2 + 1), t itself from d and r to rounding.
+    dq = args["dq"]
+    t = _motion_translation(dq)
+    rotvec = largest(results[0][..., :3])
+    size = np.concatenate(np.broadcast_arrays(*[rotvec] * 3, *[16 * t] * 3), axis=-1)
+    return [_anything_where_not_finite(size, dq)]
+
+
+def _from_exp_coords_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # r as from_rotvec's; t = V ρ: three terms of ‖ρ‖ whose coefficients carry the
+    # rounding of θ (θ ε), and d = t r / 2 of it.
+    xi = args["xi"]
+    with np.errstate(all="ignore"):
+        theta = np.linalg.norm(xi[..., :3], axis=-1, keepdims=True)
+        r = 1 + 2 * theta
+        d = 8 * (1 + theta) ** 2 * largest(xi[..., 3:])
+        size = np.concatenate(np.broadcast_arrays(*[r] * 4, *[d] * 4), axis=-1)
+        size = np.where(theta > 1e4, np.inf, size)  # (θ − sin θ)/θ³ of huge θ: rounding's
+    return [_anything_where_not_finite(size, xi)]
+
+
+def _to_screw_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The axis and angle as to_axis_angle's; the pitch t·l to rounding of ‖t‖; the
+    # moment to rounding of ‖t‖ (1 + |cot(θ/2)|), cot(θ/2) known to its relative rounding.
+    dq = args["dq"]
+    t = _motion_translation(dq)
+    with np.errstate(all="ignore"):
+        half = results[1] / 2
+        cot = np.abs(np.cos(half) / np.sin(half))
+        cot = np.where(results[1] == 0, 0.0, cot)
+    sizes = [
+        np.full_like(t, 2.0),
+        np.abs(results[1]),
+        4 * t,
+        # (and where t is subnormal its absolute rounding, float32's the larger, times cot)
+        np.broadcast_to((4 * t + 2e-37) * (1 + cot), results[3].shape),
+    ]
+    return [_anything_where_not_finite(s, dq) for s in sizes]
+
+
+def _from_screw_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # r of sin and cos of angle/2 (its rounding: |angle| ε); d: the moment's
+    # perpendicular part and the pitch, turned by R.
+    axis, angle, pitch, moment = (args[n] for n in ("axis", "angle", "pitch", "moment"))
+    a = np.abs(angle)[..., None]
+    r = 2 + a
+    d = 8 * (1 + a) * (np.abs(pitch)[..., None] + largest(moment))
+    size = np.concatenate(np.broadcast_arrays(*[r] * 4, *[d] * 4), axis=-1)
+    return [_anything_where_not_finite(size, axis, moment, scalars=(angle, pitch))]
+
+
+def _sclerp_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # t log(a⁻¹ b) has the rounding of the relative motion times |t|, and the step's
+    # rotation and translation are taken back through a: (1 + |t|)² of the
+    # translations' size. A half-turn apart (relative w within rounding of 0) the
+    # shorter path is not determined: anything goes there.
+    a, b, t = args["a"], args["b"], args["t"]
+    with np.errstate(all="ignore"):
+        ra, _ = twins._twist_motion(a)
+        rb, _ = twins._twist_motion(b)
+        w = np.abs(np.sum(ra * rb, axis=-1))[..., None]
+        k = (1 + np.abs(t)[..., None]) ** 2
+        size = 8 * k * (1 + _motion_translation(a) + _motion_translation(b))
+        size = np.where(w < 1e-3, np.inf, size)
+        size = np.broadcast_to(size, (*size.shape[:-1], 8))
+    return [_anything_where_not_finite(size, a, b, scalars=(t,))]
+
+
+ROWS |= {
+    row.name: row
+    for row in [
+        Row(
+            qn.dual.to_exp_coords,
+            _gufuncs.dual_to_exp_coords,
+            twins.dual_to_exp_coords,
+            bound=_to_exp_coords_bound,
+        ),
+        Row(
+            qn.dual.from_exp_coords,
+            _gufuncs.dual_from_exp_coords,
+            twins.dual_from_exp_coords,
+            bound=_from_exp_coords_bound,
+        ),
+        Row(qn.dual.to_screw, _gufuncs.dual_to_screw, twins.dual_to_screw, bound=_to_screw_bound),
+        Row(
+            qn.dual.from_screw,
+            _gufuncs.dual_from_screw,
+            twins.dual_from_screw,
+            bound=_from_screw_bound,
+        ),
+        Row(qn.dual.sclerp, _gufuncs.dual_sclerp, twins.dual_sclerp, bound=_sclerp_bound),
+    ]
+}
+NAMES = sorted(ROWS)
+BY_GUFUNC |= {row.gufunc: row for row in ROWS.values() if row.gufunc not in BY_GUFUNC}

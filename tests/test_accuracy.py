@@ -1119,6 +1119,151 @@ CASES += ESTIMATION_CASES
 BY_NAME = {case.name: case for case in CASES}
 
 
+# ---------------------------------------------------------------- dual: screws, exponential coordinates
+
+
+def motions(rng, n, dtype):
+    """Dual quaternions of rotations() (near the identity and near half-turns too)
+    and translations of length 10^-3 .. 10^3, each times a norm in 10^-3 .. 10^3
+    (read as normalize() makes them unit)."""
+    r = rotations(rng, n, dtype)
+    t = rng.normal(size=(n, 3)) * 10.0 ** rng.uniform(-3, 3, (n, 1))
+    d = hamilton(np.concatenate([np.zeros((n, 1)), t], axis=-1), r) / 2
+    return (np.concatenate([r, d], axis=-1) * 10.0 ** rng.uniform(-3, 3, (n, 1))).astype(dtype)
+
+
+def sample_motions(rng, n, dtype):
+    return (motions(rng, n, dtype),)
+
+
+def sample_exp_coords(rng, n, dtype):
+    """Rotation vectors of sample_from_rotvec (θ ≤ π, a third tiny), ρ of length 10^-3 .. 10^3."""
+    rho = rng.normal(size=(n, 3)) * 10.0 ** rng.uniform(-3, 3, (n, 1))
+    return (np.concatenate([sample_from_rotvec(rng, n, dtype), rho.astype(dtype)], axis=-1),)
+
+
+def sample_screws(rng, n, dtype):
+    axis = vectors(rng, n, dtype, wide=False)
+    scale = 10.0 ** rng.uniform(-3, 3, n)
+    pitch = (rng.normal(size=n) * scale).astype(dtype)
+    moment = (rng.normal(size=(n, 3)) * scale[:, None]).astype(dtype)
+    return axis, angles(rng, n, dtype), pitch, moment
+
+
+def sample_sclerp(rng, n, dtype, extrapolate=False):
+    """Two motions, a quarter of the b near a (a motion of 10^-7 .. 10^-2 after it,
+    float32 10^-3 ..); t in [0, 1] or, with ``extrapolate``, in [−1/2, 0) and (1, 3/2].
+    Away from a half-turn apart, where the shorter path is not determined."""
+    a, b = motions(rng, n, dtype).astype(F64), motions(rng, n, dtype).astype(F64)
+    near = n // 4
+    small = 10.0 ** rng.uniform(-7 if dtype == F64 else -3, -2, (near, 1))
+    step = qn.dual.from_exp_coords(rng.normal(size=(near, 6)) * small)
+    b[:near] = qn.dual.mul(a[:near], step) * rng.uniform(0.5, 2, (near, 1))
+    t = rng.uniform(0, 1, n)
+    if extrapolate:
+        t = np.where(t < 0.5, -t, 0.5 + t)
+    keep = np.abs(np.sum(directions(a[:, :4]) * directions(b[:, :4]), axis=-1)) > 1e-3
+    return a[keep].astype(dtype), b[keep].astype(dtype), t[keep].astype(dtype)
+
+
+def _screw_rotation(dq):
+    axis, angle, _, _ = qn.dual.to_screw(dq)
+    return np.concatenate([axis, angle[..., None]], axis=-1)
+
+
+def _screw_line(dq):
+    _, _, pitch, moment = qn.dual.to_screw(dq)
+    return np.concatenate([pitch[..., None], moment], axis=-1)
+
+
+def _exact_screw_rotation(dq):
+    axis, angle, _, _ = oracle.dual_to_screw(dq)
+    return [*axis, angle]
+
+
+def _exact_screw_line(dq):
+    _, _, pitch, moment = oracle.dual_to_screw(dq)
+    return [pitch, *moment]
+
+
+DUAL_SCREW_CASES = [
+    Case(
+        "dual.to_exp_coords",
+        sample_motions,
+        qn.dual.to_exp_coords,
+        oracle.dual_to_exp_coords,
+        False,
+        {F64: 8, F32: 8},
+        "to_rotvec, the translation, and a t − φ × t / 2 + k (φ·t) φ, k a series below θ = 1/4",
+    ),
+    Case(
+        "dual.to_exp_coords rho",
+        sample_motions,
+        lambda dq: qn.dual.to_exp_coords(dq)[..., 3:],
+        lambda dq: oracle.dual_to_exp_coords(dq)[3:],
+        False,
+        {F64: 8, F32: 8},
+        "ρ alone: three terms of the size of t",
+    ),
+    Case(
+        "dual.from_exp_coords",
+        sample_exp_coords,
+        qn.dual.from_exp_coords,
+        oracle.dual_from_exp_coords,
+        False,
+        {F64: 8, F32: 8},
+        "from_rotvec, t = sinc θ ρ + k1 φ × ρ + k2 (φ·ρ) φ (k2 a series below θ = 1/4), d = t r / 2",
+    ),
+    Case(
+        "dual.to_screw",
+        sample_motions,
+        _screw_rotation,
+        _exact_screw_rotation,
+        False,
+        {F64: 8, F32: 8},
+        "the axis and angle: to_axis_angle's",
+    ),
+    Case(
+        "dual.to_screw pitch, moment",
+        sample_motions,
+        _screw_line,
+        _exact_screw_line,
+        False,
+        {F64: 8, F32: 8},
+        "t·l and (t × l + cot(θ/2) (t − pitch l)) / 2",
+    ),
+    Case(
+        "dual.from_screw",
+        sample_screws,
+        qn.dual.from_screw,
+        oracle.dual_from_screw,
+        False,
+        {F64: 8, F32: 8},
+        "sin and cos of angle/2 times the unit axis, the moment's perpendicular part and the pitch",
+    ),
+    Case(
+        "dual.sclerp",
+        sample_sclerp,
+        qn.dual.sclerp,
+        oracle.dual_sclerp,
+        False,
+        {F64: 8, F32: 8},
+        "two products, to_exp_coords of the relative motion, from_exp_coords of t times it",
+    ),
+    Case(
+        "dual.sclerp extrapolating",
+        lambda rng, n, dtype: sample_sclerp(rng, n, dtype, extrapolate=True),
+        qn.dual.sclerp,
+        oracle.dual_sclerp,
+        False,
+        {F64: 8, F32: 8},
+        "as dual.sclerp, for t in [−1/2, 0) and (1, 3/2]",
+    ),
+]
+CASES += DUAL_SCREW_CASES
+BY_NAME = {case.name: case for case in CASES}
+
+
 def measure(case: Case, dtype: np.dtype[Any], n: int, seed: int = 0) -> tuple[float, int, tuple]:
     """The worst error in ULPs over n samples, with the index and input where it occurs."""
     rng = np.random.default_rng([zlib.crc32(case.name.encode()), dtype.itemsize, seed])

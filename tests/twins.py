@@ -958,3 +958,137 @@ def align_vectors(
     ew, ev = ew[..., 0], ev[..., 0, 0]  # rssd = √(ssd 2^ew) 2^ev
     rssd = np.ldexp(np.sqrt(np.ldexp(ssd, ew % 2)), ew // 2 + ev)
     return q, np.where(undefined | nothing, _constant(rssd, np.nan), rssd)
+
+
+# ---------------------------------------------------------------- dual: screws, exponential coordinates
+# Rigid motions through their rotation matrices and translations (the 4x4 H),
+# not through dual-quaternion products as the kernels work.
+
+
+def _twist_motion(dq: Array) -> tuple[Array, Array]:
+    """The unit quaternion r / ‖r‖ and the translation 2 vec(d r̄) / ‖r‖² of a motion:
+    r rescaled by 2^-e first, t = 2^-e 2 vec(d s̄) / ‖s‖² for s = 2^-e r."""
+    s, e = _rescaled(_parts(dq[..., :4]))
+    n2 = _sum_of_squares(s)
+    w, *v = s
+    dw, *dv = _parts(dq[..., 4:])
+    c = _cross(dv, v)  # vec((dw, dv)(w, −v)) = w dv − dw v − dv × v
+    t = [
+        np.ldexp(2 * (w * dvi - dw * vi - ci) / n2, -e)
+        for dvi, vi, ci in zip(dv, v, c, strict=True)
+    ]
+    return _stack([ci / np.sqrt(n2) for ci in s]), _stack(t)
+
+
+def _twist_dual(r: Array, t: Array) -> Array:
+    """(r, ½ (0, t) r)."""
+    pure = np.concatenate([np.zeros_like(t[..., :1]), t], axis=-1)
+    return np.concatenate(np.broadcast_arrays(r, mul(pure, r) / 2), axis=-1)
+
+
+def _twist_skew(v: Array) -> Array:
+    x, y, z = _parts(v)
+    zero = np.zeros_like(x)
+    return _matrix([[zero, -z, y], [z, zero, -x], [-y, x, zero]])
+
+
+def _twist_angle(phi: Array) -> Array:
+    s, e = _rescaled(_parts(phi))
+    return np.ldexp(np.sqrt(_dot(s, s)), e)
+
+
+def _twist_rho(phi: Array, t: Array) -> Array:
+    """V⁻¹ t = (I − S/2 + k S²) t, S = [φ]×, k = (1 − (θ/2) / tan(θ/2)) / θ², its
+    series 1/12 + θ²/720 + θ⁴/30240 below θ = 10⁻³ (SciPy's evaluation)."""
+    theta = _twist_angle(phi)[..., None, None]
+    small = theta < 1e-3
+    safe = np.where(small, _constant(theta, 1), theta)
+    k = np.where(
+        small,
+        1 / 12 + theta**2 / 720 + theta**4 / 30240,
+        (1 - safe / 2 / np.tan(safe / 2)) / safe**2,
+    ).astype(theta.dtype)
+    s = _twist_skew(phi)
+    v_inv = np.eye(3, dtype=theta.dtype) - s / 2 + k * (s @ s)
+    return (v_inv @ t[..., None])[..., 0]
+
+
+def dual_to_exp_coords(dq: Array) -> Array:
+    """(φ, V⁻¹ t), φ = to_rotvec(r)."""
+    r, t = _twist_motion(dq)
+    phi = to_rotvec(r)
+    return np.concatenate(np.broadcast_arrays(phi, _twist_rho(phi, t)), axis=-1)
+
+
+def dual_from_exp_coords(xi: Array) -> Array:
+    """(from_rotvec(φ), V ρ), V = I + (1 − cos θ)/θ² S + (θ − sin θ)/θ³ S², the
+    coefficients' series below θ = 10⁻³ (SciPy's evaluation)."""
+    phi, rho = xi[..., :3], xi[..., 3:]
+    theta = _twist_angle(phi)[..., None, None]
+    small = theta < 1e-3
+    safe = np.where(small, _constant(theta, 1), theta)
+    k1 = np.where(small, 0.5 - theta**2 / 24 + theta**4 / 720, (1 - np.cos(safe)) / safe**2)
+    k2 = np.where(small, 1 / 6 - theta**2 / 120 + theta**4 / 5040, (safe - np.sin(safe)) / safe**3)
+    s = _twist_skew(phi)
+    v = np.eye(3, dtype=theta.dtype) + k1.astype(theta.dtype) * s + k2.astype(theta.dtype) * (s @ s)
+    t = (v @ rho[..., None])[..., 0]
+    return _twist_dual(from_rotvec(phi), t)
+
+
+def dual_to_screw(dq: Array) -> tuple[Array, Array, Array, Array]:
+    """The axis and angle of to_axis_angle(r); pitch t·l; the moment p × l for the
+    point p ⟂ l of the axis, p = ½ (t⊥ + (sin θ / (2 sin²(θ/2))) l × t). Angle 0: the
+    axis of t (or (1, 0, 0) for t = 0), pitch ‖t‖, moment 0."""
+    r, t = _twist_motion(dq)
+    axis, angle = to_axis_angle(r)
+    translation = angle == 0
+    still = np.all(t == 0, axis=-1)
+    along = _stack(_direction(_parts(np.where(still[..., None], np.eye(3, dtype=t.dtype)[0], t))))
+    axis = np.where(translation[..., None], along, axis)
+    pitch = np.sum(t * axis, axis=-1)
+    perpendicular = t - pitch[..., None] * axis
+    safe = np.where(translation, _constant(angle, 1), angle)
+    half_sine = np.sin(safe / 2)
+    cot = np.where(translation, _constant(angle, 0), np.sin(safe) / (2 * half_sine * half_sine))
+    p = (perpendicular + cot[..., None] * np.cross(axis, t)) / 2
+    moment = np.cross(p, axis)
+    zero = np.where(np.isnan(moment), moment, _constant(moment, 0))
+    moment = np.where(translation[..., None], zero, moment)
+    return axis, angle, pitch, moment
+
+
+def dual_from_screw(axis: Array, angle: Array, pitch: Array, moment: Array) -> Array:
+    """R (x − p) + p + pitch l about the line through p = l × m⊥ with direction
+    l = axis / ‖axis‖, m⊥ the moment less its part along l; as (r, ½ t r), r the
+    versor of (l, angle)."""
+    u = _direction(_parts(axis))
+    lu = _stack(u)
+    m = moment - np.sum(moment * lu, axis=-1, keepdims=True) * lu
+    p = np.cross(lu, m)
+    half = angle / 2
+    w = np.where(np.isnan(u[0]), u[0], np.cos(half))
+    r = _stack([w, *(c * np.sin(half) for c in u)])
+    turned = rotate(r, p)
+    t = p - turned + pitch[..., None] * lu
+    return _twist_dual(r, t)
+
+
+def dual_sclerp(a: Array, b: Array, t: Array) -> Array:
+    """a exp(t log(a⁻¹ b)) through matrices: R = R_aᵀ R_b and u = R_aᵀ (t_b − t_a) of
+    the relative motion, its exponential coordinates (the rotation vector of
+    from_matrix(R), angle in [0, π]), scaled by t and mapped back; the result's
+    rotation is r_a from_rotvec(t φ), its translation R_a t_s + t_a."""
+    ra, ta = _twist_motion(a)
+    rb, tb = _twist_motion(b)
+    ma = to_matrix(ra)
+    mat = np.swapaxes(ma, -1, -2)
+    relative_rotation = mat @ to_matrix(rb)
+    relative_translation = (mat @ (tb - ta)[..., None])[..., 0]
+    phi = to_rotvec(from_matrix(relative_rotation))
+    rho = _twist_rho(phi, relative_translation)
+    xi = np.concatenate(np.broadcast_arrays(phi, rho), axis=-1) * t[..., None]
+    step = dual_from_exp_coords(xi)
+    _, ts = _twist_motion(step)
+    rotation = mul(ra, step[..., :4])
+    translation = (ma @ ts[..., None])[..., 0] + ta
+    return _twist_dual(rotation, translation)

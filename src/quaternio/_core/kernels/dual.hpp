@@ -293,7 +293,7 @@ inline void from_screw(const Vec3<T>& axis, const T& angle, const T& pitch, cons
     const T h = pitch / T(2);
     const T hc = h * c;
     r.real = {select(is_nan(u.x), u.x, c), s * u.x, s * u.y, s * u.z};
-    r.dual = {-h * s, s * m.x + hc * u.x, s * m.y + hc * u.y, s * m.z + hc * u.z};
+    r.dual = {select(is_nan(u.x), u.x, -h * s), s * m.x + hc * u.x, s * m.y + hc * u.y, s * m.z + hc * u.z};
 }
 
 // Screw linear interpolation a (a^-1 b)^t: the constant screw motion from a (t
