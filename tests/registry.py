@@ -946,6 +946,16 @@ def _anything_where_not_finite(size: Any, *vectors: Array, scalars: Sequence[Arr
     return np.where(bad[..., None], np.inf, size)
 
 
+def _anything_where_the_twin_is_not_finite(sizes: list[Any], results: Sequence[Array]) -> list[Any]:
+    """``sizes``, infinite for items where a result of the twin is not finite although
+    the operands are: their magnitudes (near the overflow and underflow limits)
+    overflow an intermediate of one order of the arithmetic and not of another."""
+    bad = np.zeros(np.shape(results[0])[:-1], dtype=bool)
+    for r in results:
+        bad = bad | ~np.isfinite(r).all(axis=-1)
+    return [np.where(bad[..., None], np.inf, s) for s in sizes]
+
+
 def _motion_translation(dq: Array) -> Array:
     """The size of the translation t = 2 vec(d r̄) / ‖r‖² as rounding sees it: ‖t‖ and
     ‖d‖ / ‖r‖ (t's rounding; d along r gives t = 0 of rounded terms), as a column;
@@ -967,7 +977,7 @@ def _to_exp_coords_bound(args: Mapping[str, Array], results: Sequence[Array]) ->
     t = _motion_translation(dq)
     rotvec = largest(results[0][..., :3])
     size = np.concatenate(np.broadcast_arrays(*[rotvec] * 3, *[16 * t] * 3), axis=-1)
-    return [_anything_where_not_finite(size, dq)]
+    return _anything_where_the_twin_is_not_finite([_anything_where_not_finite(size, dq)], results)
 
 
 def _from_exp_coords_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
@@ -999,7 +1009,9 @@ def _to_screw_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list
         # (and where t is subnormal its absolute rounding, float32's the larger, times cot)
         np.broadcast_to((4 * t + 2e-37) * (1 + cot), results[3].shape),
     ]
-    return [_anything_where_not_finite(s, dq) for s in sizes]
+    return _anything_where_the_twin_is_not_finite(
+        [_anything_where_not_finite(s, dq) for s in sizes], results
+    )
 
 
 def _from_screw_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
@@ -1027,7 +1039,8 @@ def _sclerp_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[A
         size = 8 * k * (1 + _motion_translation(a) + _motion_translation(b))
         size = np.where(w < 1e-3, np.inf, size)
         size = np.broadcast_to(size, (*size.shape[:-1], 8))
-    return [_anything_where_not_finite(size, a, b, scalars=(t,))]
+    size = _anything_where_not_finite(size, a, b, scalars=(t,))
+    return _anything_where_the_twin_is_not_finite([size], results)
 
 
 ROWS |= {

@@ -76,8 +76,18 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     mean                        2.43 /  4.14**        0.50 /  0.50**      6 (f32: 1)
     align_vectors               3.63 /  5.95**        0.50 /  0.50**      8 (f32: 1)
     align_vectors rssd          19.66 / 67.84**       0.49 /  0.50**      100 (f32: 1)
+    dual.to_exp_coords          4.41 /  6.78*         4.67 /  5.66*       9
+    dual.to_exp_coords rho      5.19 /  6.34*         3.79 /  6.74*       9
+    dual.from_exp_coords        2.99 /  5.78*         3.48 /  5.65*       8
+    dual.to_screw (axis, angle) 1.40 /  1.85*         1.25 /  2.34*       3.5
+    dual.to_screw pitch,        1.00 /  2.50*         2.09 /  2.02*       4
+    moment (ULPs of ‖t‖ (1 + cot(θ/2)))
+    dual.from_screw             2.23 /  2.66**        2.04 /  2.69**      4
+    dual.sclerp (ULPs of        1.50 /  2.50***       2.02 /  1.85***     4
+    max(1, ‖t_a‖, ‖t_b‖))
+    dual.sclerp extrapolating   2.50 /  4.00***       2.13 /  3.04***     6
 
-(* on 3000 samples, not 16000; ** on 2000. The estimation kernels compute in
+(* on 3000 samples, not 16000; ** on 2000; *** on 1500. The estimation kernels compute in
 double for float32 input too, so their float32 results are correctly rounded
 but for the rare double rounding: bound 1.)
 """
@@ -1122,12 +1132,14 @@ BY_NAME = {case.name: case for case in CASES}
 # ---------------------------------------------------------------- dual: screws, exponential coordinates
 
 
-def motions(rng, n, dtype):
+def motions(rng, n, dtype, length=None):
     """Dual quaternions of rotations() (near the identity and near half-turns too)
-    and translations of length 10^-3 .. 10^3, each times a norm in 10^-3 .. 10^3
-    (read as normalize() makes them unit)."""
+    and translations of length 10^-3 .. 10^3 (or about ``length``, one per item),
+    each times a norm in 10^-3 .. 10^3 (read as normalize() makes them unit)."""
     r = rotations(rng, n, dtype)
-    t = rng.normal(size=(n, 3)) * 10.0 ** rng.uniform(-3, 3, (n, 1))
+    if length is None:
+        length = 10.0 ** rng.uniform(-3, 3, (n, 1))
+    t = rng.normal(size=(n, 3)) * length
     d = hamilton(np.concatenate([np.zeros((n, 1)), t], axis=-1), r) / 2
     return (np.concatenate([r, d], axis=-1) * 10.0 ** rng.uniform(-3, 3, (n, 1))).astype(dtype)
 
@@ -1143,18 +1155,26 @@ def sample_exp_coords(rng, n, dtype):
 
 
 def sample_screws(rng, n, dtype):
+    """Axes of vectors(), angles(), pitches and moments of 10^-3 .. 10^3, the moments
+    perpendicular to the axes (to rounding): a moment's part along the axis, which
+    from_screw drops, would cancel (‖m‖ ε against the part kept)."""
     axis = vectors(rng, n, dtype, wide=False)
     scale = 10.0 ** rng.uniform(-3, 3, n)
     pitch = (rng.normal(size=n) * scale).astype(dtype)
-    moment = (rng.normal(size=(n, 3)) * scale[:, None]).astype(dtype)
-    return axis, angles(rng, n, dtype), pitch, moment
+    moment = np.cross(rng.normal(size=(n, 3)), axis.astype(F64))
+    moment *= (scale / np.linalg.norm(moment, axis=-1))[:, None]
+    return axis, angles(rng, n, dtype), pitch, moment.astype(dtype)
 
 
 def sample_sclerp(rng, n, dtype, extrapolate=False):
     """Two motions, a quarter of the b near a (a motion of 10^-7 .. 10^-2 after it,
     float32 10^-3 ..); t in [0, 1] or, with ``extrapolate``, in [−1/2, 0) and (1, 3/2].
     Away from a half-turn apart, where the shorter path is not determined."""
-    a, b = motions(rng, n, dtype).astype(F64), motions(rng, n, dtype).astype(F64)
+    # The translations of a and b of one size per item: the result's rounding is
+    # that of the larger, which ULPs of the result's largest component measure.
+    length = 10.0 ** rng.uniform(-3, 3, (n, 1))
+    a = motions(rng, n, dtype, length).astype(F64)
+    b = motions(rng, n, dtype, length).astype(F64)
     near = n // 4
     small = 10.0 ** rng.uniform(-7 if dtype == F64 else -3, -2, (near, 1))
     step = qn.dual.from_exp_coords(rng.normal(size=(near, 6)) * small)
@@ -1171,9 +1191,41 @@ def _screw_rotation(dq):
     return np.concatenate([axis, angle[..., None]], axis=-1)
 
 
+def _translation_length(dq):
+    """‖t‖ = ‖2 vec(d r̄)‖ / ‖r‖² in float64 NumPy (a scale for the measure, not a result)."""
+    dq = np.asarray(dq, dtype=F64)
+    r, d = dq[..., :4], dq[..., 4:]
+    t = 2 * hamilton(d, r * np.array([1, -1, -1, -1]))[..., 1:] / np.sum(r * r, -1)[..., None]
+    return np.linalg.norm(t, axis=-1)
+
+
+def _screw_line_scale(dq):
+    """‖t‖ (1 + cot(θ/2)) in float64 NumPy: what the pitch's and moment's rounding
+    scales with (t's rounding across the axis, eps ‖t‖, carried by cot(θ/2))."""
+    r = np.asarray(dq, dtype=F64)[..., :4]
+    half = np.arctan2(np.linalg.norm(r[..., 1:], axis=-1), np.abs(r[..., 0]))
+    return _translation_length(dq) * (1 + 1 / np.tan(half))
+
+
+def _sclerp_scale(a, b):
+    """max(1, ‖t_a‖, ‖t_b‖): the result's rounding is that of the larger translation
+    (and of the relative motion, their difference), whatever the result's own size."""
+    return np.maximum(1, np.maximum(_translation_length(a), _translation_length(b)))
+
+
+def _scaled_sclerp(a, b, t):
+    return (qn.dual.sclerp(a, b, t) / _sclerp_scale(a, b)[..., None]).astype(a.dtype)
+
+
+def _exact_scaled_sclerp(a, b, t):
+    scale = mpmath.mpf(float(_sclerp_scale(a, b)))
+    return [c / scale for c in oracle.dual_sclerp(a, b, t)]
+
+
 def _screw_line(dq):
     _, _, pitch, moment = qn.dual.to_screw(dq)
-    return np.concatenate([pitch[..., None], moment], axis=-1)
+    line = np.concatenate([pitch[..., None], moment], axis=-1)
+    return (line / _screw_line_scale(dq)[..., None]).astype(dq.dtype)
 
 
 def _exact_screw_rotation(dq):
@@ -1183,7 +1235,8 @@ def _exact_screw_rotation(dq):
 
 def _exact_screw_line(dq):
     _, _, pitch, moment = oracle.dual_to_screw(dq)
-    return [pitch, *moment]
+    scale = mpmath.mpf(float(_screw_line_scale(dq)))
+    return [c / scale for c in (pitch, *moment)]
 
 
 DUAL_SCREW_CASES = [
@@ -1193,7 +1246,7 @@ DUAL_SCREW_CASES = [
         qn.dual.to_exp_coords,
         oracle.dual_to_exp_coords,
         False,
-        {F64: 8, F32: 8},
+        {F64: 9, F32: 9},
         "to_rotvec, the translation, and a t − φ × t / 2 + k (φ·t) φ, k a series below θ = 1/4",
     ),
     Case(
@@ -1202,7 +1255,7 @@ DUAL_SCREW_CASES = [
         lambda dq: qn.dual.to_exp_coords(dq)[..., 3:],
         lambda dq: oracle.dual_to_exp_coords(dq)[3:],
         False,
-        {F64: 8, F32: 8},
+        {F64: 9, F32: 9},
         "ρ alone: three terms of the size of t",
     ),
     Case(
@@ -1220,7 +1273,7 @@ DUAL_SCREW_CASES = [
         _screw_rotation,
         _exact_screw_rotation,
         False,
-        {F64: 8, F32: 8},
+        {F64: 3.5, F32: 3.5},
         "the axis and angle: to_axis_angle's",
     ),
     Case(
@@ -1229,8 +1282,10 @@ DUAL_SCREW_CASES = [
         _screw_line,
         _exact_screw_line,
         False,
-        {F64: 8, F32: 8},
-        "t·l and (t × l + cot(θ/2) (t − pitch l)) / 2",
+        {F64: 4, F32: 4},
+        "t·l and (t × l + cot(θ/2) (t − pitch l)) / 2, in ULPs of ‖t‖ (1 + cot(θ/2)) "
+        "(both divided by it, ULPs of 1): t's rounding across the axis carried by cot(θ/2)",
+        of=1.0,
     ),
     Case(
         "dual.from_screw",
@@ -1238,26 +1293,29 @@ DUAL_SCREW_CASES = [
         qn.dual.from_screw,
         oracle.dual_from_screw,
         False,
-        {F64: 8, F32: 8},
+        {F64: 4, F32: 4},
         "sin and cos of angle/2 times the unit axis, the moment's perpendicular part and the pitch",
     ),
     Case(
         "dual.sclerp",
         sample_sclerp,
-        qn.dual.sclerp,
-        oracle.dual_sclerp,
+        _scaled_sclerp,
+        _exact_scaled_sclerp,
         False,
-        {F64: 8, F32: 8},
-        "two products, to_exp_coords of the relative motion, from_exp_coords of t times it",
+        {F64: 4, F32: 4},
+        "two products, to_exp_coords of the relative motion, from_exp_coords of t times "
+        "it; in ULPs of max(1, ‖t_a‖, ‖t_b‖) (the result divided by it, ULPs of 1)",
+        of=1.0,
     ),
     Case(
         "dual.sclerp extrapolating",
         lambda rng, n, dtype: sample_sclerp(rng, n, dtype, extrapolate=True),
-        qn.dual.sclerp,
-        oracle.dual_sclerp,
+        _scaled_sclerp,
+        _exact_scaled_sclerp,
         False,
-        {F64: 8, F32: 8},
+        {F64: 6, F32: 6},
         "as dual.sclerp, for t in [−1/2, 0) and (1, 3/2]",
+        of=1.0,
     ),
 ]
 CASES += DUAL_SCREW_CASES

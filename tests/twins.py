@@ -1037,7 +1037,7 @@ def dual_from_exp_coords(xi: Array) -> Array:
 
 def dual_to_screw(dq: Array) -> tuple[Array, Array, Array, Array]:
     """The axis and angle of to_axis_angle(r); pitch t·l; the moment p × l for the
-    point p ⟂ l of the axis, p = ½ (t⊥ + (sin θ / (2 sin²(θ/2))) l × t). Angle 0: the
+    point p ⟂ l of the axis, p = ½ (t⊥ + l × t / tan(θ/2)). Angle 0: the
     axis of t (or (1, 0, 0) for t = 0), pitch ‖t‖, moment 0."""
     r, t = _twist_motion(dq)
     axis, angle = to_axis_angle(r)
@@ -1048,8 +1048,7 @@ def dual_to_screw(dq: Array) -> tuple[Array, Array, Array, Array]:
     pitch = np.sum(t * axis, axis=-1)
     perpendicular = t - pitch[..., None] * axis
     safe = np.where(translation, _constant(angle, 1), angle)
-    half_sine = np.sin(safe / 2)
-    cot = np.where(translation, _constant(angle, 0), np.sin(safe) / (2 * half_sine * half_sine))
+    cot = np.where(translation, _constant(angle, 0), 1 / np.tan(safe / 2))
     p = (perpendicular + cot[..., None] * np.cross(axis, t)) / 2
     moment = np.cross(p, axis)
     zero = np.where(np.isnan(moment), moment, _constant(moment, 0))
