@@ -78,8 +78,9 @@ NON_FINITE = [np.nan, np.inf, -np.inf]
 
 
 def test_every_public_function_has_a_twin():
+    # The twin of dual.mul is twins.dual_mul.
     for name, row in ROWS.items():
-        assert row.twin is getattr(twins, name)
+        assert row.twin is getattr(twins, name.replace(".", "_"))
 
 
 def test_twins_do_not_use_quaternio():

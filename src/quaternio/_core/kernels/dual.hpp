@@ -160,8 +160,9 @@ template <class T> inline void from_homogeneous(const Mat4<T>& h, DualQuat<T>& r
 //   t   = (sin theta / theta) rho + k1 phi x rho + k2 (phi . rho) phi,
 //   rho = a t - phi x t / 2 + k (phi . t) phi.
 // k2 and k lose their digits to cancellation near theta = 0, so below theta =
-// 1/4 they are their Taylor series in theta^2 (five terms: the next is below
-// 2^-60 of the first there), where a is 1 - k theta^2; k1 is (sinc(theta/2))^2 / 2,
+// 1/4 they are their Taylor series in theta^2 (five terms: the first left out,
+// times the theta^2 it enters t and rho with, is below 2^-54 of them there),
+// where a is 1 - k theta^2; k1 is (sinc(theta/2))^2 / 2,
 // sin theta / theta and sin(theta/2) / (theta/2) are evaluated as they read
 // (accurate to rounding for theta != 0) and 1 at 0. Nothing is divided by
 // zero: the unused side of each select divides by 1. Near theta = pi, cot(theta/2)
