@@ -506,8 +506,9 @@ def sclerp(
         sclerp(a, b, t) = a exp(t log(a⁻¹ b))
 
     so the motion turns at a constant rate about one fixed screw axis and
-    advances along it at a constant rate. ``t = 0`` gives ``a``, ``t = 1`` gives
-    ``b`` or ``−b`` (the same motion); a pure translation between them moves
+    advances along it at a constant rate. ``t = 0`` gives ``normalize(a)`` (``a``
+    itself, to rounding, for a unit ``a``), ``t = 1`` gives ``b`` or ``−b`` (the
+    same motion), to rounding; a pure translation between them moves
     linearly in ``t``, a pure rotation is :func:`quaternio.slerp` about its fixed
     axis. ``t`` outside ``[0, 1]`` extrapolates. Where ``a`` and ``b`` are a
     half-turn apart the shorter path is not determined; this takes the one of
