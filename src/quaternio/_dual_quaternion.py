@@ -218,7 +218,7 @@ class DualQuaternion(DualQuaternionBase):
         -------
         DualQuaternion
         """
-        return cls._wrap(_dual.from_screw(axis, angle, pitch, moment))  # type: ignore[attr-defined]
+        return cls._wrap(_dual.from_screw(axis, angle, pitch, moment))
 
     @classmethod
     def from_exp_coords(cls, xi: ArrayLike) -> DualQuaternion:
@@ -234,7 +234,7 @@ class DualQuaternion(DualQuaternionBase):
         -------
         DualQuaternion
         """
-        return cls._wrap(_dual.from_exp_coords(xi))  # type: ignore[attr-defined]
+        return cls._wrap(_dual.from_exp_coords(xi))
 
     @classmethod
     def blend(cls, dqs: DualQuaternion | ArrayLike, weights: ArrayLike) -> DualQuaternion:
@@ -484,7 +484,7 @@ class DualQuaternion(DualQuaternionBase):
         DualQuaternion
         """
         array = _dual_array_of(other)
-        return DualQuaternion._wrap(_dual.sclerp(self._dq, array, t))  # type: ignore[attr-defined]
+        return DualQuaternion._wrap(_dual.sclerp(self._dq, array, t))
 
     def mean(
         self, weights: ArrayLike | None = None, axis: int | tuple[int, ...] | None = None
@@ -515,7 +515,7 @@ class DualQuaternion(DualQuaternionBase):
         pitch : ndarray, shape (...)
         moment : ndarray, shape (..., 3)
         """
-        axis, angle, pitch, moment = _dual.to_screw(self._dq)  # type: ignore[attr-defined]
+        axis, angle, pitch, moment = _dual.to_screw(self._dq)
         return axis, angle, pitch, moment
 
     def to_exp_coords(self) -> FloatArray:
@@ -525,7 +525,7 @@ class DualQuaternion(DualQuaternionBase):
         -------
         ndarray, shape (..., 6)
         """
-        xi: FloatArray = _dual.to_exp_coords(self._dq)  # type: ignore[attr-defined]
+        xi: FloatArray = _dual.to_exp_coords(self._dq)
         return xi
 
 
