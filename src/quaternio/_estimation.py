@@ -62,6 +62,48 @@ def _axes(axis: object, ndim: int) -> tuple[int, ...]:
     return tuple(chosen)
 
 
+def gathered(
+    name: str, items: ArrayLike, size: int, weights: ArrayLike | None, axis: object, what: str
+) -> tuple[Any, Any]:
+    """The items (of core shape ``(size,)``) and weights of a mean over ``axis``,
+    as the operands of its gufunc ``(n,size),(n)``: the axes averaged over made one
+    core dimension ``n``, the others kept in front (shared by :func:`mean` and
+    ``quaternio.dual.mean``).
+
+    ``weights`` broadcasts against the batch shape of ``items`` (None: equal
+    weights); negative weights, ``axis`` out of range or repeated, and nothing
+    to average (``what`` names the items in that message) raise, naming the
+    argument.
+    """
+    array = as_array(name, items)
+    check_core(name, array, (size,))
+    batch = tuple(array.shape[:-1])
+    if weights is None:
+        w: Any = _ONE
+    else:
+        w = as_array("weights", weights)
+        try:
+            batch = np.broadcast_shapes(batch, tuple(w.shape))
+        except ValueError:
+            raise ValueError(
+                f"{name} and weights do not broadcast together: shapes {tuple(array.shape)}, "
+                f"{tuple(w.shape)}"
+            ) from None
+        _refuse_negative(w)
+    axes = _axes(axis, len(batch))
+    kept = tuple(a for a in range(len(batch)) if a not in axes)
+    count = int(np.prod([batch[a] for a in axes]))
+    if count == 0:
+        raise ValueError(f"{name} holds no {what} to average along axis {axis!r}")
+    order = [*kept, *axes]
+    front = tuple(batch[a] for a in kept)
+    array = np.broadcast_to(array, (*batch, size))
+    array = np.moveaxis(array, order, range(len(batch))).reshape((*front, count, size))
+    w = np.broadcast_to(w, batch)
+    w = np.moveaxis(w, order, range(len(batch))).reshape((*front, count))
+    return array, w
+
+
 @fill(_gufuncs.mean)
 def mean(
     q: ArrayLike,
@@ -126,32 +168,7 @@ def mean(
     >>> mean(np.stack([q, q]), axis=0).shape  # over the first batch axis only
     (2, 4)
     """
-    array = as_array("q", q)
-    check_core("q", array, (4,))
-    batch = tuple(array.shape[:-1])
-    if weights is None:
-        w: Any = _ONE
-    else:
-        w = as_array("weights", weights)
-        try:
-            batch = np.broadcast_shapes(batch, tuple(w.shape))
-        except ValueError:
-            raise ValueError(
-                f"q and weights do not broadcast together: shapes {tuple(array.shape)}, "
-                f"{tuple(w.shape)}"
-            ) from None
-        _refuse_negative(w)
-    axes = _axes(axis, len(batch))
-    kept = tuple(a for a in range(len(batch)) if a not in axes)
-    count = int(np.prod([batch[a] for a in axes]))
-    if count == 0:
-        raise ValueError(f"q holds no rotations to average along axis {axis!r}")
-    order = [*kept, *axes]
-    front = tuple(batch[a] for a in kept)
-    array = np.broadcast_to(array, (*batch, 4))
-    array = np.moveaxis(array, order, range(len(batch))).reshape((*front, count, 4))
-    w = np.broadcast_to(w, batch)
-    w = np.moveaxis(w, order, range(len(batch))).reshape((*front, count))
+    array, w = gathered("q", q, 4, weights, axis, "rotations")
     return call(_gufuncs.mean, out, ("q", array), ("weights", w))
 
 

@@ -28,14 +28,18 @@ from __future__ import annotations
 from numpy.typing import ArrayLike
 
 from . import _gufuncs
+from ._conversions import from_axis_angle  # noqa: F401  (the doctests use it)
 from ._docstrings import fill
+from ._estimation import gathered
 from ._validation import FloatArray, call
 
 __all__ = [
+    "blend",
     "conj",
     "from_homogeneous",
     "from_rotation_translation",
     "inv",
+    "mean",
     "mul",
     "normalize",
     "to_homogeneous",
@@ -298,3 +302,125 @@ def from_homogeneous(h: ArrayLike, *, out: FloatArray | None = None) -> FloatArr
     array([ 1. ,  0. ,  0. ,  0. , -0. ,  0.5,  1. ,  1.5])
     """
     return call(_gufuncs.dual_from_homogeneous, out, ("h", h))
+
+
+@fill(_gufuncs.dual_blend)
+def blend(dqs: ArrayLike, weights: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
+    """Dual-quaternion linear blending of ``k`` motions: the skinning of Kavan et al.
+
+    ``normalize(Σᵢ wᵢ sᵢ ûᵢ)`` with ``ûᵢ = normalize(dqsᵢ)`` and ``sᵢ = ±1`` the
+    sign of ``r̂₀ · r̂ᵢ`` (``+1`` where it is 0), so that every motion counts on
+    the side of the first one (``dq`` and ``−dq`` are the same motion); the
+    result is normalized as :func:`normalize` does (Kavan, Collins, Žára and
+    O'Sullivan, "Geometric skinning with approximate dual quaternion
+    blending", ACM Trans. Graphics 27(4), 2008). The blend of rigid motions is
+    a rigid motion (unlike blended matrices, which shrink and shear), it does
+    not depend on the signs of the inputs, ``k`` copies of one motion blend to
+    that motion, and two motions with equal weights blend to the midpoint of
+    their screw motion (:func:`sclerp` at ``t = ½``; other weights only
+    approximate it). Each input is read as :func:`normalize` makes it unit, so
+    the weights alone say how much each motion counts; a positive common
+    factor of the weights changes nothing.
+
+    In skinning, ``dqs`` holds the bone transforms acting on a vertex and
+    ``weights`` its bone weights; leading axes broadcast, so ``k`` bones of
+    shape ``(k, 8)`` blend over the ``(n, k)`` weights of ``n`` vertices, and
+    :func:`transform` then moves each vertex by its blend.
+
+    Any real weights are accepted, negative ones too (the blend is linear in
+    them; convex weights, non-negative and summing to 1, are the usual
+    skinning weights). Degenerate cases: ``k = 0``, all weights zero, weights
+    for which the sum's real part cancels to zero, an infinite weight and a
+    motion with a zero real part give NaN with a ``RuntimeWarning``. Near such
+    a cancellation the blend is ill-conditioned, and where ``r̂₀ · r̂ᵢ`` is near
+    0 (rotations half a turn apart) the sign, and so the blend, jumps.
+
+    Parameters
+    ----------
+    dqs : array_like, shape (..., k, 8)
+        The motions ``(r, d)`` to blend, ``k`` per item.
+    weights : array_like, shape (..., k)
+        Their weights; leading axes broadcast with those of ``dqs``.
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 8)
+        Unit dual quaternions.
+
+    Examples
+    --------
+    >>> shifts = [[1, 0, 0, 0, 0, 1, 0, 0], [1, 0, 0, 0, 0, 0, 1, 0]]  # 2 along x, 2 along y
+    >>> to_rotation_translation(blend(shifts, [0.5, 0.5]))[1]
+    array([1., 1., 0.])
+    >>> turns = from_rotation_translation(from_axis_angle([0, 0, 1], [0, 90], degrees=True), [0, 0, 0])
+    >>> half = blend(turns * [[1], [-1]], [1, 1])  # either sign of each
+    >>> bool(np.allclose(half[:4], from_axis_angle([0, 0, 1], 45, degrees=True)))
+    True
+    """
+    return call(_gufuncs.dual_blend, out, ("dqs", dqs), ("weights", weights))
+
+
+@fill(_gufuncs.dual_mean)
+def mean(
+    dq: ArrayLike,
+    weights: ArrayLike | None = None,
+    axis: int | tuple[int, ...] | None = None,
+    *,
+    out: FloatArray | None = None,
+) -> FloatArray:
+    """The mean of rigid motions: SciPy's ``RigidTransform.mean``.
+
+    The rotation is the chordal L2 mean of the rotations, as
+    :func:`quaternio.mean` computes it (the unit quaternion maximizing
+    ``Σ wᵢ (m · r̂ᵢ)²``, canonical: ``w ≥ 0``), and the translation is the
+    weighted mean ``Σ wᵢ tᵢ / Σ wᵢ`` of the translations ``tᵢ`` (as
+    :func:`to_rotation_translation` reads them); the result is the unit dual
+    quaternion of the two. It does not depend on the sign of any ``dqᵢ``.
+    Computed in double for float32 input too, and rounded once.
+
+    ``axis`` and ``weights`` work as in :func:`quaternio.mean`: ``axis``
+    chooses the batch axes to average over (an int or a tuple, negative
+    counting from the last batch axis; never the dual quaternion axis), None
+    all of them; ``weights`` broadcast against the batch shape of ``dq``. The
+    axes averaged over become the core dimension ``n`` of one gufunc call
+    ``(n,8),(n)->(8)``, so a Dask array stays lazy.
+
+    Degenerate cases: no motions (an axis of length 0) and negative weights
+    raise ``ValueError`` (in a Dask array, or in the gufunc called directly, a
+    negative weight gives NaN with a ``RuntimeWarning``); all weights zero, an
+    infinite weight and a zero real part give NaN with a ``RuntimeWarning``.
+    Where the mean rotation is not unique (see :func:`quaternio.mean`) one of
+    the optimal rotations is returned, with the mean translation.
+
+    Parameters
+    ----------
+    dq : array_like, shape (..., 8)
+        Dual quaternions ``(r, d)``.
+    weights : array_like, optional
+        Non-negative weights, broadcast against the batch shape of ``dq`` (one
+        per motion); equal weights by default.
+    axis : int or tuple of int, optional
+        The batch axes to average over (of the batch shape ``dq`` and
+        ``weights`` broadcast to); all of them by default.
+    {out}
+
+    Returns
+    -------
+    ndarray, shape (..., 8)
+        The batch axes not averaged over, then the unit dual quaternion.
+
+    Examples
+    --------
+    >>> q = from_axis_angle([0, 0, 1], [10, 30], degrees=True)
+    >>> dq = from_rotation_translation(q, [[0, 0, 0], [2, 4, 0]])
+    >>> rotation, translation = to_rotation_translation(mean(dq))
+    >>> bool(np.allclose(rotation, from_axis_angle([0, 0, 1], 20, degrees=True)))
+    True
+    >>> translation.round(12)
+    array([1., 2., 0.])
+    >>> to_rotation_translation(mean(dq, weights=[3, 1]))[1].round(12)
+    array([0.5, 1. , 0. ])
+    """
+    array, w = gathered("dq", dq, 8, weights, axis, "motions")
+    return call(_gufuncs.dual_mean, out, ("dq", array), ("weights", w))

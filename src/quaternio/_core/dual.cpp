@@ -26,6 +26,12 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC_OF(dual, to_homogeneous, "dual_to_homogeneous(dq): [R t; 0 1]. See quaternio.dual.to_homogeneous."),
     QIO_GUFUNC_OF(dual, from_homogeneous,
                   "dual_from_homogeneous(H): the motion of [R t; 0 1]. See quaternio.dual.from_homogeneous."),
+    QIO_GUFUNC_OF(dual, blend,
+                  "dual_blend(dqs, weights): dual-quaternion linear blending of k motions. "
+                  "See quaternio.dual.blend."),
+    QIO_GUFUNC_OF(dual, mean,
+                  "dual_mean(dq, weights): the mean of n motions (chordal L2 mean rotation, mean translation). "
+                  "See quaternio.dual.mean."),
 };
 
 const GufuncTable dual_gufuncs = {"", rows, sizeof(rows) / sizeof(rows[0])};

@@ -14,6 +14,7 @@
 #include "algebra.hpp"
 #include "common.hpp"
 #include "conversions.hpp"
+#include "estimation.hpp"
 
 namespace qio {
 namespace dual {
@@ -157,6 +158,85 @@ template <class T> inline void from_homogeneous(const Mat4<T>& h, DualQuat<T>& r
     const T k = select(nan, std::numeric_limits<T>::quiet_NaN(), one_or_invalid<T>(!affine && !nan));
     const Quat<T> unit = scaled(q, k);
     r = {unit, dual_part(unit, t)};
+}
+
+// ---------------------------------------------------------------- blending and the mean
+
+// Dual-quaternion linear blending (Kavan, Collins, Zara and O'Sullivan,
+// "Geometric skinning with approximate dual quaternion blending", ACM Trans.
+// Graphics 27(4), 2008; I3D 2007): normalize(sum_i w_i s_i u_i) over the k
+// motions, u_i = normalize(dq_i) (each motion read as everywhere, so the
+// weights alone say how much it counts), s_i = -1 where u_0.r . u_i.r < 0 and
+// +1 elsewhere (a dot of 0 too): dq and -dq are one motion, and each counts on
+// the side of the first. The result is normalized by normalize() above. The
+// weights are first multiplied by the power of two that brings the largest to
+// [1, 2) (exact; a positive common factor does not change the blend), so the
+// sum cannot overflow. Any real weights, negative ones too: the blend is
+// linear in them. Undefined, NaN with the invalid flag: a sum whose real part
+// is zero (k = 0, all weights zero, weights that cancel), an infinite weight,
+// a motion with a zero real part. NaN input gives NaN.
+template <class T> inline void blend(const Rows<DualQuat<T>, 'k'>& dq, const Rows<T, 'k'>& w, DualQuat<T>& r)
+{
+    const npy_intp k = dq.size();
+    Bits<T> largest_weight = 0;
+    for (npy_intp i = 0; i < k; ++i) largest_weight = larger(largest_weight, magnitude_or_zero(w[i]));
+    const T factor = unit_binade_factor<T>(largest_weight);
+    const Quat<T> zero = {T(0), T(0), T(0), T(0)};
+    DualQuat<T> sum = {zero, zero};
+    Quat<T> first = zero;
+    for (npy_intp i = 0; i < k; ++i) {
+        DualQuat<T> u;
+        normalize(dq[i], u);
+        first = select(i == 0, u.real, first);
+        const T c = select(order_key(dot4(first, u.real)) < 0, -factor, factor) * w[i];
+        sum = {add(sum.real, scaled(u.real, c)), add(sum.dual, scaled(u.dual, c))};
+    }
+    normalize(sum, r);
+}
+
+// The real parts of a row of dual quaternions, as the rotations of chordal_mean.
+template <class T> struct MeanRealParts {
+    const Rows<DualQuat<T>>& rows;
+    npy_intp size() const { return rows.size(); }
+    Quat<T> operator[](npy_intp i) const { return rows[i].real; }
+};
+
+template <class T> inline Vec3<Wide> mean_translation_of(const DualQuat<T>& dq)
+{
+    return translation_of(DualQuat<Wide>{wide(dq.real), wide(dq.dual)});
+}
+
+// The mean of rigid motions, SciPy's RigidTransform.mean: the rotation is the
+// chordal L2 mean of the rotations (qio::chordal_mean, the kernel of qio::mean:
+// canonical, w >= 0), the translation the weighted mean sum w_i t_i / sum w_i
+// of the translations (translation_of). In double for float input too, as
+// qio::mean, rounded once at the end. The weights are scaled to a largest of
+// [1, 2) and the translations by the power of two that brings their largest
+// component to [1, 2) (a second pass), so the sums cannot overflow. Undefined,
+// NaN with the invalid flag: as qio::mean (n = 0, a negative or infinite
+// weight, all weights zero, a zero real part). NaN input gives NaN.
+template <class T> inline void mean(const Rows<DualQuat<T>>& dq, const Rows<T>& w, DualQuat<T>& r)
+{
+    const npy_intp n = dq.size();
+    const Quat<Wide> q = chordal_mean(MeanRealParts<T>{dq}, w);
+    Bits<Wide> largest_weight = 0, largest_component = 0;
+    for (npy_intp i = 0; i < n; ++i) {
+        largest_weight = larger(largest_weight, magnitude_or_zero(Wide(w[i])));
+        largest_component = larger(largest_component, max_magnitude(mean_translation_of(dq[i])));
+    }
+    const Wide fw = unit_binade_factor<Wide>(largest_weight), ft = unit_binade_factor<Wide>(largest_component);
+    Vec3<Wide> sum = {Wide(0), Wide(0), Wide(0)};
+    Wide total = Wide(0);
+    for (npy_intp i = 0; i < n; ++i) {
+        const Wide k = Wide(w[i]) * fw;
+        const Vec3<Wide> t = scale(mean_translation_of(dq[i]), ft);
+        sum = {sum.x + k * t.x, sum.y + k * t.y, sum.z + k * t.z};
+        total += k;
+    }
+    // A zero total leaves q NaN already (no weight, or a negative one): no 1/0.
+    const Wide divisor = select(is_zero(total), Wide(1), total) * ft;
+    const Vec3<Wide> t = {sum.x / divisor, sum.y / divisor, sum.z / divisor};
+    r = {narrow<T>(q), narrow<T>(dual_part(q, t))};
 }
 
 }  // namespace dual

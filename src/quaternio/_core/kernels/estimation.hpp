@@ -153,7 +153,11 @@ template <class T> inline Quat<T> narrow(const Quat<Wide>& q) { return {T(q.w), 
 // infinite q_i (normalize's NaN). NaN input gives NaN. Where the two largest
 // eigenvalues are equal the mean is not unique: one unit vector of their
 // eigenspace.
-template <class T> inline void mean(const Rows<Quat<T>>& q, const Rows<T>& w, Quat<T>& r)
+//
+// chordal_mean is that computation on any sequence of rotations q (size() and
+// q[i], a Quat<T>: the rows of mean's operand, or the real parts of dual
+// quaternions in dual::mean), its result still in double.
+template <class T, class Rotations> inline Quat<Wide> chordal_mean(const Rotations& q, const Rows<T>& w)
 {
     const npy_intp n = q.size();
     Bits<Wide> largest_weight = 0;
@@ -184,7 +188,12 @@ template <class T> inline void mean(const Rows<Quat<T>>& q, const Rows<T>& w, Qu
     const eigen::Decomposition<Wide> e = eigen::jacobi(full);
     const Quat<Wide> v = eigen::top_vector(e, eigen::largest(e));
     const Wide k = one_or_invalid<Wide>(refused || is_zero(trace));
-    r = narrow<T>({v.w * k, v.x * k, v.y * k, v.z * k});
+    return {v.w * k, v.x * k, v.y * k, v.z * k};
+}
+
+template <class T> inline void mean(const Rows<Quat<T>>& q, const Rows<T>& w, Quat<T>& r)
+{
+    r = narrow<T>(chordal_mean(q, w));
 }
 
 // ---------------------------------------------------------------- alignment
