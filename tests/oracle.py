@@ -691,3 +691,47 @@ def align_vectors_rssd(a: Any, b: Any, weights: Any) -> Mp:
         rb = [mpmath.fsum(r[i][j] * bi[j] for j in range(3)) for i in range(3)]
         total += wi * mpmath.fsum((ai[i] - rb[i]) ** 2 for i in range(3))
     return mpmath.sqrt(total)
+
+
+# ---------------------------------------------------------------- dual: blend and mean
+# quaternio.dual.blend and quaternio.dual.mean, as dual_blend and dual_mean. A
+# dual quaternion r + ε d stands for the motion of its unit form r̂ + ε d̂:
+# r̂ = r / ‖r‖, d̂ = d / ‖r‖ less its part along r̂; its translation is the
+# vector part of 2 d̂ r̂⁻¹.
+
+
+def _blend_unit(dq: Sequence[Mp]) -> list[Mp]:
+    r, d = list(dq[:4]), list(dq[4:])
+    n = mpmath.sqrt(_norm2(r))
+    r_hat, d_n = _scaled(r, 1 / n), _scaled(d, 1 / n)
+    along = dot(r_hat, d_n)
+    return [*r_hat, *(c - along * u for c, u in zip(d_n, r_hat, strict=True))]
+
+
+@at_high_precision
+def dual_blend(dqs: Any, weights: Any) -> Mp:
+    """Kavan et al.'s linear blending: the unit form of Σ wᵢ sᵢ ûᵢ, each ûᵢ a unit
+    form and sᵢ the sign of r̂₀ · r̂ᵢ (+1 for 0)."""
+    units = [_blend_unit(item) for item in exact(dqs)]
+    w = exact(weights)
+    total = [mpmath.mpf(0)] * 8
+    for wi, u in zip(w, units, strict=True):
+        s = -1 if dot(units[0][:4], u[:4]) < 0 else 1
+        total = [t + s * wi * c for t, c in zip(total, u, strict=True)]
+    return _blend_unit(total)
+
+
+@at_high_precision
+def dual_mean(dq: Any, weights: Any) -> Mp:
+    """The chordal L2 mean rotation m (mean()) and the weighted mean translation
+    t = Σ wᵢ tᵢ / Σ wᵢ, as the unit dual quaternion m + ε ½ (0, t) m."""
+    items = exact(dq)
+    w = exact(weights)
+    m = mean([item[:4] for item in items], weights)
+    t = [mpmath.mpf(0)] * 3
+    for wi, item in zip(w, items, strict=True):
+        unit = _blend_unit(item)
+        ti = _scaled(_product(unit[4:], _inverse(unit[:4])), 2)[1:]
+        t = [a + wi * b for a, b in zip(t, ti, strict=True)]
+    t = _scaled(t, 1 / mpmath.fsum(w))
+    return [*m, *_scaled(_product([mpmath.mpf(0), *t], m), mpmath.mpf(1) / 2)]

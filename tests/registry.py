@@ -798,6 +798,84 @@ ROWS |= {
         ),
     ]
 }
+
+# ---------------------------------------------------------------- dual: blend and mean
+
+
+def _dual_blend_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # normalize(Σ c û) with c = ±w: rounding of each term, Σ |c| (1 + ‖d̂‖), over
+    # the length of the sum's real part, which cancellation shrinks; the dual
+    # part also carries the real part's error times its own size. Where a sign
+    # r̂₀ · r̂ᵢ is within rounding of 0 (either sign is right) anything goes.
+    dqs, w = args["dqs"], args["weights"]
+    shape = np.broadcast_shapes(dqs.shape[:-1], w.shape)
+    dqs, w = np.broadcast_to(dqs, (*shape, 8)), np.broadcast_to(w, shape)
+    with np.errstate(all="ignore"):
+        u, d = twins._blend_unit(dqs)
+        u, d = np.stack(u, axis=-1), np.stack(d, axis=-1)
+        w = w / np.max(np.where(np.isfinite(w), np.abs(w), 0), axis=-1, keepdims=True, initial=0)
+        dot = np.einsum("...i,...ki->...k", u[..., 0, :], u)
+        c = np.where(dot < 0, -w, w)
+        real = np.linalg.norm(np.einsum("...k,...ki->...i", c, u), axis=-1)
+        terms = np.sum(np.abs(c) * (1 + np.linalg.norm(d, axis=-1)), axis=-1)
+        condition = 4 + 4 * terms / real
+        dual = largest(results[0][..., 4:])[..., 0]
+        size = np.stack([condition, condition * (1 + dual)], axis=-1)
+        undecided = np.any(np.abs(dot) < 1e-5, axis=-1)[..., None]
+    size = np.nan_to_num(size, nan=np.inf, posinf=np.inf)
+    return [np.repeat(np.where(undecided, np.inf, size), 4, axis=-1)]
+
+
+def _dual_mean_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The rotation as mean's; the dual part ½ t r carries the rotation's error
+    # times |t| and the translations' rounding, the size of the largest one.
+    dq, w = args["dq"], args.get("weights")
+    rotation = _mean_bound({"q": dq[..., :4], **({} if w is None else {"weights": w})}, results)
+    with np.errstate(all="ignore"):
+        t = np.stack(twins._blend_translation(dq), axis=-1)
+        size = np.max(np.where(np.isfinite(t), np.abs(t), 0), axis=(-2, -1), initial=0)
+        # (hypot: nothing under- or overflows in the sizes themselves)
+        near_overflow = size > np.finfo(np.float32).max / 64
+    size = rotation[0] * (1 + 4 * size[..., None])
+    # Translations that reach float32's overflow (the bound does not know the dtype)
+    # may overflow in one order of the sums and not another: anything goes there.
+    size = np.where(near_overflow[..., None], np.inf, np.nan_to_num(size, nan=np.inf))
+    # An infinite translation (no NaN anywhere): which components of ½ (0, t) m
+    # come out inf and which NaN (inf − inf) depends on the order of the sums.
+    with np.errstate(invalid="ignore"):
+        quiet = ~np.isnan(dq).any(axis=(-2, -1)) & ~np.isnan(np.ones(1) if w is None else w).any(
+            axis=-1
+        )
+        infinite = ~np.isfinite(t).all(axis=(-2, -1)) & quiet
+    size = np.where(infinite[..., None], np.inf, size)
+    parts = np.broadcast_arrays(rotation[0], size)
+    return [np.concatenate([np.repeat(p, 4, axis=-1) for p in parts], axis=-1)]
+
+
+ROWS |= {
+    row.name: row
+    for row in [
+        Row(
+            qn.dual.blend,
+            _gufuncs.dual_blend,
+            twins.dual_blend,
+            bound=_dual_blend_bound,
+            sizes=(3, 1),  # no motions (k = 0) are refused
+        ),
+        Row(
+            qn.dual.mean,
+            _gufuncs.dual_mean,
+            twins.dual_mean,
+            bound=_dual_mean_bound,
+            domain={"weights": WEIGHTS},
+            fixed={"axis": -1},
+            sizes=(3, 1),
+            accepts={"dq": (8,), "weights": ()},
+            refuses=_negative_weights,
+        ),
+    ]
+}
+
 NAMES = sorted(ROWS)
 # A row of each gufunc: one whose operands are its inputs where there is one (not
 # one that makes some of them itself).

@@ -1116,6 +1116,84 @@ ESTIMATION_CASES = [
     ),
 ]
 CASES += ESTIMATION_CASES
+
+# ---------------------------------------------------------------- dual: blend and mean
+# The real part (the rotation, unit) and the dual part (half the translation
+# turned, of the translations' size) are measured apart: ULPs of the largest of
+# all eight would hide the errors of the smaller part.
+
+
+def sample_rigid_sets(rng, n, dtype, k, spread):
+    """n sets of k motions: rotations within ``spread`` rad of a random centre (so
+    that blending has no sign to guess and the mean rotation's eigenvalue gap is
+    wide), translations within 30% of a common one whose components are as
+    components() gives them (10^-4 .. 10; the weighted sum of translations does
+    not cancel, whose condition is no kernel's), each motion r + ε ½ (0, t) r of
+    either sign and times a norm from 10^-3 to 10^3 (the same motion); weights
+    in [0.1, 2]."""
+    centre = rotations(rng, n, F64)
+    offsets = versors(rng.normal(size=(n * k, 3)), rng.uniform(0, spread, n * k)).reshape(n, k, 4)
+    r = hamilton(centre[:, None], offsets)
+    common = components(rng, (n, 1, 3), np.ones(n))
+    t = common + 0.3 * np.linalg.norm(common, axis=-1, keepdims=True) * rng.uniform(
+        -1, 1, (n, k, 3)
+    )
+    d = hamilton(np.concatenate([np.zeros((n, k, 1)), t], axis=-1), r) / 2
+    dq = np.concatenate([r, d], axis=-1)
+    dq *= rng.choice([-1.0, 1.0], (n, k, 1)) * 10.0 ** rng.uniform(-3, 3, (n, k, 1))
+    return dq.astype(dtype), rng.uniform(0.1, 2, (n, k)).astype(dtype)
+
+
+def sample_dual_blend(rng, n, dtype):
+    return sample_rigid_sets(rng, n, dtype, 4, 1.0)  # four bones a vertex, as in skinning
+
+
+def sample_dual_mean(rng, n, dtype):
+    return sample_rigid_sets(rng, n, dtype, 5, 0.5)
+
+
+DUAL_AVERAGING_CASES = [
+    Case(
+        "dual.blend",
+        sample_dual_blend,
+        lambda dq, w: qn.dual.blend(dq, w)[..., :4],
+        lambda dq, w: oracle.dual_blend(dq, w)[:4],
+        False,
+        {F64: 100, F32: 100},
+        "each motion normalized, the signed weighted sum, normalized: a few "
+        "roundings of each term over the sum's length",
+    ),
+    Case(
+        "dual.blend dual part",
+        sample_dual_blend,
+        lambda dq, w: qn.dual.blend(dq, w)[..., 4:],
+        lambda dq, w: oracle.dual_blend(dq, w)[4:],
+        False,
+        {F64: 100, F32: 100},
+        "as the real part, and its projection off the summed real part",
+    ),
+    Case(
+        "dual.mean",
+        sample_dual_mean,
+        lambda dq, w: qn.dual.mean(dq, w, axis=-1)[..., :4],
+        lambda dq, w: oracle.dual_mean(dq, w)[:4],
+        False,
+        {F64: 100, F32: 100},
+        "the kernel of mean on the real parts: in double, rounding of ‖M‖ over the "
+        "gap of its two largest eigenvalues",
+    ),
+    Case(
+        "dual.mean dual part",
+        sample_dual_mean,
+        lambda dq, w: qn.dual.mean(dq, w, axis=-1)[..., 4:],
+        lambda dq, w: oracle.dual_mean(dq, w)[4:],
+        False,
+        {F64: 100, F32: 100},
+        "the translations' weighted mean in double, ½ (0, t) m with the mean rotation's "
+        "error times |t|",
+    ),
+]
+CASES += DUAL_AVERAGING_CASES
 BY_NAME = {case.name: case for case in CASES}
 
 

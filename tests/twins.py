@@ -958,3 +958,76 @@ def align_vectors(
     ew, ev = ew[..., 0], ev[..., 0, 0]  # rssd = √(ssd 2^ew) 2^ev
     rssd = np.ldexp(np.sqrt(np.ldexp(ssd, ew % 2)), ew // 2 + ev)
     return q, np.where(undefined | nothing, _constant(rssd, np.nan), rssd)
+
+
+# ---------------------------------------------------------------- dual: blend and mean
+# quaternio.dual.blend and quaternio.dual.mean, as dual_blend and dual_mean. A
+# dual quaternion (..., 8) is r + ε d, r = dq[..., :4], d = dq[..., 4:].
+
+
+def _blend_unit(dq: Array) -> tuple[list[Array], list[Array]]:
+    """The unit form every dual function reads: r̂ = r / ‖r‖ and d / ‖r‖ less its
+    part along r̂, from the copy s = 2^-e r (so d / ‖r‖ = 2^-e d / ‖s‖)."""
+    s, e = _rescaled(_parts(dq[..., :4]))
+    n = np.sqrt(_sum_of_squares(s))
+    u = [c / n for c in s]
+    d = [np.ldexp(c / n, -e) for c in _parts(dq[..., 4:])]
+    along = _dot(u, d)
+    return u, [c - along * x for c, x in zip(d, u, strict=True)]
+
+
+def _blend_translation(dq: Array) -> list[Array]:
+    """t = 2 vec(d r̄) / ‖r‖² = 2 vec(d' s̄) / ‖s‖² with s = 2^-e r and d' = 2^-e d,
+    e the exponent of r's largest component (the ratio is unchanged, and the
+    products neither overflow nor underflow unless t does):
+    vec(d' s̄) = s_w d'_v − d'_w s_v − d'_v × s_v."""
+    parts = _parts(dq)
+    largest = functools.reduce(np.fmax, [np.abs(c) for c in parts[:4]])
+    usable = np.isfinite(largest) & (largest != 0)
+    e = np.where(usable, np.frexp(np.where(usable, largest, 1))[1] - 1, 0)
+    s, d = [np.ldexp(c, -e) for c in parts[:4]], [np.ldexp(c, -e) for c in parts[4:]]
+    n2 = _sum_of_squares(s)
+    c = _cross(d[1:], s[1:])
+    return [2 * (s[0] * d[i + 1] - d[0] * s[i + 1] - c[i]) / n2 for i in range(3)]
+
+
+def dual_blend(dqs: Array, weights: Array) -> Array:
+    """normalize(Σᵢ wᵢ sᵢ ûᵢ) over the k motions (Kavan et al.'s linear blending),
+    ûᵢ the unit form of each, sᵢ = −1 where r̂₀ · r̂ᵢ < 0 and +1 elsewhere, the
+    weights first scaled by a power of two to a largest of [1, 2) (NaN passed
+    over). NaN: a zero real part of the sum (k = 0, no weight, cancelling
+    weights), an infinite weight, a zero or non-finite r."""
+    shape = np.broadcast_shapes(dqs.shape[:-1], weights.shape)
+    dqs, w = np.broadcast_to(dqs, (*shape, 8)), np.broadcast_to(weights, shape)
+    u, d = _blend_unit(dqs)
+    first = [c[..., :1] for c in u]
+    w = np.ldexp(w, -_unit_exponent(w, (-1,)))
+    c = w * np.where(_dot(first, u) < 0, _constant(w, -1), _constant(w, 1))
+    total = _stack([np.sum(c * x, axis=-1) for x in [*u, *d]])
+    r, dual = _blend_unit(total)
+    return _stack([*r, *dual])
+
+
+def dual_mean(dq: Array, weights: Array | None = None, axis: int = -1) -> Array:
+    """The rotation of mean() (the chordal L2 mean of the real parts, canonical) and
+    the translation Σ w t / Σ w of the translations, over the last batch axis (the
+    registry's ``axis=-1``), as r + ε ½ (0, t) r. The weights are scaled to a
+    largest of [1, 2) and the translations by the power of two that brings their
+    largest component to [1, 2). All in float64, rounded once (float32 input too,
+    as the kernel documents). NaN: as mean()."""
+    assert axis == -1
+    dtype = dq.dtype
+    if weights is None:
+        weights = np.ones(dq.shape[:-1], dtype=dtype)
+    dq, weights = dq.astype(np.float64), weights.astype(np.float64)
+    shape = np.broadcast_shapes(dq.shape[:-1], weights.shape)
+    dq, w = np.broadcast_to(dq, (*shape, 8)), np.broadcast_to(weights, shape)
+    r = mean(dq[..., :4], w)
+    t = _stack(_blend_translation(dq))
+    e = _unit_exponent(t, (-2, -1))
+    k = np.ldexp(w, -_unit_exponent(w, (-1,)))
+    total = np.sum(k, axis=-1)[..., None]
+    total = np.where(total == 0, _constant(total, 1), total)  # r is NaN there
+    mean_t = np.ldexp(np.sum(k[..., None] * np.ldexp(t, -e), axis=-2) / total, e[..., 0, :])
+    pure = _stack([np.zeros_like(mean_t[..., 0]), *_parts(mean_t * _constant(mean_t, 0.5))])
+    return np.concatenate(np.broadcast_arrays(r, mul(pure, r)), axis=-1).astype(dtype)

@@ -31,7 +31,7 @@ from . import _gufuncs
 from ._conversions import from_axis_angle  # noqa: F401  (the doctests use it)
 from ._docstrings import fill
 from ._estimation import gathered
-from ._validation import FloatArray, call
+from ._validation import FloatArray, as_array, call, check_core
 
 __all__ = [
     "blend",
@@ -329,9 +329,11 @@ def blend(dqs: ArrayLike, weights: ArrayLike, *, out: FloatArray | None = None) 
 
     Any real weights are accepted, negative ones too (the blend is linear in
     them; convex weights, non-negative and summing to 1, are the usual
-    skinning weights). Degenerate cases: ``k = 0``, all weights zero, weights
-    for which the sum's real part cancels to zero, an infinite weight and a
-    motion with a zero real part give NaN with a ``RuntimeWarning``. Near such
+    skinning weights). Degenerate cases: no motions (``k = 0``) raises
+    ``ValueError`` (the gufunc called directly gives NaN with a
+    ``RuntimeWarning``); all weights zero, weights for which the sum's real
+    part cancels to zero, an infinite weight and a motion with a zero real
+    part give NaN with a ``RuntimeWarning``. Near such
     a cancellation the blend is ill-conditioned, and where ``r̂₀ · r̂ᵢ`` is near
     0 (rotations half a turn apart) the sign, and so the blend, jumps.
 
@@ -358,7 +360,12 @@ def blend(dqs: ArrayLike, weights: ArrayLike, *, out: FloatArray | None = None) 
     >>> bool(np.allclose(half[:4], from_axis_angle([0, 0, 1], 45, degrees=True)))
     True
     """
-    return call(_gufuncs.dual_blend, out, ("dqs", dqs), ("weights", weights))
+    array = as_array("dqs", dqs)
+    check_core("dqs", array, ("k", 8))
+    k = array.shape[-2]
+    if isinstance(k, int) and k == 0:
+        raise ValueError("dqs holds no motions to blend (k = 0)")
+    return call(_gufuncs.dual_blend, out, ("dqs", array), ("weights", weights))
 
 
 @fill(_gufuncs.dual_mean)
