@@ -76,6 +76,10 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     mean                        2.43 /  4.14**        0.50 /  0.50**      6 (f32: 1)
     align_vectors               3.63 /  5.95**        0.50 /  0.50**      8 (f32: 1)
     align_vectors rssd          19.66 / 67.84**       0.49 /  0.50**      100 (f32: 1)
+    dual.blend                  2.05 /  2.26**        2.10 /  2.39**      3.5
+    dual.blend dual part        2.66 /  3.49**        3.00 /  3.49**      5
+    dual.mean                   4.11 /  3.92**        0.50 /  0.50**      6 (f32: 1)
+    dual.mean dual part         4.10 /  5.00**        0.50 /  0.50**      7 (f32: 1)
 
 (* on 3000 samples, not 16000; ** on 2000. The estimation kernels compute in
 double for float32 input too, so their float32 results are correctly rounded
@@ -1159,7 +1163,7 @@ DUAL_AVERAGING_CASES = [
         lambda dq, w: qn.dual.blend(dq, w)[..., :4],
         lambda dq, w: oracle.dual_blend(dq, w)[:4],
         False,
-        {F64: 100, F32: 100},
+        {F64: 3.5, F32: 3.5},
         "each motion normalized, the signed weighted sum, normalized: a few "
         "roundings of each term over the sum's length",
     ),
@@ -1169,7 +1173,7 @@ DUAL_AVERAGING_CASES = [
         lambda dq, w: qn.dual.blend(dq, w)[..., 4:],
         lambda dq, w: oracle.dual_blend(dq, w)[4:],
         False,
-        {F64: 100, F32: 100},
+        {F64: 5, F32: 5},
         "as the real part, and its projection off the summed real part",
     ),
     Case(
@@ -1178,7 +1182,7 @@ DUAL_AVERAGING_CASES = [
         lambda dq, w: qn.dual.mean(dq, w, axis=-1)[..., :4],
         lambda dq, w: oracle.dual_mean(dq, w)[:4],
         False,
-        {F64: 100, F32: 100},
+        {F64: 6, F32: 1},
         "the kernel of mean on the real parts: in double, rounding of ‖M‖ over the "
         "gap of its two largest eigenvalues",
     ),
@@ -1188,7 +1192,7 @@ DUAL_AVERAGING_CASES = [
         lambda dq, w: qn.dual.mean(dq, w, axis=-1)[..., 4:],
         lambda dq, w: oracle.dual_mean(dq, w)[4:],
         False,
-        {F64: 100, F32: 100},
+        {F64: 7, F32: 1},
         "the translations' weighted mean in double, ½ (0, t) m with the mean rotation's "
         "error times |t|",
     ),
