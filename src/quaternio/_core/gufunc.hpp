@@ -66,9 +66,9 @@ struct LoopData {
     int dim_index[max_args];    // per operand: its first core dimension in dimensions[1:]
 };
 
-// A variable-length core dimension named Name of V values: a view into the
-// operand's memory for one item of the outer loop.
-template <class V, char Name = 'n'> class Rows;
+// Rows<V, Name>, a variable-length core dimension named Name of V values (a
+// view into the operand's memory for one item of the outer loop), is declared
+// in kernels/common.hpp, where kernels that take one find it; defined below.
 
 template <class T> inline T read(const char* p, npy_intp offset)
 {

@@ -35,6 +35,11 @@ namespace qio {
 // this (gufunc.hpp passes them through NumPy's loop data).
 struct Parameters {};
 
+// A variable-length core dimension named Name of V values, read with rows[i]
+// and rows.size() (see gufunc.hpp, which defines it): declared here so that a
+// kernel header that takes one (estimation.hpp) compiles wherever it is included.
+template <class V, char Name = 'n'> class Rows;
+
 template <class T> struct Quat { T w, x, y, z; };
 template <class T> struct Vec3 { T x, y, z; };
 template <class T> struct Mat3 { T m[3][3]; };  // m[row][col]
