@@ -251,7 +251,7 @@ class DualQuaternion(DualQuaternionBase):
         -------
         DualQuaternion
         """
-        return cls._wrap(_dual.blend(_dual_array_of(dqs), weights))  # type: ignore[attr-defined]
+        return cls._wrap(_dual.blend(_dual_array_of(dqs), weights))
 
     # ---------------------------------------------------------------- views
 
@@ -503,7 +503,7 @@ class DualQuaternion(DualQuaternionBase):
         DualQuaternion
             Of the batch axes not averaged over.
         """
-        return DualQuaternion._wrap(_dual.mean(self._dq, weights, axis))  # type: ignore[attr-defined]
+        return DualQuaternion._wrap(_dual.mean(self._dq, weights, axis))
 
     def to_screw(self) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
         """The screw ``(axis, angle, pitch, moment)``; see :func:`quaternio.dual.to_screw`.
