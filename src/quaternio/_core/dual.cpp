@@ -35,6 +35,12 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC_OF(dual, from_screw,
                   "dual_from_screw(axis, angle, pitch, moment): the screw motion. See quaternio.dual.from_screw."),
     QIO_GUFUNC_OF(dual, sclerp, "dual_sclerp(a, b, t): a (a^-1 b)^t. See quaternio.dual.sclerp."),
+    QIO_GUFUNC_OF(dual, blend,
+                  "dual_blend(dqs, weights): dual-quaternion linear blending of k motions. "
+                  "See quaternio.dual.blend."),
+    QIO_GUFUNC_OF(dual, mean,
+                  "dual_mean(dq, weights): the mean of n motions (chordal L2 mean rotation, mean translation). "
+                  "See quaternio.dual.mean."),
 };
 
 const GufuncTable dual_gufuncs = {"", rows, sizeof(rows) / sizeof(rows[0])};

@@ -14,6 +14,7 @@
 #include "algebra.hpp"
 #include "common.hpp"
 #include "conversions.hpp"
+#include "estimation.hpp"
 
 namespace qio {
 namespace dual {
@@ -30,27 +31,31 @@ template <class T> inline T dot4(const Quat<T>& a, const Quat<T>& b)
 
 // The translation t = 2 vec(d conj(r)) / ||r||^2 of a motion:
 //   vec(d conj(r)) = r.w d_v - d.w r_v + r_v x d_v.
-// r is rescaled by a power of two c first (s = c r), so ||s||^2 cannot
-// overflow or underflow: t = c * 2 vec(d conj(s)) / ||s||^2.
+// r and d are both multiplied first by the power of two c that brings r's
+// largest component to [1, 2) (unit_binade_factor; exact, and the ratio is
+// unchanged): then ||c r||^2 lies in [1, 16) and the products c d c r cannot
+// overflow or underflow unless t itself does (a plain rescaling of r alone
+// overflowed for r = 1e150, d = 1e300, whose t is 2e150).
 template <class T> inline Vec3<T> translation_of(const DualQuat<T>& dq)
 {
-    Rescaling<T> scaling;
-    const Quat<T> s = rescaled(dq.real, scaling);
-    const Quat<T>& d = dq.dual;
+    const T c = unit_binade_factor<T>(max_magnitude(dq.real));
+    const Quat<T> s = scaled(dq.real, c), d = scaled(dq.dual, c);
     const Vec3<T> sv = vector_part(s), dv = vector_part(d);
-    const Vec3<T> c = cross(sv, dv);
-    const T k = T(2) * reciprocal_of_norm(sum_of_squares(s)) * scaling.factor;
-    return {(s.w * dv.x - d.w * sv.x + c.x) * k, (s.w * dv.y - d.w * sv.y + c.y) * k,
-            (s.w * dv.z - d.w * sv.z + c.z) * k};
+    const Vec3<T> x = cross(sv, dv);
+    const T k = T(2) * reciprocal_of_norm(sum_of_squares(s));
+    return {(s.w * dv.x - d.w * sv.x + x.x) * k, (s.w * dv.y - d.w * sv.y + x.y) * k,
+            (s.w * dv.z - d.w * sv.z + x.z) * k};
 }
 
 // The dual part t r / 2 of a unit rotation r and a translation t:
-//   (0, t) (w, v) = (-t.v, w t + t x v).
+//   (0, t) (w, v) = (-t.v, w t + t x v). t is halved first (exact but for a
+// subnormal t's last bit), so that no sum of products overflows for any
+// finite t: each component is at most |t| sqrt(3) / 2.
 template <class T> inline Quat<T> dual_part(const Quat<T>& r, const Vec3<T>& t)
 {
-    const Vec3<T> v = vector_part(r), c = cross(t, v);
-    const T h = T(0.5);
-    return {-dot(t, v) * h, (r.w * t.x + c.x) * h, (r.w * t.y + c.y) * h, (r.w * t.z + c.z) * h};
+    const Vec3<T> h = scale(t, T(0.5));
+    const Vec3<T> v = vector_part(r), c = cross(h, v);
+    return {-dot(h, v), r.w * h.x + c.x, r.w * h.y + c.y, r.w * h.z + c.z};
 }
 
 // (q / ||q||) + eps t (q / ||q||) / 2: the motion "rotate by q, then translate by t".
@@ -101,14 +106,17 @@ template <class T> inline void inv(const DualQuat<T>& dq, DualQuat<T>& r)
 
 // The unit dual quaternion of the motion dq reads as: r' = r / ||r||, and
 // d' = d / ||r|| less its part along r', (d' . r') r', so that r' . d' = 0. The
-// translation is unchanged; a zero r gives NaN with the invalid flag.
+// translation is unchanged; a zero r gives NaN with the invalid flag. With
+// s = c r rescaled (c a power of two), d / ||r|| = (d / ||s||) c, in that order:
+// the product of 1 / ||s|| and c overflows for a subnormal r, where d / ||r||
+// need not (0 for a zero d).
 template <class T> inline void normalize(const DualQuat<T>& dq, DualQuat<T>& r)
 {
     Rescaling<T> scaling;
     const Quat<T> s = rescaled(dq.real, scaling);
     const T k = reciprocal_of_norm(std::sqrt(sum_of_squares(s)));
     const Quat<T> unit = scaled(s, k);
-    const Quat<T> d = scaled(dq.dual, k * scaling.factor);
+    const Quat<T> d = scaled(scaled(dq.dual, k), scaling.factor);
     r = {unit, add(d, scaled(unit, -dot4(unit, d)))};
 }
 
@@ -324,6 +332,85 @@ template <class T> inline void sclerp(const DualQuat<T>& a, const DualQuat<T>& b
     to_exp_coords(relative, xi);
     from_exp_coords(Twist<T>{scale(xi.rotvec, t), scale(xi.rho, t)}, step);
     mul(ua, step, r);
+}
+
+// ---------------------------------------------------------------- blending and the mean
+
+// Dual-quaternion linear blending (Kavan, Collins, Zara and O'Sullivan,
+// "Geometric skinning with approximate dual quaternion blending", ACM Trans.
+// Graphics 27(4), 2008; I3D 2007): normalize(sum_i w_i s_i u_i) over the k
+// motions, u_i = normalize(dq_i) (each motion read as everywhere, so the
+// weights alone say how much it counts), s_i = -1 where u_0.r . u_i.r < 0 and
+// +1 elsewhere (a dot of 0 too): dq and -dq are one motion, and each counts on
+// the side of the first. The result is normalized by normalize() above. The
+// weights are first multiplied by the power of two that brings the largest to
+// [1, 2) (exact; a positive common factor does not change the blend), so the
+// sum cannot overflow. Any real weights, negative ones too: the blend is
+// linear in them. Undefined, NaN with the invalid flag: a sum whose real part
+// is zero (k = 0, all weights zero, weights that cancel), an infinite weight,
+// a motion with a zero real part. NaN input gives NaN.
+template <class T> inline void blend(const Rows<DualQuat<T>, 'k'>& dq, const Rows<T, 'k'>& w, DualQuat<T>& r)
+{
+    const npy_intp k = dq.size();
+    Bits<T> largest_weight = 0;
+    for (npy_intp i = 0; i < k; ++i) largest_weight = larger(largest_weight, magnitude_or_zero(w[i]));
+    const T factor = unit_binade_factor<T>(largest_weight);
+    const Quat<T> zero = {T(0), T(0), T(0), T(0)};
+    DualQuat<T> sum = {zero, zero};
+    Quat<T> first = zero;
+    for (npy_intp i = 0; i < k; ++i) {
+        DualQuat<T> u;
+        normalize(dq[i], u);
+        first = select(i == 0, u.real, first);
+        const T c = select(order_key(dot4(first, u.real)) < 0, -factor, factor) * w[i];
+        sum = {add(sum.real, scaled(u.real, c)), add(sum.dual, scaled(u.dual, c))};
+    }
+    normalize(sum, r);
+}
+
+// The real parts of a row of dual quaternions, as the rotations of chordal_mean.
+template <class T> struct MeanRealParts {
+    const Rows<DualQuat<T>>& rows;
+    npy_intp size() const { return rows.size(); }
+    Quat<T> operator[](npy_intp i) const { return rows[i].real; }
+};
+
+template <class T> inline Vec3<Wide> mean_translation_of(const DualQuat<T>& dq)
+{
+    return translation_of(DualQuat<Wide>{wide(dq.real), wide(dq.dual)});
+}
+
+// The mean of rigid motions, SciPy's RigidTransform.mean: the rotation is the
+// chordal L2 mean of the rotations (qio::chordal_mean, the kernel of qio::mean:
+// canonical, w >= 0), the translation the weighted mean sum w_i t_i / sum w_i
+// of the translations (translation_of). In double for float input too, as
+// qio::mean, rounded once at the end. The weights are scaled to a largest of
+// [1, 2) and the translations by the power of two that brings their largest
+// component to [1, 2) (a second pass), so the sums cannot overflow. Undefined,
+// NaN with the invalid flag: as qio::mean (n = 0, a negative or infinite
+// weight, all weights zero, a zero real part). NaN input gives NaN.
+template <class T> inline void mean(const Rows<DualQuat<T>>& dq, const Rows<T>& w, DualQuat<T>& r)
+{
+    const npy_intp n = dq.size();
+    const Quat<Wide> q = chordal_mean(MeanRealParts<T>{dq}, w);
+    Bits<Wide> largest_weight = 0, largest_component = 0;
+    for (npy_intp i = 0; i < n; ++i) {
+        largest_weight = larger(largest_weight, magnitude_or_zero(Wide(w[i])));
+        largest_component = larger(largest_component, max_magnitude(mean_translation_of(dq[i])));
+    }
+    const Wide fw = unit_binade_factor<Wide>(largest_weight), ft = unit_binade_factor<Wide>(largest_component);
+    Vec3<Wide> sum = {Wide(0), Wide(0), Wide(0)};
+    Wide total = Wide(0);
+    for (npy_intp i = 0; i < n; ++i) {
+        const Wide k = Wide(w[i]) * fw;
+        const Vec3<Wide> t = scale(mean_translation_of(dq[i]), ft);
+        sum = {sum.x + k * t.x, sum.y + k * t.y, sum.z + k * t.z};
+        total += k;
+    }
+    // A zero total leaves q NaN already (no weight, or a negative one): no 1/0.
+    const Wide divisor = select(is_zero(total), Wide(1), total) * ft;
+    const Vec3<Wide> t = {sum.x / divisor, sum.y / divisor, sum.z / divisor};
+    r = {narrow<T>(q), narrow<T>(dual_part(q, t))};
 }
 
 }  // namespace dual
