@@ -45,12 +45,19 @@ def has_assume_valid() -> bool:
 _PRODUCT = Call("p * q", lambda h: h.p * h.q)
 _CONJ = Call("q.conj()", lambda h: h.q.conj())
 
+
 # quaternio's own object layer: the module functions behind an immutable object.
+def _hold_objects(d: Data) -> SimpleNamespace:
+    """The inputs as quaternio's objects: Quaternion, and DualQuaternion for the motions."""
+    motions = {k: qn.DualQuaternion(getattr(d, k)) for k in ("dq_a", "dq_b", "dq1", "bones")}
+    return d.held_as(qn.Quaternion, **motions)
+
+
 QUATERNION = Peer(
     "Quaternion",
     "quaternio",
     qn,
-    hold=lambda d: d.held_as(qn.Quaternion),
+    hold=_hold_objects,
     as_wxyz=lambda r: r.array,
     calls={
         "mul": (_PRODUCT,),
@@ -94,6 +101,15 @@ QUATERNION = Peer(
             Call(
                 "Quaternion.align_vectors(a, b)[0]",
                 lambda h: qn.Quaternion.align_vectors(h.v_turned, h.v)[0],
+            ),
+        ),
+        "dual_mul": (Call("a * b (DualQuaternion)", lambda h: h.dq_a * h.dq_b),),
+        "dual_transform": (Call("a.transform(v)", lambda h: h.dq_a.transform(h.v)),),
+        "dual_transform1": (Call("one.transform(v)", lambda h: h.dq1.transform(h.v)),),
+        "dual_blend": (
+            Call(
+                "DualQuaternion.blend(bones, weights)",
+                lambda h: qn.DualQuaternion.blend(h.bones, h.bone_weights),
             ),
         ),
     },
@@ -149,6 +165,7 @@ _SCIPY_RIGID = {
     "dual_transform1": (Call("t1.apply(v)", lambda s: s.t1.apply(s.v)),),
 }
 _NO_RIGID = "RigidTransform needs SciPy 1.16 or later"
+_NO_BLEND = "no blending of rigid transforms"
 
 
 # SciPy's from_matrix skips its orthogonalization with assume_valid=True, where it has it.
@@ -232,6 +249,7 @@ SCIPY = Peer(
     },
     lacks={
         **({} if RigidTransform is not None else dict.fromkeys(_SCIPY_RIGID, _NO_RIGID)),
+        "dual_blend": _NO_BLEND,
         "conj": "no conjugate; a Rotation's inverse is one (see inv)",
         "exp": "no quaternion exponential (from_rotvec is exp(r/2) of rotations)",
         "log": "no quaternion logarithm (as_rotvec is 2 log q of rotations)",
@@ -458,6 +476,20 @@ def _hold_numpy(d: Data) -> SimpleNamespace:
     )
 
 
+def _numpy_blend(bones: Array, weights: Array) -> Array:
+    """Dual-quaternion linear blending as a NumPy user writes it: signs against the
+    first bone, the weighted sum, then the unit real part and d ⟂ r."""
+    signs = np.where(
+        np.einsum("...ki,...i->...k", bones[..., :4], bones[..., 0, :4]) < 0, -1.0, 1.0
+    )
+    blended = np.einsum("...k,...ki->...i", weights * signs.astype(weights.dtype), bones)
+    r, d = blended[..., :4], blended[..., 4:]
+    length = np.linalg.norm(r, axis=-1, keepdims=True)
+    r, d = r / length, d / length
+    d = d - np.sum(r * d, axis=-1, keepdims=True) * r
+    return np.concatenate([r, d], axis=-1)
+
+
 # Plain NumPy on homogeneous matrices: what rigid motions cost without a library.
 NUMPY = Peer(
     "NumPy",
@@ -465,7 +497,7 @@ NUMPY = Peer(
     np,
     hold=_hold_numpy,
     # A product of homogeneous matrices is read back as a dual quaternion (untimed).
-    as_wxyz=lambda h: qn.dual.from_homogeneous(h),
+    as_wxyz=lambda r: qn.dual.from_homogeneous(r) if r.shape[-2:] == (4, 4) else r,
     calls={
         "dual_mul": (Call("ha @ hb", lambda n: n.ha @ n.hb),),
         "dual_transform": (
@@ -480,6 +512,9 @@ NUMPY = Peer(
         "dual_transform1": (
             Call("(v_h @ h1.T)[..., :3]", lambda n: (n.v_h @ n.h1.T)[..., :3]),
             Call("v @ r1.T + t1", lambda n: n.v @ n.r1_t + n.t1),
+        ),
+        "dual_blend": (
+            Call("einsum blend, then normalize", lambda n: _numpy_blend(n.bones, n.bone_weights)),
         ),
     },
 )

@@ -825,9 +825,9 @@ def _blend_unit(dq: Sequence[Mp]) -> list[Mp]:
 
 @at_high_precision
 def dual_blend(dqs: Any, weights: Any) -> Mp:
-    """Kavan et al.'s linear blending: the unit form of Σ wᵢ sᵢ ûᵢ, each ûᵢ a unit
-    form and sᵢ the sign of r̂₀ · r̂ᵢ (+1 for 0)."""
-    units = [_blend_unit(item) for item in exact(dqs)]
+    """Kavan et al.'s linear blending: the unit form of Σ wᵢ sᵢ dqᵢ, the motions as
+    given and sᵢ the sign of r₀ · rᵢ (+1 for 0)."""
+    units = [list(item) for item in exact(dqs)]
     w = exact(weights)
     total = [mpmath.mpf(0)] * 8
     for wi, u in zip(w, units, strict=True):

@@ -803,27 +803,35 @@ ROWS |= {
 
 
 def _dual_blend_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
-    # normalize(Σ c û) with c = ±w: rounding of each term, Σ |c| (1 + ‖d̂‖), over
-    # the length of the sum's real part, which cancellation shrinks; the dual
-    # part also carries the real part's error times its own size. Where a sign
-    # r̂₀ · r̂ᵢ is within rounding of 0 (either sign is right) anything goes.
+    # normalize(Σ c dq) with c = ±w, the motions as given: rounding of each term,
+    # Σ |c| (‖r‖ + ‖d‖), over the length of the sum's real part, which
+    # cancellation shrinks; the dual part also carries the real part's error
+    # times its own size. Where a sign r₀ · rᵢ is within rounding of 0 (either
+    # sign is right) anything goes.
     dqs, w = args["dqs"], args["weights"]
     shape = np.broadcast_shapes(dqs.shape[:-1], w.shape)
     dqs, w = np.broadcast_to(dqs, (*shape, 8)), np.broadcast_to(w, shape)
     with np.errstate(all="ignore"):
-        u, d = twins._blend_unit(dqs)
-        u, d = np.stack(u, axis=-1), np.stack(d, axis=-1)
+        r, d = dqs[..., :4], dqs[..., 4:]
+        length = np.linalg.norm(r, axis=-1)
         w = w / np.max(np.where(np.isfinite(w), np.abs(w), 0), axis=-1, keepdims=True, initial=0)
-        dot = np.einsum("...i,...ki->...k", u[..., 0, :], u)
+        dot = np.einsum("...i,...ki->...k", r[..., 0, :], r)
         c = np.where(dot < 0, -w, w)
-        real = np.linalg.norm(np.einsum("...k,...ki->...i", c, u), axis=-1)
-        terms = np.sum(np.abs(c) * (1 + np.linalg.norm(d, axis=-1)), axis=-1)
+        real = np.linalg.norm(np.einsum("...k,...ki->...i", c, r), axis=-1)
+        terms = np.sum(np.abs(c) * (length + np.linalg.norm(d, axis=-1)), axis=-1)
         condition = 4 + 4 * terms / real
         dual = largest(results[0][..., 4:])[..., 0]
         size = np.stack([condition, condition * (1 + dual)], axis=-1)
-        undecided = np.any(np.abs(dot) < 1e-5, axis=-1)[..., None]
+        undecided = np.any(np.abs(dot) < 1e-5 * length[..., :1] * length, axis=-1)[..., None]
+        # Inputs so large that the weighted sum may overflow (the weights are
+        # scaled to [1, 4)): where, depends on the dtype, which is not known
+        # here; float32's limit covers both.
+        limit = np.finfo(np.float32).max / (8 * max(shape[-1], 1))
+        huge = (
+            np.abs(np.nan_to_num(dqs, posinf=0, neginf=0)).max(axis=(-2, -1), initial=0) > limit
+        )[..., None]
     size = np.nan_to_num(size, nan=np.inf, posinf=np.inf)
-    return [np.repeat(np.where(undecided, np.inf, size), 4, axis=-1)]
+    return [np.repeat(np.where(undecided | huge, np.inf, size), 4, axis=-1)]
 
 
 def _dual_mean_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:

@@ -525,10 +525,25 @@ def test_blend_degenerate_cases_give_nan_with_a_warning():
         ([motion, motion], [1.0, -1.0]),  # weights that cancel
         ([motion, -motion], [1.0, -1.0]),  # the same, whatever the signs
         ([motion, motion], [np.inf, 1.0]),
-        ([motion, np.zeros(8)], [1.0, 1.0]),  # a zero real part is no motion
+        ([np.zeros(8), np.zeros(8)], [1.0, 1.0]),  # no real part at all
     ]:
         with pytest.warns(RuntimeWarning, match="invalid value"):
             assert np.isnan(dual.blend(dqs, weights)).all()
+
+
+def test_blend_takes_its_inputs_as_given(rng):
+    # Bones are unit, normalized once, not per vertex: a motion times c > 0 counts
+    # as that motion with c times its weight.
+    dq = dual.from_rotation_translation(rng.normal(size=(300, 2, 4)), rng.normal(size=(300, 2, 3)))
+    weights = rng.uniform(0.1, 1, (300, 2))
+    c = rng.uniform(0.5, 2, (300, 1))
+    scaled = dq * np.concatenate([np.ones_like(c), c], axis=-1)[..., None]
+    np.testing.assert_allclose(
+        dual.blend(scaled, weights),
+        dual.blend(dq, weights * np.concatenate([np.ones_like(c), c], axis=-1)),
+        rtol=0,
+        atol=1e-13,
+    )
 
 
 def test_blend_refuses_bad_input():

@@ -1125,18 +1125,18 @@ def _blend_translation(dq: Array) -> list[Array]:
 
 
 def dual_blend(dqs: Array, weights: Array) -> Array:
-    """normalize(Σᵢ wᵢ sᵢ ûᵢ) over the k motions (Kavan et al.'s linear blending),
-    ûᵢ the unit form of each, sᵢ = −1 where r̂₀ · r̂ᵢ < 0 and +1 elsewhere, the
-    weights first scaled by a power of two to a largest of [1, 2) (NaN passed
-    over). NaN: a zero real part of the sum (k = 0, no weight, cancelling
-    weights), an infinite weight, a zero or non-finite r."""
+    """normalize(Σᵢ wᵢ sᵢ dqᵢ) over the k motions as given (Kavan et al.'s linear
+    blending), sᵢ = −1 where r₀ · rᵢ < 0 and +1 elsewhere, the weights first
+    scaled by a power of two to a largest of [1, 2) (NaN passed over). NaN: a
+    zero real part of the sum (k = 0, no weight, cancelling weights), an
+    infinite weight, a non-finite r."""
     shape = np.broadcast_shapes(dqs.shape[:-1], weights.shape)
     dqs, w = np.broadcast_to(dqs, (*shape, 8)), np.broadcast_to(weights, shape)
-    u, d = _blend_unit(dqs)
-    first = [c[..., :1] for c in u]
+    parts = _parts(dqs)
+    first = [c[..., :1] for c in parts[:4]]
     w = np.ldexp(w, -_unit_exponent(w, (-1,)))
-    c = w * np.where(_dot(first, u) < 0, _constant(w, -1), _constant(w, 1))
-    total = _stack([np.sum(c * x, axis=-1) for x in [*u, *d]])
+    c = w * np.where(_dot(first, parts[:4]) < 0, _constant(w, -1), _constant(w, 1))
+    total = _stack([np.sum(c * x, axis=-1) for x in parts])
     r, dual = _blend_unit(total)
     return _stack([*r, *dual])
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from harness import Op
+from ops.inputs import BONES
 
 import quaternio as qn
 
@@ -25,5 +26,14 @@ OPS = (
         reads=3,
         writes=3,
         quaternion_result=False,
+    ),
+    # Skinning: each vertex's BONES motions and weights in, one motion out.
+    Op(
+        "dual_blend",
+        qn.dual.blend,
+        ("bones", "bone_weights"),
+        reads=9 * BONES,
+        writes=8,
+        quaternion_result=True,
     ),
 )

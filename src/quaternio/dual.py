@@ -546,19 +546,22 @@ def sclerp(
 def blend(dqs: ArrayLike, weights: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Dual-quaternion linear blending of ``k`` motions: the skinning of Kavan et al.
 
-    ``normalize(Σᵢ wᵢ sᵢ ûᵢ)`` with ``ûᵢ = normalize(dqsᵢ)`` and ``sᵢ = ±1`` the
-    sign of ``r̂₀ · r̂ᵢ`` (``+1`` where it is 0), so that every motion counts on
-    the side of the first one (``dq`` and ``−dq`` are the same motion); the
-    result is normalized as :func:`normalize` does (Kavan, Collins, Žára and
-    O'Sullivan, "Geometric skinning with approximate dual quaternion
-    blending", ACM Trans. Graphics 27(4), 2008). The blend of rigid motions is
-    a rigid motion (unlike blended matrices, which shrink and shear), it does
-    not depend on the signs of the inputs, ``k`` copies of one motion blend to
-    that motion, and two motions with equal weights blend to the midpoint of
-    their screw motion (:func:`sclerp` at ``t = ½``; other weights only
-    approximate it). Each input is read as :func:`normalize` makes it unit, so
-    the weights alone say how much each motion counts; a positive common
-    factor of the weights changes nothing.
+    ``normalize(Σᵢ wᵢ sᵢ dqᵢ)`` with ``sᵢ = ±1`` the sign of ``r₀ · rᵢ`` (``+1``
+    where it is 0), so that every motion counts on the side of the first one
+    (``dq`` and ``−dq`` are the same motion); the result is normalized as
+    :func:`normalize` does (Kavan, Collins, Žára and O'Sullivan, "Geometric
+    skinning with approximate dual quaternion blending", ACM Trans. Graphics
+    27(4), 2008). The blend of rigid motions is a rigid motion (unlike blended
+    matrices, which shrink and shear), it does not depend on the signs of the
+    inputs, ``k`` copies of one motion blend to that motion, and two motions
+    with equal weights blend to the midpoint of their screw motion
+    (:func:`sclerp` at ``t = ½``; other weights only approximate it). A
+    positive common factor of the weights changes nothing.
+
+    The inputs are taken as they are: unit dual quaternions, as skinning holds
+    its bones (normalize the bones once with :func:`normalize`, not once per
+    vertex). An input that is not unit counts in proportion to the norm of its
+    real part, as if its weight were that much larger.
 
     In skinning, ``dqs`` holds the bone transforms acting on a vertex and
     ``weights`` its bone weights; leading axes broadcast, so ``k`` bones of
@@ -570,15 +573,15 @@ def blend(dqs: ArrayLike, weights: ArrayLike, *, out: FloatArray | None = None) 
     skinning weights). Degenerate cases: no motions (``k = 0``) raises
     ``ValueError`` (the gufunc called directly gives NaN with a
     ``RuntimeWarning``); all weights zero, weights for which the sum's real
-    part cancels to zero, an infinite weight and a motion with a zero real
-    part give NaN with a ``RuntimeWarning``. Near such
-    a cancellation the blend is ill-conditioned, and where ``r̂₀ · r̂ᵢ`` is near
+    part cancels to zero and an infinite weight give NaN with a
+    ``RuntimeWarning``. Near such
+    a cancellation the blend is ill-conditioned, and where ``r₀ · rᵢ`` is near
     0 (rotations half a turn apart) the sign, and so the blend, jumps.
 
     Parameters
     ----------
     dqs : array_like, shape (..., k, 8)
-        The motions ``(r, d)`` to blend, ``k`` per item.
+        The unit dual quaternions ``(r, d)`` to blend, ``k`` per item.
     weights : array_like, shape (..., k)
         Their weights; leading axes broadcast with those of ``dqs``.
     {out}

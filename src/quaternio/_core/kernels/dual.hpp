@@ -338,17 +338,19 @@ template <class T> inline void sclerp(const DualQuat<T>& a, const DualQuat<T>& b
 
 // Dual-quaternion linear blending (Kavan, Collins, Zara and O'Sullivan,
 // "Geometric skinning with approximate dual quaternion blending", ACM Trans.
-// Graphics 27(4), 2008; I3D 2007): normalize(sum_i w_i s_i u_i) over the k
-// motions, u_i = normalize(dq_i) (each motion read as everywhere, so the
-// weights alone say how much it counts), s_i = -1 where u_0.r . u_i.r < 0 and
-// +1 elsewhere (a dot of 0 too): dq and -dq are one motion, and each counts on
-// the side of the first. The result is normalized by normalize() above. The
-// weights are first multiplied by the power of two that brings the largest to
-// [1, 2) (exact; a positive common factor does not change the blend), so the
-// sum cannot overflow. Any real weights, negative ones too: the blend is
-// linear in them. Undefined, NaN with the invalid flag: a sum whose real part
-// is zero (k = 0, all weights zero, weights that cancel), an infinite weight,
-// a motion with a zero real part. NaN input gives NaN.
+// Graphics 27(4), 2008; I3D 2007): normalize(sum_i w_i s_i dq_i) over the k
+// motions, s_i = -1 where dq_0.r . dq_i.r < 0 and +1 elsewhere (a dot of 0 too):
+// dq and -dq are one motion, and each counts on the side of the first. The
+// inputs are taken as they are, unit dual quaternions as skinning holds its
+// bones (normalized once per bone, not once per vertex), so an input that is
+// not unit counts in proportion to the norm of its real part. The result is
+// normalized by normalize() above. The weights are first multiplied by the
+// power of two that brings the largest to [1, 2) ([2, 4) in the last binade;
+// exact, and a positive common factor does not change the blend), so the sum
+// cannot overflow where the inputs are unit. Any real weights, negative ones too: the blend is linear in
+// them. Undefined, NaN with the invalid flag: a sum whose real part is zero
+// (k = 0, all weights zero, weights that cancel), an infinite weight. NaN
+// input gives NaN.
 template <class T> inline void blend(const Rows<DualQuat<T>, 'k'>& dq, const Rows<T, 'k'>& w, DualQuat<T>& r)
 {
     const npy_intp k = dq.size();
@@ -359,8 +361,7 @@ template <class T> inline void blend(const Rows<DualQuat<T>, 'k'>& dq, const Row
     DualQuat<T> sum = {zero, zero};
     Quat<T> first = zero;
     for (npy_intp i = 0; i < k; ++i) {
-        DualQuat<T> u;
-        normalize(dq[i], u);
+        const DualQuat<T> u = dq[i];
         first = select(i == 0, u.real, first);
         const T c = select(order_key(dot4(first, u.real)) < 0, -factor, factor) * w[i];
         sum = {add(sum.real, scaled(u.real, c)), add(sum.dual, scaled(u.dual, c))};
