@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 from harness import Op
-from ops.inputs import BONES
 
 import quaternio as qn
+
+from .inputs import BONES
 
 # Dual quaternions are compared up to sign, as quaternions are: dq and −dq are one motion.
 OPS = (
