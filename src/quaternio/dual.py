@@ -52,8 +52,9 @@ def from_rotation_translation(
 
     ``r = q / ‖q‖``; its sign is kept. The dual part is ``½ (0, t) r =
     ½ (−t·v, w t + t × v)`` for ``r = (w, v)``. This is SciPy's
-    ``RigidTransform.from_components(t, Rotation)`` as a dual quaternion. A zero
-    ``q`` is no rotation: NaN, with a ``RuntimeWarning``.
+    ``RigidTransform.from_components(t, Rotation)`` as a dual quaternion. Every
+    finite ``t`` gives a finite dual part (``‖d‖ = ‖t‖ / 2``; ``t`` is halved
+    first). A zero ``q`` is no rotation: NaN, with a ``RuntimeWarning``.
 
     Parameters
     ----------
@@ -82,7 +83,11 @@ def to_rotation_translation(dq: ArrayLike) -> tuple[FloatArray, FloatArray]:
 
     The inverse of :func:`from_rotation_translation`: the quaternion keeps the
     sign of ``r``. Any non-zero ``r`` is read as :func:`normalize` would make it
-    unit; a zero ``r`` gives NaN, with a ``RuntimeWarning``.
+    unit (the part of ``d`` along ``r`` does not change ``t``), and ``dq`` and
+    ``−dq`` give the same ``t``. ``r`` and ``d`` are rescaled together by a
+    power of two first, so huge and tiny components (``r`` at 1e150 and ``d`` at
+    1e300, or both subnormal) give ``t`` without overflow where it is a number.
+    A zero ``r`` gives NaN, with a ``RuntimeWarning``.
 
     Parameters
     ----------
@@ -111,7 +116,11 @@ def mul(a: ArrayLike, b: ArrayLike, *, out: FloatArray | None = None) -> FloatAr
 
     As homogeneous matrices compose: ``to_homogeneous(mul(a, b))`` is
     ``to_homogeneous(a) @ to_homogeneous(b)``, and SciPy's ``a * b`` for
-    ``RigidTransform``. Not commutative.
+    ``RigidTransform``. Not commutative. The product of unit dual quaternions
+    is unit (to rounding; :func:`normalize` restores it after many products),
+    and that of any two is the composition of the motions they are read as.
+    Algebra only: any input, a zero real part included, gives its product,
+    with no NaN of its own.
 
     Parameters
     ----------
@@ -192,7 +201,8 @@ def normalize(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     ``r' = r / ‖r‖`` and ``d' = d / ‖r‖ − (r'·d/‖r‖) r'``, so ``‖r'‖ = 1`` and
     ``r'·d' = 0``: the rotation of ``r / ‖r‖`` and the translation
     ``2 vec(d r̄) / ‖r‖²`` are kept. Signs are kept. No overflow for huge
-    components; a zero ``r`` gives NaN, with a ``RuntimeWarning``.
+    components, none for tiny or subnormal ones where ``d / ‖r‖`` is a number;
+    a zero ``r`` gives NaN, with a ``RuntimeWarning``.
 
     Parameters
     ----------
@@ -219,7 +229,8 @@ def transform(dq: ArrayLike, points: ArrayLike, *, out: FloatArray | None = None
     ``R`` is the rotation matrix of ``r / ‖r‖`` (as :func:`quaternio.to_matrix`)
     and ``t`` the translation (as :func:`to_rotation_translation`). SciPy's
     ``RigidTransform.apply``. One motion broadcast over many points derives its
-    matrix once per call's loop, so the cost per point is a 3x3 product.
+    matrix once per call's loop, so the cost per point is a 3x3 product. A
+    zero ``r`` gives NaN, with a ``RuntimeWarning``.
 
     Parameters
     ----------
@@ -248,7 +259,9 @@ def to_homogeneous(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArra
     """The 4x4 homogeneous transform ``H = [R t; 0 0 0 1]`` of a motion.
 
     ``H @ (p, 1) = (R p + t, 1)``; :func:`quaternio.to_homogeneous` of the
-    rotation and translation of :func:`to_rotation_translation`.
+    rotation and translation of :func:`to_rotation_translation`. SciPy's
+    ``RigidTransform.as_matrix``. A zero ``r`` gives NaN in ``R`` and ``t``,
+    with a ``RuntimeWarning``; the last row stays ``(0, 0, 0, 1)``.
 
     Parameters
     ----------
@@ -278,8 +291,9 @@ def from_homogeneous(h: ArrayLike, *, out: FloatArray | None = None) -> FloatArr
     The rotation is read from ``R`` as :func:`quaternio.from_matrix` reads it
     (``w ≥ 0``; the nearest rotation where ``R`` is not one, NaN where
     ``det R ≤ 0``), and ``t`` is the last column. A last row other than exactly
-    ``(0, 0, 0, 1)`` is not a rigid motion: NaN, with a ``RuntimeWarning``
-    (quietly where it holds NaN). SciPy's ``RigidTransform.from_matrix``.
+    ``(0, 0, 0, 1)`` (``−0`` counts as 0) is not a rigid motion: NaN, with a
+    ``RuntimeWarning`` (quietly where it holds NaN). SciPy's
+    ``RigidTransform.from_matrix``, which raises for a last row it refuses.
 
     Parameters
     ----------

@@ -30,27 +30,34 @@ template <class T> inline T dot4(const Quat<T>& a, const Quat<T>& b)
 
 // The translation t = 2 vec(d conj(r)) / ||r||^2 of a motion:
 //   vec(d conj(r)) = r.w d_v - d.w r_v + r_v x d_v.
-// r is rescaled by a power of two c first (s = c r), so ||s||^2 cannot
-// overflow or underflow: t = c * 2 vec(d conj(s)) / ||s||^2.
+// r and d are both multiplied first by the power of two c that brings r's
+// largest component to [1, 2) (unit_binade_factor; exact, and the ratio is
+// unchanged): then ||c r||^2 lies in [1, 16) and the products c d c r cannot
+// overflow or underflow unless t itself does (a plain rescaling of r alone
+// overflowed for r = 1e150, d = 1e300, whose t is 2e150). A zero r keeps
+// c = 1 (unit_binade_factor gives it a subnormal's factor, which would make
+// d overflow beside the NaN): 0/0 then raises the invalid flag alone.
 template <class T> inline Vec3<T> translation_of(const DualQuat<T>& dq)
 {
-    Rescaling<T> scaling;
-    const Quat<T> s = rescaled(dq.real, scaling);
-    const Quat<T>& d = dq.dual;
+    const Bits<T> m = max_magnitude(dq.real);
+    const T c = select(m == 0, T(1), unit_binade_factor<T>(m));
+    const Quat<T> s = scaled(dq.real, c), d = scaled(dq.dual, c);
     const Vec3<T> sv = vector_part(s), dv = vector_part(d);
-    const Vec3<T> c = cross(sv, dv);
-    const T k = T(2) * reciprocal_of_norm(sum_of_squares(s)) * scaling.factor;
-    return {(s.w * dv.x - d.w * sv.x + c.x) * k, (s.w * dv.y - d.w * sv.y + c.y) * k,
-            (s.w * dv.z - d.w * sv.z + c.z) * k};
+    const Vec3<T> x = cross(sv, dv);
+    const T k = T(2) * reciprocal_of_norm(sum_of_squares(s));
+    return {(s.w * dv.x - d.w * sv.x + x.x) * k, (s.w * dv.y - d.w * sv.y + x.y) * k,
+            (s.w * dv.z - d.w * sv.z + x.z) * k};
 }
 
 // The dual part t r / 2 of a unit rotation r and a translation t:
-//   (0, t) (w, v) = (-t.v, w t + t x v).
+//   (0, t) (w, v) = (-t.v, w t + t x v). t is halved first (exact but for a
+// subnormal t's last bit), so that no sum of products overflows for any
+// finite t: each component is at most |t| sqrt(3) / 2.
 template <class T> inline Quat<T> dual_part(const Quat<T>& r, const Vec3<T>& t)
 {
-    const Vec3<T> v = vector_part(r), c = cross(t, v);
-    const T h = T(0.5);
-    return {-dot(t, v) * h, (r.w * t.x + c.x) * h, (r.w * t.y + c.y) * h, (r.w * t.z + c.z) * h};
+    const Vec3<T> h = scale(t, T(0.5));
+    const Vec3<T> v = vector_part(r), c = cross(h, v);
+    return {-dot(h, v), r.w * h.x + c.x, r.w * h.y + c.y, r.w * h.z + c.z};
 }
 
 // (q / ||q||) + eps t (q / ||q||) / 2: the motion "rotate by q, then translate by t".
@@ -101,14 +108,17 @@ template <class T> inline void inv(const DualQuat<T>& dq, DualQuat<T>& r)
 
 // The unit dual quaternion of the motion dq reads as: r' = r / ||r||, and
 // d' = d / ||r|| less its part along r', (d' . r') r', so that r' . d' = 0. The
-// translation is unchanged; a zero r gives NaN with the invalid flag.
+// translation is unchanged; a zero r gives NaN with the invalid flag. With
+// s = c r rescaled (c a power of two), d / ||r|| = (d / ||s||) c, in that order:
+// the product of 1 / ||s|| and c overflows for a subnormal r, where d / ||r||
+// need not (0 for a zero d).
 template <class T> inline void normalize(const DualQuat<T>& dq, DualQuat<T>& r)
 {
     Rescaling<T> scaling;
     const Quat<T> s = rescaled(dq.real, scaling);
     const T k = reciprocal_of_norm(std::sqrt(sum_of_squares(s)));
     const Quat<T> unit = scaled(s, k);
-    const Quat<T> d = scaled(dq.dual, k * scaling.factor);
+    const Quat<T> d = scaled(scaled(dq.dual, k), scaling.factor);
     r = {unit, add(d, scaled(unit, -dot4(unit, d)))};
 }
 
