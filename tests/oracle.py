@@ -691,3 +691,91 @@ def align_vectors_rssd(a: Any, b: Any, weights: Any) -> Mp:
         rb = [mpmath.fsum(r[i][j] * bi[j] for j in range(3)) for i in range(3)]
         total += wi * mpmath.fsum((ai[i] - rb[i]) ** 2 for i in range(3))
     return mpmath.sqrt(total)
+
+
+# ---------------------------------------------------------------- dual: rigid motions
+# A dual quaternion (8 numbers) is r + ε d with ε² = 0: products of dual numbers
+# whose coefficients are quaternions (Hamilton products from the basis table).
+# The motion it stands for is that of its unit form r̂ + ε d̂, r̂ = r / ‖r‖ and
+# d̂ = d / ‖r‖ less its part along r̂: the rotation r̂ and t = 2 d̂ r̂⁻¹ (a pure
+# quaternion for a unit dual quaternion, whose r̂ · d̂ = 0).
+
+
+def _dual_unit(dq: Sequence[Mp]) -> tuple[list[Mp], list[Mp]]:
+    r, d = list(dq[:4]), list(dq[4:])
+    n = mpmath.sqrt(_norm2(r))
+    r_hat, d_n = _scaled(r, 1 / n), _scaled(d, 1 / n)
+    along = dot(r_hat, d_n)
+    return r_hat, [c - along * u for c, u in zip(d_n, r_hat, strict=True)]
+
+
+def _dual_translation(dq: Sequence[Mp]) -> list[Mp]:
+    r_hat, d_hat = _dual_unit(dq)
+    t = _scaled(_product(d_hat, _inverse(r_hat)), 2)
+    return t[1:]  # t[0] is 0: r̂ · d̂ = 0
+
+
+def _dual_from_parts(r: Sequence[Mp], t: Sequence[Mp]) -> list[Mp]:
+    """r + ε ½ (0, t) r."""
+    return [*r, *_scaled(_product([mpmath.mpf(0), *t], r), mpmath.mpf(1) / 2)]
+
+
+@at_high_precision
+def dual_from_rotation_translation(q: Any, t: Any) -> Mp:
+    return _dual_from_parts(normalize(q), exact(t))
+
+
+@at_high_precision
+def dual_to_rotation_translation(dq: Any) -> tuple[Mp, Mp]:
+    dq = exact(dq)
+    return normalize(dq[:4]), _dual_translation(dq)
+
+
+@at_high_precision
+def dual_mul(a: Any, b: Any) -> Mp:
+    """(a_r + ε a_d)(b_r + ε b_d), ε² = 0."""
+    a, b = exact(a), exact(b)
+    real = _product(a[:4], b[:4])
+    dual = [x + y for x, y in zip(_product(a[:4], b[4:]), _product(a[4:], b[:4]), strict=True)]
+    return [*real, *dual]
+
+
+@at_high_precision
+def dual_conj(dq: Any) -> Mp:
+    dq = exact(dq)
+    return [*_conj(dq[:4]), *_conj(dq[4:])]
+
+
+@at_high_precision
+def dual_inv(dq: Any) -> Mp:
+    """The x with dq x = 1: x_r = r⁻¹ and r x_d + d x_r = 0, so x_d = −r⁻¹ d r⁻¹."""
+    dq = exact(dq)
+    ri = _inverse(dq[:4])
+    return [*ri, *(-c for c in _product(_product(ri, dq[4:]), ri))]
+
+
+@at_high_precision
+def dual_normalize(dq: Any) -> Mp:
+    r_hat, d_hat = _dual_unit(exact(dq))
+    return [*r_hat, *d_hat]
+
+
+@at_high_precision
+def dual_transform(dq: Any, points: Any) -> Mp:
+    """r̂ p r̂⁻¹ + t."""
+    dq = exact(dq)
+    rotated = _sandwich(_dual_unit(dq)[0], exact(points))
+    return [x + y for x, y in zip(rotated, _dual_translation(dq), strict=True)]
+
+
+@at_high_precision
+def dual_to_homogeneous(dq: Any) -> Mp:
+    dq = exact(dq)
+    return to_homogeneous(_dual_unit(dq)[0], _dual_translation(dq))
+
+
+@at_high_precision
+def dual_from_homogeneous(h: Any) -> Mp:
+    """The rotation nearest to the 3x3 block (w ≥ 0) and the last column's translation."""
+    h = exact(h)
+    return _dual_from_parts(from_matrix(h), [row[3] for row in h[:3]])

@@ -798,6 +798,137 @@ ROWS |= {
         ),
     ]
 }
+
+# ---------------------------------------------------------------- dual: rigid motions
+
+
+def _translation_size(dq: Array) -> Array:
+    """‖d‖ / ‖r‖ (as a column), what the translation 2 vec(d r̄) / ‖r‖² and d / ‖r‖
+    are rounded relative to; 1 where r is zero or not finite, so that the NaN
+    pattern is checked there (an infinite size would let anything go)."""
+    with np.errstate(all="ignore"):
+        n = twins.norm(dq[..., :4])[..., None]
+        usable = np.isfinite(n) & (n > 0)
+        return np.where(usable, 4 * largest(dq[..., 4:]) / np.where(usable, n, 1), 1.0)
+
+
+def _dual_mul_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The product's terms: a_r b_r in the real part, a_r b_d + a_d b_r in the dual part.
+    a, b = args["a"], args["b"]
+
+    def terms(p: Array, q: Array) -> Any:
+        return _mul_bound({"p": p, "q": q}, results)[0]
+
+    real = terms(a[..., :4], b[..., :4])
+    dual = terms(a[..., :4], b[..., 4:]) + terms(a[..., 4:], b[..., :4])
+    return [np.concatenate(np.broadcast_arrays(real, 2 * dual), axis=-1)]
+
+
+def _dual_inv_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # r⁻¹ to rounding of ‖r⁻¹‖, and the terms of r⁻¹ (d r⁻¹), times r⁻¹'s own error.
+    dq = args["dq"]
+    with np.errstate(all="ignore"):
+        ri = np.abs(twins.inv(dq[..., :4]))
+        inner = _mul_bound({"p": np.abs(dq[..., 4:]), "q": ri}, results)[0]
+        dual = 4 * _mul_bound({"p": ri, "q": inner}, results)[0]
+        real = np.broadcast_to(largest(ri), ri.shape)
+    return [np.concatenate(np.broadcast_arrays(real, dual), axis=-1)]
+
+
+def _dual_real_dual_bound(real: float) -> Bound:
+    """``real`` for the (unit) real part, the translation's size for the dual part."""
+
+    def bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+        size = _translation_size(args["dq"])
+        shape = (*size.shape[:-1], 4)
+        return [np.concatenate([np.full(shape, real), np.broadcast_to(size, shape)], axis=-1)]
+
+    return bound
+
+
+def _dual_to_rotation_translation_bound(
+    args: Mapping[str, Array], results: Sequence[Array]
+) -> list[Any]:
+    return [np.full(results[0].shape, 2.0), 2 * _translation_size(args["dq"])]
+
+
+def _dual_transform_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # R p (three terms the size of p) plus t.
+    return [3 * largest(args["points"]) + 2 * _translation_size(args["dq"])]
+
+
+def _dual_to_homogeneous_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The rotation block to rounding of 1, the translation column to its size,
+    # the last row exact.
+    size = 2 * _translation_size(args["dq"])[..., 0]
+    block = np.zeros((*size.shape, 4, 4))
+    block[..., :3, :3] = 1
+    block[..., :3, 3] = size[..., None]
+    return [block.reshape(*size.shape, 16)]
+
+
+def _dual_from_homogeneous_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The rotation as from_matrix's bound; the dual part ½ t r carries r's error
+    # times |t|, and its own products' rounding.
+    h = args["h"]
+    rotation = _from_matrix_bound({"m": h}, results)[0]
+    with np.errstate(all="ignore"):
+        dual = (rotation + 2) * 2 * largest(h[..., :3, 3])
+    shape = (*np.broadcast_shapes(rotation.shape, dual.shape)[:-1], 4)
+    return [np.concatenate([np.broadcast_to(rotation, shape), np.broadcast_to(dual, shape)], -1)]
+
+
+def _rigid_motions(a: Array, core: tuple[int, ...]) -> Array:
+    """The homogeneous transform of the rotation of a[:4] and the translation a[4:]."""
+    return twins.to_homogeneous(a[..., :4], a[..., 4:])
+
+
+RIGID_MOTIONS = Domain((7,), _rigid_motions)
+
+ROWS |= {
+    row.name: row
+    for row in [
+        Row(
+            qn.dual.from_rotation_translation,
+            _gufuncs.dual_from_rotation_translation,
+            twins.dual_from_rotation_translation,
+        ),
+        Row(
+            qn.dual.to_rotation_translation,
+            _gufuncs.dual_to_rotation_translation,
+            twins.dual_to_rotation_translation,
+            bound=_dual_to_rotation_translation_bound,
+        ),
+        Row(qn.dual.mul, _gufuncs.dual_mul, twins.dual_mul, bound=_dual_mul_bound),
+        Row(qn.dual.conj, _gufuncs.dual_conj, twins.dual_conj, bound=None),
+        Row(qn.dual.inv, _gufuncs.dual_inv, twins.dual_inv, bound=_dual_inv_bound),
+        Row(
+            qn.dual.normalize,
+            _gufuncs.dual_normalize,
+            twins.dual_normalize,
+            bound=_dual_real_dual_bound(2.0),
+        ),
+        Row(
+            qn.dual.transform,
+            _gufuncs.dual_transform,
+            twins.dual_transform,
+            bound=_dual_transform_bound,
+        ),
+        Row(
+            qn.dual.to_homogeneous,
+            _gufuncs.dual_to_homogeneous,
+            twins.dual_to_homogeneous,
+            bound=_dual_to_homogeneous_bound,
+        ),
+        Row(
+            qn.dual.from_homogeneous,
+            _gufuncs.dual_from_homogeneous,
+            twins.dual_from_homogeneous,
+            bound=_dual_from_homogeneous_bound,
+            domain={"h": RIGID_MOTIONS},
+        ),
+    ]
+}
 NAMES = sorted(ROWS)
 # A row of each gufunc: one whose operands are its inputs where there is one (not
 # one that makes some of them itself).

@@ -1116,6 +1116,200 @@ ESTIMATION_CASES = [
     ),
 ]
 CASES += ESTIMATION_CASES
+
+
+# ---------------------------------------------------------------- dual: rigid motions
+# Each dual-quaternion result is measured as two parts, the real part (the
+# rotation, of size 1 or 1/‖r‖) and the dual part (the translation's size),
+# whose magnitudes are unrelated: ULPs of the largest of all eight would hide
+# the errors of the smaller part.
+
+
+def dual_quaternions(rng, n, dtype, scale=None):
+    """(r, d) with components as components() gives them, r and d at one scale
+    per item (from 10^-300 to 10^300 in float64, 10^±30 in float32), so that
+    the translation 2 vec(d r̄) / ‖r‖² is of order 1."""
+    s = scales(rng, n, dtype, True) if scale is None else scale
+    return components(rng, (n, 8), s).astype(dtype)
+
+
+def sample_dual_mul(rng, n, dtype):
+    # As sample_mul: the scales of a and b and of their product within the range.
+    e = {F64: 290, F32: 28}[dtype]
+    a = rng.uniform(-e, e, n)
+    b = rng.uniform(np.maximum(-e, -e - a), np.minimum(e, e - a))
+    return dual_quaternions(rng, n, dtype, 10.0**a), dual_quaternions(rng, n, dtype, 10.0**b)
+
+
+def sample_dual_inv(rng, n, dtype):
+    # r⁻¹ d r⁻¹ is of order 1/s for r and d of order s: s within the range's square root.
+    e = {F64: 150, F32: 15}[dtype]
+    return (dual_quaternions(rng, n, dtype, 10.0 ** rng.uniform(-e, e, n)),)
+
+
+def sample_unit_plus_along(rng, n, dtype):
+    """‖q‖ (r̂ + ε (½ t r̂ + λ r̂)): a unit dual quaternion with a part λ r̂ along
+    r̂ added to its dual part, |λ| up to |t| / 2, at the scales of quaternions().
+
+    normalize removes that part by a subtraction, which is accurate to rounding
+    of ‖d‖ / ‖r‖, not of what is left: a d almost along r leaves a translation
+    that is all rounding. Up to |t| / 2 along r, ULPs of the result stay near
+    those of ‖d‖ / ‖r‖."""
+    q = quaternions(rng, n, dtype).astype(F64)
+    t = vectors(rng, n, dtype, wide=False).astype(F64)
+    length = np.linalg.norm(q / np.abs(q).max(-1, keepdims=True), axis=-1, keepdims=True)
+    length *= np.abs(q).max(-1, keepdims=True)
+    unit = q / length
+    d = 0.5 * hamilton(np.concatenate([np.zeros((n, 1)), t], -1), unit)
+    along = rng.uniform(-0.5, 0.5, (n, 1)) * np.linalg.norm(t, axis=-1, keepdims=True)
+    return (np.concatenate([unit, d + along * unit], -1) * length).astype(dtype)
+
+
+def sample_rigid_matrices(rng, n, dtype):
+    """[R t; 0 0 0 1] with R correctly rounded from the oracle's matrix of a random
+    rotation (|w| > 0.05: near a half-turn w ≥ 0 does not fix the sign of the
+    result, which the dual part inherits) and t as vectors() gives them."""
+    q = rng.normal(size=(4 * n, 4))
+    q = q[np.abs(q[:, 0]) > 0.05 * np.linalg.norm(q, axis=-1)][:n]
+    h = np.zeros((n, 4, 4))
+    h[:, :3, :3] = np.stack([oracle.rounded(oracle.to_matrix(item), F64) for item in q])
+    h[:, :3, 3] = vectors(rng, n, dtype).astype(F64)
+    h[:, 3, 3] = 1
+    return (h.astype(dtype),)
+
+
+def _real(f):
+    return lambda *args: np.asarray(f(*args))[..., :4]
+
+
+def _dual_part(f):
+    return lambda *args: np.asarray(f(*args))[..., 4:]
+
+
+def _exact_real(f):
+    return lambda *args: f(*args)[:4]
+
+
+def _exact_dual(f):
+    return lambda *args: f(*args)[4:]
+
+
+def _dual_case(name, sample, real_each, bounds, why):
+    """The cases "dual.<name>" (the real part) and "dual.<name> dual part"."""
+    function, exact = getattr(qn.dual, name), getattr(oracle, f"dual_{name}")
+    real_bound, dual_bound = bounds
+    return [
+        Case(
+            f"dual.{name}", sample, _real(function), _exact_real(exact), real_each, real_bound, why
+        ),
+        Case(
+            f"dual.{name} dual part",
+            sample,
+            _dual_part(function),
+            _exact_dual(exact),
+            False,
+            dual_bound,
+            why,
+        ),
+    ]
+
+
+def _to_homogeneous_translation(dq):
+    return qn.dual.to_homogeneous(dq)[..., :3, 3]
+
+
+DUAL_CASES = [
+    *_dual_case(
+        "from_rotation_translation",
+        lambda rng, n, d: (quaternions(rng, n, d), vectors(rng, n, d)),
+        True,
+        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
+        "the real part is normalize(q); the dual part ½ (−t·v, w t + t × v) sums "
+        "three products of components of t and of the rounded unit r",
+    ),
+    Case(
+        "dual.to_rotation_translation",
+        lambda rng, n, d: (dual_quaternions(rng, n, d),),
+        lambda dq: qn.dual.to_rotation_translation(dq)[0],
+        lambda dq: oracle.dual_to_rotation_translation(dq)[0],
+        True,
+        {F64: 100, F32: 100},
+        "normalize(r)",
+    ),
+    Case(
+        "dual.to_rotation_translation translation",
+        lambda rng, n, d: (sample_unit_plus_along(rng, n, d),),
+        lambda dq: qn.dual.to_rotation_translation(dq)[1],
+        lambda dq: oracle.dual_to_rotation_translation(dq)[1],
+        False,
+        {F64: 100, F32: 100},
+        "2 vec(d r̄) / ‖r‖²: three products per component, which may cancel, and an "
+        "exact power-of-two rescaling of r and d",
+    ),
+    *_dual_case(
+        "mul",
+        sample_dual_mul,
+        False,
+        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
+        "Hamilton products: the real part one (as mul), the dual part the sum of two",
+    ),
+    *_dual_case(
+        "conj",
+        lambda rng, n, d: (dual_quaternions(rng, n, d),),
+        True,
+        ({F64: 0, F32: 0}, {F64: 0, F32: 0}),
+        "negation is exact",
+    ),
+    *_dual_case(
+        "inv",
+        sample_dual_inv,
+        True,
+        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
+        "r⁻¹ as inv; the dual part two Hamilton products with the rounded r⁻¹",
+    ),
+    *_dual_case(
+        "normalize",
+        lambda rng, n, d: (sample_unit_plus_along(rng, n, d),),
+        True,
+        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
+        "r / ‖r‖ as normalize; d / ‖r‖ less its part along r̂, which may cancel",
+    ),
+    Case(
+        "dual.transform",
+        lambda rng, n, d: (sample_unit_plus_along(rng, n, d), vectors(rng, n, d)),
+        qn.dual.transform,
+        oracle.dual_transform,
+        False,
+        {F64: 100, F32: 100},
+        "R p as to_matrix then a product, plus the translation",
+    ),
+    Case(
+        "dual.to_homogeneous",
+        lambda rng, n, d: (dual_quaternions(rng, n, d),),
+        lambda dq: qn.dual.to_homogeneous(dq)[..., :3, :3],
+        lambda dq: [row[:3] for row in oracle.dual_to_homogeneous(dq)[:3]],
+        False,
+        {F64: 100, F32: 100},
+        "the rotation block as to_matrix",
+    ),
+    Case(
+        "dual.to_homogeneous translation",
+        lambda rng, n, d: (sample_unit_plus_along(rng, n, d),),
+        _to_homogeneous_translation,
+        lambda dq: [row[3] for row in oracle.dual_to_homogeneous(dq)[:3]],
+        False,
+        {F64: 100, F32: 100},
+        "the translation as to_rotation_translation's",
+    ),
+    *_dual_case(
+        "from_homogeneous",
+        sample_rigid_matrices,
+        False,
+        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
+        "the rotation as from_matrix reads it; ½ (0, t) r of the rounded r",
+    ),
+]
+CASES += DUAL_CASES
 BY_NAME = {case.name: case for case in CASES}
 
 

@@ -79,7 +79,7 @@ NON_FINITE = [np.nan, np.inf, -np.inf]
 
 def test_every_public_function_has_a_twin():
     for name, row in ROWS.items():
-        assert row.twin is getattr(twins, name)
+        assert row.twin is getattr(twins, name.replace(".", "_"))  # dual.mul: dual_mul
 
 
 def test_twins_do_not_use_quaternio():

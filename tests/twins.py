@@ -958,3 +958,98 @@ def align_vectors(
     ew, ev = ew[..., 0], ev[..., 0, 0]  # rssd = √(ssd 2^ew) 2^ev
     rssd = np.ldexp(np.sqrt(np.ldexp(ssd, ew % 2)), ew // 2 + ev)
     return q, np.where(undefined | nothing, _constant(rssd, np.nan), rssd)
+
+
+# ---------------------------------------------------------------- dual: rigid motions
+# A dual quaternion (..., 8) is r + ε d, r = dq[..., :4], d = dq[..., 4:]: the motion
+# p ↦ R p + t for R the rotation of r / ‖r‖ and t = 2 vec(d r̄) / ‖r‖². The twins of
+# quaternio.dual's functions are named dual_<name>.
+
+
+def _dual(real: Array, dual: Array) -> Array:
+    return np.concatenate(np.broadcast_arrays(real, dual), axis=-1)
+
+
+def _dual_part(r: Array, t: Array) -> Array:
+    """½ (0, t) r = ½ (−t·v, w t + t × v) for r = (w, v), as documented (the zero
+    of (0, t) is no operand: a NaN in r reaches only the terms it is in); t is
+    halved first, so that no finite t overflows."""
+    w, *v = _parts(r)
+    h = _parts(t * _constant(t, 0.5))
+    c = _cross(h, v)
+    return _stack([-_dot(h, v), *(w * hi + ci for hi, ci in zip(h, c, strict=True))])
+
+
+def _unit_binade_exponent(q: Array) -> Array:
+    """The exponent e with q's largest magnitude in [2^e, 2^(e+1)); 0 where it is
+    zero, infinite or NaN (the IEEE arithmetic then makes the NaN)."""
+    largest = functools.reduce(np.fmax, [np.abs(c) for c in _parts(q)])
+    usable = np.isfinite(largest) & (largest != 0)
+    return np.where(usable, np.frexp(np.where(usable, largest, 1))[1] - 1, 0)
+
+
+def _dual_translation(dq: Array) -> Array:
+    """t = 2 vec(d r̄) / ‖r‖², with r and d both divided first by the power of two
+    that brings r's largest component to [1, 2): exact, the ratio unchanged, and
+    then neither the products nor ‖r‖² overflow or underflow where t is a number."""
+    e = _unit_binade_exponent(dq[..., :4])[..., None]
+    r, d = np.ldexp(dq[..., :4], -e), np.ldexp(dq[..., 4:], -e)
+    n2 = _sum_of_squares(_parts(r))
+    return _stack([2 * c / n2 for c in _parts(mul(d, conj(r)))[1:]])
+
+
+def dual_from_rotation_translation(q: Array, t: Array) -> Array:
+    """r + ε ½ (0, t) r for r = q / ‖q‖."""
+    r = normalize(q)
+    return _dual(r, _dual_part(r, t))
+
+
+def dual_to_rotation_translation(dq: Array) -> tuple[Array, Array]:
+    return normalize(dq[..., :4]), _dual_translation(dq)
+
+
+def dual_mul(a: Array, b: Array) -> Array:
+    """(a_r + ε a_d)(b_r + ε b_d) = a_r b_r + ε (a_r b_d + a_d b_r), as ε² = 0."""
+    ar, ad, br, bd = a[..., :4], a[..., 4:], b[..., :4], b[..., 4:]
+    return _dual(mul(ar, br), mul(ar, bd) + mul(ad, br))
+
+
+def dual_conj(dq: Array) -> Array:
+    return _dual(conj(dq[..., :4]), conj(dq[..., 4:]))
+
+
+def dual_inv(dq: Array) -> Array:
+    """r⁻¹ − ε r⁻¹ d r⁻¹: (r + ε d)(r⁻¹ − ε r⁻¹ d r⁻¹) = 1 + ε (d r⁻¹ − d r⁻¹) = 1."""
+    ri = inv(dq[..., :4])
+    return _dual(ri, -mul(ri, mul(dq[..., 4:], ri)))
+
+
+def dual_normalize(dq: Array) -> Array:
+    """r / ‖r‖ and d / ‖r‖ less its part along r / ‖r‖ (‖r‖ = 2^e n, r rescaled)."""
+    s, e = _rescaled(_parts(dq[..., :4]))
+    n = np.sqrt(_sum_of_squares(s))
+    unit = [c / n for c in s]
+    d = [np.ldexp(c / n, -e) for c in _parts(dq[..., 4:])]
+    along = _dot(unit, d)
+    return _dual(_stack(unit), _stack([c - along * u for c, u in zip(d, unit, strict=True)]))
+
+
+def dual_transform(dq: Array, points: Array) -> Array:
+    """R p + t, R the lecture's rotation matrix of r (divided by ‖r‖²)."""
+    rows = _rotation_rows(dq[..., :4])
+    p = _parts(points)
+    t = _parts(_dual_translation(dq))
+    return _stack([_dot(row, p) + ti for row, ti in zip(rows, t, strict=True)])
+
+
+def dual_to_homogeneous(dq: Array) -> Array:
+    return to_homogeneous(dq[..., :4], _dual_translation(dq))
+
+
+def dual_from_homogeneous(h: Array) -> Array:
+    """The rotation as from_matrix reads the 3x3 block and the last column's t; a last
+    row other than (0, 0, 0, 1) gives NaN (any NaN in it too)."""
+    last = h[..., 3, :]
+    rigid = (last[..., :3] == 0).all(axis=-1) & (last[..., 3] == 1)
+    r = np.where(rigid[..., None], from_matrix(h), _constant(h, np.nan))
+    return _dual(r, _dual_part(r, h[..., :3, 3]))
