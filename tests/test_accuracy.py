@@ -76,10 +76,33 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     mean                        2.43 /  4.14**        0.50 /  0.50**      6 (f32: 1)
     align_vectors               3.63 /  5.95**        0.50 /  0.50**      8 (f32: 1)
     align_vectors rssd          19.66 / 67.84**       0.49 /  0.50**      100 (f32: 1)
+    dual.from_rotation_translation
+      real part                 1.73 /  2.58***       1.63 /  2.71***     3.5
+      dual part                 2.91 /  3.12***       2.41 /  2.69***     4
+    dual.to_rotation_translation
+      rotation                  2.10 /  2.60***       1.98 /  2.30***     3.5
+      translation               3.00 /  3.62***       2.73 /  4.01***     5
+    dual.mul, real part         1.44 /  2.25***       1.38 /  1.74***     3
+    dual.mul, dual part         2.00 /  2.25***       1.77 /  2.96***     4
+      (ULPs of its terms' size)
+    dual.conj                   0                     0                   0
+    dual.inv, real part         2.86 /  2.97***       1.79 /  3.41***     5
+    dual.inv, dual part         5.38 /  6.00***       3.80 /  8.00***     10
+    dual.normalize, real part   2.08 /  2.43***       1.59 /  2.59***     3.5
+    dual.normalize, dual part   3.92 /  5.04***       2.71 /  5.38***     7
+    dual.transform              13.65 / 12.58***      3.19 / 11.23***     16
+    dual.to_homogeneous
+      block                     2.84 /  4.07***       3.86 /  4.12***     6
+      translation               3.10 /  3.45***       2.01 /  4.42***     6
+    dual.from_homogeneous
+      real part                 1.71 /  2.70***       1.88 /  2.31***     3.5
+      dual part                 2.13 /  2.98***       3.04 /  2.96***     4
 
 (* on 3000 samples, not 16000; ** on 2000. The estimation kernels compute in
 double for float32 input too, so their float32 results are correctly rounded
-but for the rare double rounding: bound 1.)
+but for the rare double rounding: bound 1. *** on 5000 samples. A dual
+quaternion's real and dual parts, whose sizes are unrelated, are measured
+apart.)
 """
 
 from __future__ import annotations
@@ -1151,10 +1174,13 @@ def sample_unit_plus_along(rng, n, dtype):
     """‖q‖ (r̂ + ε (½ t r̂ + λ r̂)): a unit dual quaternion with a part λ r̂ along
     r̂ added to its dual part, |λ| up to |t| / 2, at the scales of quaternions().
 
-    normalize removes that part by a subtraction, which is accurate to rounding
-    of ‖d‖ / ‖r‖, not of what is left: a d almost along r leaves a translation
-    that is all rounding. Up to |t| / 2 along r, ULPs of the result stay near
-    those of ‖d‖ / ‖r‖."""
+    Every reading of the motion drops that part: normalize by a subtraction,
+    the translation 2 vec(d r̄) / ‖r‖² by cancellation within the vector part.
+    Either is accurate to rounding of ‖d‖ / ‖r‖, not of what is left, so a d
+    almost along r leaves a translation that is all rounding (the problem's
+    condition, not the kernels'). With at most |t| / 2 along r, ULPs of the
+    result stay near those of ‖d‖ / ‖r‖.
+    """
     q = quaternions(rng, n, dtype).astype(F64)
     t = vectors(rng, n, dtype, wide=False).astype(F64)
     length = np.linalg.norm(q / np.abs(q).max(-1, keepdims=True), axis=-1, keepdims=True)
@@ -1176,6 +1202,15 @@ def sample_rigid_matrices(rng, n, dtype):
     h[:, :3, 3] = vectors(rng, n, dtype).astype(F64)
     h[:, 3, 3] = 1
     return (h.astype(dtype),)
+
+
+def _terms_exponent(a, b):
+    """e with 2^e ≤ max(‖a_r‖∞ ‖b_d‖∞, ‖a_d‖∞ ‖b_r‖∞) < 2^(e+1), per item."""
+    a, b = np.abs(np.asarray(a, dtype=F64)), np.abs(np.asarray(b, dtype=F64))
+    size = np.maximum(
+        a[..., :4].max(-1) * b[..., 4:].max(-1), a[..., 4:].max(-1) * b[..., :4].max(-1)
+    )
+    return np.frexp(size)[1] - 1
 
 
 def _real(f):
@@ -1223,7 +1258,7 @@ DUAL_CASES = [
         "from_rotation_translation",
         lambda rng, n, d: (quaternions(rng, n, d), vectors(rng, n, d)),
         True,
-        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
+        ({F64: 3.5, F32: 3.5}, {F64: 4, F32: 4}),
         "the real part is normalize(q); the dual part ½ (−t·v, w t + t × v) sums "
         "three products of components of t and of the rounded unit r",
     ),
@@ -1233,7 +1268,7 @@ DUAL_CASES = [
         lambda dq: qn.dual.to_rotation_translation(dq)[0],
         lambda dq: oracle.dual_to_rotation_translation(dq)[0],
         True,
-        {F64: 100, F32: 100},
+        {F64: 3.5, F32: 3.5},
         "normalize(r)",
     ),
     Case(
@@ -1242,16 +1277,32 @@ DUAL_CASES = [
         lambda dq: qn.dual.to_rotation_translation(dq)[1],
         lambda dq: oracle.dual_to_rotation_translation(dq)[1],
         False,
-        {F64: 100, F32: 100},
+        {F64: 5, F32: 5},
         "2 vec(d r̄) / ‖r‖²: three products per component, which may cancel, and an "
         "exact power-of-two rescaling of r and d",
     ),
-    *_dual_case(
-        "mul",
+    Case(
+        "dual.mul",
         sample_dual_mul,
+        _real(qn.dual.mul),
+        _exact_real(oracle.dual_mul),
         False,
-        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
-        "Hamilton products: the real part one (as mul), the dual part the sum of two",
+        {F64: 3, F32: 3},
+        "one Hamilton product, as mul",
+    ),
+    Case(
+        "dual.mul dual part",
+        sample_dual_mul,
+        lambda a, b: np.ldexp(qn.dual.mul(a, b)[..., 4:], -_terms_exponent(a, b)[..., None]),
+        lambda a, b: [
+            c * mpmath.mpf(2) ** -int(_terms_exponent(a, b)) for c in oracle.dual_mul(a, b)[4:]
+        ],
+        False,
+        {F64: 4, F32: 4},
+        "the sum of two Hamilton products a_r b_d + a_d b_r, which may cancel each "
+        "other (to 0 for b = a⁻¹): ULPs of the terms' size 2^e (the result scaled "
+        "by 2^-e exactly, ULPs of 1), a few roundings of each product and the sum",
+        of=1.0,
     ),
     *_dual_case(
         "conj",
@@ -1264,14 +1315,14 @@ DUAL_CASES = [
         "inv",
         sample_dual_inv,
         True,
-        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
+        ({F64: 5, F32: 5}, {F64: 10, F32: 10}),
         "r⁻¹ as inv; the dual part two Hamilton products with the rounded r⁻¹",
     ),
     *_dual_case(
         "normalize",
         lambda rng, n, d: (sample_unit_plus_along(rng, n, d),),
         True,
-        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
+        ({F64: 3.5, F32: 3.5}, {F64: 7, F32: 7}),
         "r / ‖r‖ as normalize; d / ‖r‖ less its part along r̂, which may cancel",
     ),
     Case(
@@ -1280,8 +1331,9 @@ DUAL_CASES = [
         qn.dual.transform,
         oracle.dual_transform,
         False,
-        {F64: 100, F32: 100},
-        "R p as to_matrix then a product, plus the translation",
+        {F64: 16, F32: 16},
+        "as rotate: R from the rounded unit r (entries to a few ε, as to_matrix), "
+        "three products of up to ‖p‖ each that may cancel, plus the translation",
     ),
     Case(
         "dual.to_homogeneous",
@@ -1289,7 +1341,7 @@ DUAL_CASES = [
         lambda dq: qn.dual.to_homogeneous(dq)[..., :3, :3],
         lambda dq: [row[:3] for row in oracle.dual_to_homogeneous(dq)[:3]],
         False,
-        {F64: 100, F32: 100},
+        {F64: 6, F32: 6},
         "the rotation block as to_matrix",
     ),
     Case(
@@ -1298,14 +1350,14 @@ DUAL_CASES = [
         _to_homogeneous_translation,
         lambda dq: [row[3] for row in oracle.dual_to_homogeneous(dq)[:3]],
         False,
-        {F64: 100, F32: 100},
+        {F64: 6, F32: 6},
         "the translation as to_rotation_translation's",
     ),
     *_dual_case(
         "from_homogeneous",
         sample_rigid_matrices,
         False,
-        ({F64: 100, F32: 100}, {F64: 100, F32: 100}),
+        ({F64: 3.5, F32: 3.5}, {F64: 4, F32: 4}),
         "the rotation as from_matrix reads it; ½ (0, t) r of the rounded r",
     ),
 ]
