@@ -1462,6 +1462,36 @@ def test_the_oracle_inverts_itself(p, q, r):
         agree(oracle.from_xyzw(oracle.to_xyzw(q)), oracle.exact(q))
 
 
+@pytest.mark.parametrize(("p", "q", "r"), ORACLE_INPUT)
+def test_the_dual_oracle_agrees_with_matrix_products(p, q, r):
+    # Rigid motions: the dual-number algebra against 4x4 homogeneous matrices.
+    with mpmath.workdps(oracle.DPS):
+        a, b = [*p, *q], [*q, *r]
+        ha, hb = (mpmath.matrix(oracle.dual_to_homogeneous(x)) for x in (a, b))
+        product = ha * hb
+        agree(oracle.dual_to_homogeneous(oracle.dual_mul(a, b)), product.tolist(), 100)
+        inverse = ha**-1
+        agree(oracle.dual_to_homogeneous(oracle.dual_inv(a)), inverse.tolist(), 100)
+        agree(oracle.dual_mul(a, oracle.dual_inv(a)), [1, 0, 0, 0, 0, 0, 0, 0], 10)
+        v = [*oracle.exact(r[:3]), mpmath.mpf(1)]
+        moved = ha * mpmath.matrix(v)
+        agree(oracle.dual_transform(a, r[:3]), [moved[i] for i in range(3)], 10)
+        # t = 2 vec(d r̄) / ‖r‖², the documented closed form
+        d_conj_r = oracle.mul(q, oracle.conj(p))
+        n2 = oracle.dot(oracle.exact(p), oracle.exact(p))
+        t = [2 * c / n2 for c in d_conj_r[1:]]
+        agree(oracle.dual_to_rotation_translation(a)[1], t, 10)
+        # round trips
+        unit = oracle.dual_normalize(a)
+        w_positive = [-c for c in unit] if unit[0] < 0 else unit
+        agree(oracle.dual_from_homogeneous(oracle.dual_to_homogeneous(a)), w_positive, 10)
+        q_back, t_back = oracle.dual_to_rotation_translation(
+            oracle.dual_from_rotation_translation(p, r[:3])
+        )
+        agree(q_back, oracle.normalize(p))
+        agree(t_back, oracle.exact(r[:3]), 10)
+
+
 # ---------------------------------------------------------------- the kernels
 
 
