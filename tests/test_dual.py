@@ -559,8 +559,14 @@ def test_float32_in_float32_out(name):
             r"^h must have shape \(\.\.\., 4, 4\); got shape \(3, 3\)$",
         ),
         (lambda: dual.from_homogeneous(np.ones(16)), r"^h must have shape \(\.\.\., 4, 4\)"),
-        (lambda: dual.mul(np.ones((2, 8)), np.ones((3, 8))), r"\ba\b.*\bb\b|do not broadcast"),
-        (lambda: dual.transform(np.ones((2, 8)), np.ones((3, 3))), r"dq.*points|do not broadcast"),
+        (
+            lambda: dual.mul(np.ones((2, 8)), np.ones((3, 8))),
+            r"^a and b do not broadcast together: shapes \(2, 8\), \(3, 8\)$",
+        ),
+        (
+            lambda: dual.transform(np.ones((2, 8)), np.ones((3, 3))),
+            r"^dq and points do not broadcast together: shapes \(2, 8\), \(3, 3\)$",
+        ),
     ],
 )
 def test_bad_shapes_name_the_argument(call, message):
