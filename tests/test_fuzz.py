@@ -443,6 +443,9 @@ def test_agrees_with_its_twin(name, data):
     _check_agreement(call, got, expected)
 
     if call.out is not None:
+        # The operands as they were: an aliased out= overwrites one, and the
+        # bound (which may depend on the inputs' values) is the call's own.
+        operands = [np.copy(a) if isinstance(a, np.ndarray) else a for a in call.operands]
         result = _invoke(call, out=call.out)
         assert result[0] is call.out
         if not call.aliased:
@@ -450,4 +453,4 @@ def test_agrees_with_its_twin(name, data):
                 "an input was modified"
             )
         # The same values wherever the kernel reads and writes them.
-        _check_agreement(call, (call.out,), expected)
+        _check_agreement(call._replace(operands=operands), (call.out,), expected)
