@@ -799,6 +799,139 @@ ROWS |= {
     ]
 }
 
+
+# ---------------------------------------------------------------- dual: rigid motions
+
+
+def _translation_size(dq: Array) -> Array:
+    """‖d‖ / ‖r‖ (as a column), what the translation 2 vec(d r̄) / ‖r‖² and d / ‖r‖
+    are rounded relative to; 1 where r is zero or not finite, so that the NaN
+    pattern is checked there (an infinite size would let anything go)."""
+    with np.errstate(all="ignore"):
+        n = twins.norm(dq[..., :4])[..., None]
+        usable = np.isfinite(n) & (n > 0)
+        return np.where(usable, 4 * largest(dq[..., 4:]) / np.where(usable, n, 1), 1.0)
+
+
+def _dual_mul_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The product's terms: a_r b_r in the real part, a_r b_d + a_d b_r in the dual part.
+    a, b = args["a"], args["b"]
+
+    def terms(p: Array, q: Array) -> Any:
+        return _mul_bound({"p": p, "q": q}, results)[0]
+
+    real = terms(a[..., :4], b[..., :4])
+    dual = terms(a[..., :4], b[..., 4:]) + terms(a[..., 4:], b[..., :4])
+    return [np.concatenate(np.broadcast_arrays(real, 2 * dual), axis=-1)]
+
+
+def _dual_inv_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # r⁻¹ to rounding of ‖r⁻¹‖, and the terms of r⁻¹ (d r⁻¹), times r⁻¹'s own error.
+    dq = args["dq"]
+    with np.errstate(all="ignore"):
+        ri = np.abs(twins.inv(dq[..., :4]))
+        inner = _mul_bound({"p": np.abs(dq[..., 4:]), "q": ri}, results)[0]
+        dual = 4 * _mul_bound({"p": ri, "q": inner}, results)[0]
+        real = np.broadcast_to(largest(ri), ri.shape)
+    return [np.concatenate(np.broadcast_arrays(real, dual), axis=-1)]
+
+
+def _dual_real_dual_bound(real: float) -> Bound:
+    """``real`` for the (unit) real part, the translation's size for the dual part."""
+
+    def bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+        size = _translation_size(args["dq"])
+        shape = (*size.shape[:-1], 4)
+        return [np.concatenate([np.full(shape, real), np.broadcast_to(size, shape)], axis=-1)]
+
+    return bound
+
+
+def _dual_to_rotation_translation_bound(
+    args: Mapping[str, Array], results: Sequence[Array]
+) -> list[Any]:
+    return [np.full(results[0].shape, 2.0), 2 * _translation_size(args["dq"])]
+
+
+def _dual_transform_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # R p (three terms the size of p) plus t.
+    return [3 * largest(args["points"]) + 2 * _translation_size(args["dq"])]
+
+
+def _dual_to_homogeneous_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The rotation block to rounding of 1, the translation column to its size,
+    # the last row exact.
+    size = 2 * _translation_size(args["dq"])[..., 0]
+    block = np.zeros((*size.shape, 4, 4))
+    block[..., :3, :3] = 1
+    block[..., :3, 3] = size[..., None]
+    return [block.reshape(*size.shape, 16)]
+
+
+def _dual_from_homogeneous_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
+    # The rotation as from_matrix's bound; the dual part ½ t r carries r's error
+    # times |t|, and its own products' rounding.
+    h = args["h"]
+    rotation = _from_matrix_bound({"m": h}, results)[0]
+    with np.errstate(all="ignore"):
+        dual = (rotation + 2) * 2 * largest(h[..., :3, 3])
+    shape = (*np.broadcast_shapes(rotation.shape, dual.shape)[:-1], 4)
+    return [np.concatenate([np.broadcast_to(rotation, shape), np.broadcast_to(dual, shape)], -1)]
+
+
+def _rigid_motions(a: Array, core: tuple[int, ...]) -> Array:
+    """The homogeneous transform of the rotation of a[:4] and the translation a[4:]."""
+    return twins.to_homogeneous(a[..., :4], a[..., 4:])
+
+
+RIGID_MOTIONS = Domain((7,), _rigid_motions)
+
+ROWS |= {
+    row.name: row
+    for row in [
+        Row(
+            qn.dual.from_rotation_translation,
+            _gufuncs.dual_from_rotation_translation,
+            twins.dual_from_rotation_translation,
+        ),
+        Row(
+            qn.dual.to_rotation_translation,
+            _gufuncs.dual_to_rotation_translation,
+            twins.dual_to_rotation_translation,
+            bound=_dual_to_rotation_translation_bound,
+        ),
+        Row(qn.dual.mul, _gufuncs.dual_mul, twins.dual_mul, bound=_dual_mul_bound),
+        Row(qn.dual.conj, _gufuncs.dual_conj, twins.dual_conj, bound=None),
+        Row(qn.dual.inv, _gufuncs.dual_inv, twins.dual_inv, bound=_dual_inv_bound),
+        Row(
+            qn.dual.normalize,
+            _gufuncs.dual_normalize,
+            twins.dual_normalize,
+            bound=_dual_real_dual_bound(2.0),
+        ),
+        Row(
+            qn.dual.transform,
+            _gufuncs.dual_transform,
+            twins.dual_transform,
+            bound=_dual_transform_bound,
+        ),
+        Row(
+            qn.dual.to_homogeneous,
+            _gufuncs.dual_to_homogeneous,
+            twins.dual_to_homogeneous,
+            bound=_dual_to_homogeneous_bound,
+        ),
+        Row(
+            qn.dual.from_homogeneous,
+            _gufuncs.dual_from_homogeneous,
+            twins.dual_from_homogeneous,
+            bound=_dual_from_homogeneous_bound,
+            domain={"h": RIGID_MOTIONS},
+        ),
+    ]
+}
+
+
 # ---------------------------------------------------------------- dual: blend and mean
 
 
@@ -883,142 +1016,6 @@ ROWS |= {
         ),
     ]
 }
-
-NAMES = sorted(ROWS)
-# A row of each gufunc: one whose operands are its inputs where there is one (not
-# one that makes some of them itself).
-BY_GUFUNC = {row.gufunc: row for row in ROWS.values() if row.constants}
-BY_GUFUNC |= {row.gufunc: row for row in ROWS.values() if not row.constants}
-
-
-# Public functions that are constructors, not element-wise gufuncs (they take a
-# shape, not operands): no row; tests/test_rotation.py tests them on their own.
-NOT_ELEMENTWISE = frozenset({"random", "identity", "rotation_group"})
-
-
-def public_functions() -> set[str]:
-    """The public functions' names, those of ``quaternio.dual`` as ``dual.mul``."""
-    return (set(qn.__all__) - NOT_FUNCTIONS - NOT_ELEMENTWISE) | {
-        f"dual.{name}" for name in qn.dual.__all__
-    }
-
-
-def public(name: str) -> Any:
-    """The public object of a name of ``public_functions()``: ``dual.mul`` is ``qn.dual.mul``."""
-    namespace, _, name = name.rpartition(".")
-    return getattr(getattr(qn, namespace) if namespace else qn, name)
-
-
-# ---------------------------------------------------------------- the single-item path
-
-
-def single_path(ufunc: np.ufunc, values: Any) -> Any:
-    """The gufunc's single-item fast path (``_gufuncs.single[ufunc]``) on these input values.
-
-    The path takes the call's ``(name, value)`` pairs, as ``_validation.call``
-    receives them; every test calls it through here.
-    """
-    return _gufuncs.single[ufunc](_as_pairs(ufunc, values))
-
-
-def _as_pairs(ufunc: np.ufunc, values: Any) -> Any:
-    """A tuple of values as the path's ``(name, value)`` pairs; anything else as
-    it is, to see it refused."""
-    if not isinstance(values, tuple):
-        return values
-    names = [*BY_GUFUNC[ufunc].input_names, *["extra"] * len(values)]
-    return tuple(zip(names, values, strict=False))
-
-
-# ---------------------------------------------------------------- results and operands
-
-
-def as_tuple(result: Any) -> tuple[Any, ...]:
-    """The results of one call, as a tuple (one item for single-result functions)."""
-    return result if isinstance(result, tuple) else (result,)
-
-
-class Sub(np.ndarray):
-    """A user's subclass of ndarray that adds nothing."""
-
-
-# A scalar of every kind: an operand of core shape () takes each; any other operand
-# refuses each with a ValueError naming it.
-SCALARS: dict[str, Any] = {
-    "np.float64": np.float64(0.375),
-    "np.float32": np.float32(0.375),
-    "np.int64": np.int64(3),
-    "0-d array": np.array(0.375),
-    "float": 0.375,
-    "int": 3,
-}
-
-
-def bad_operands(row: Row, operand: str, value: Array) -> Iterator[tuple[str, Any, type, str]]:
-    """``(label, bad value, exception type, message pattern)`` for the slot ``operand``.
-
-    ``value`` is a valid value for it (one item); each bad value is to be passed
-    in its place, the other operands valid.
-    """
-    core = row.accepts.get(operand, dict(row.form)[operand])
-    must = rf"^{operand} must"
-    if core and isinstance(core[-1], int):
-        wrong = np.ones((2, *value.shape[:-1], core[-1] + 1))
-        shapes, shape = re.escape(row.accepted_shapes(operand)), re.escape(str(wrong.shape))
-        pattern = rf"{must} have shape {shapes}; got shape {shape}$"
-        yield "wrong last axis", wrong, ValueError, pattern
-    if core:
-        for label, scalar in SCALARS.items():
-            pattern = rf"{must} have shape .*; got shape \(\)$"
-            yield label, scalar, ValueError, pattern
-    else:
-        pattern = rf"^{operand} is an integer too large for float64 \(about 332 digits\)$"
-        yield "huge int", 2**1100, ValueError, pattern
-    if operand not in row.optional:  # None leaves an optional operand out
-        yield "None", None, TypeError, rf"{must} be array_like of real numbers; got None$"
-    ragged = [np.zeros(value.shape).tolist(), [0.0]]
-    yield "ragged", ragged, ValueError, rf"{must} be array_like of real numbers; could not convert"
-    real = rf"{must} hold real numbers \(bool, int or float\); got"
-    yield "complex", value.astype(complex), TypeError, rf"{real} complex numbers$"
-    for dtype, text in [
-        (object, "object"),
-        (str, r"<U\d+"),
-        ("S1", r"\|S1"),
-        ("datetime64[s]", r"datetime64\[s\]"),
-        ("timedelta64[s]", r"timedelta64\[s\]"),
-    ]:
-        wrong = np.zeros(value.shape, dtype=dtype)
-        yield f"dtype {text}", wrong, TypeError, rf"{real} dtype {text}$"
-
-
-def bad_outs(row: Row, batch: tuple[int, ...]) -> Iterator[tuple[str, Any, type, str]]:
-    """``(label, bad out=, exception type, message pattern)`` for a call of result batch ``batch``."""
-    if row.out_core is None:
-        pattern = rf"^{row.function.__name__}\(\) got an unexpected keyword argument 'out'$"
-        yield "no out=", np.empty((*batch, 4)), TypeError, pattern
-        return
-    shape = (*batch, *concrete(row.out_core, {n: SIZE for n in row.dimension_names}))
-    for other in (np.zeros(shape).tolist(), 0.0, qn.Quaternion(np.zeros(4))):
-        name = type(other).__name__
-        yield f"out {name}", other, TypeError, rf"^out must be a numpy.ndarray; got {name}$"
-    for dtype in (np.int64, np.float16, np.complex128, np.bool_):
-        text = np.dtype(dtype).name
-        pattern = rf"^out must have dtype float32 or float64; got {text}$"
-        yield f"out {text}", np.empty(shape, dtype=dtype), TypeError, pattern
-    swapped = np.empty(shape, dtype=np.dtype(np.float64).newbyteorder())
-    pattern = r"^out must have dtype float32 or float64 in native byte order; got [<>]f8$"
-    yield "out byte-swapped", swapped, TypeError, pattern
-    wrong_shapes = [shape[len(batch) :], (*shape, 1)]
-    if shape:
-        wrong_shapes.append((*shape[:-1], shape[-1] + 1))
-    for wrong in wrong_shapes:
-        text = rf"^out must have shape {re.escape(str(shape))}; got shape {re.escape(str(wrong))}$"
-        yield f"out shape {wrong}", np.empty(wrong), ValueError, text
-    read_only = np.zeros(shape)
-    read_only.flags.writeable = False
-    yield "out read-only", read_only, ValueError, r"^out is read-only$"
-    broadcast = np.broadcast_to(np.zeros(shape[len(batch) :]), shape)
-    yield "out broadcast", broadcast, ValueError, r"^out is read-only$"
 
 
 # ---------------------------------------------------------------- dual: screws, exponential coordinates
@@ -1158,5 +1155,140 @@ ROWS |= {
         Row(qn.dual.sclerp, _gufuncs.dual_sclerp, twins.dual_sclerp, bound=_sclerp_bound),
     ]
 }
+
+
 NAMES = sorted(ROWS)
-BY_GUFUNC |= {row.gufunc: row for row in ROWS.values() if row.gufunc not in BY_GUFUNC}
+# A row of each gufunc: one whose operands are its inputs where there is one (not
+# one that makes some of them itself).
+BY_GUFUNC = {row.gufunc: row for row in ROWS.values() if row.constants}
+BY_GUFUNC |= {row.gufunc: row for row in ROWS.values() if not row.constants}
+
+
+# Public functions that are constructors, not element-wise gufuncs (they take a
+# shape, not operands): no row; tests/test_rotation.py tests them on their own.
+NOT_ELEMENTWISE = frozenset({"random", "identity", "rotation_group"})
+
+
+def public_functions() -> set[str]:
+    """The public functions' names, those of ``quaternio.dual`` as ``dual.mul``."""
+    return (set(qn.__all__) - NOT_FUNCTIONS - NOT_ELEMENTWISE) | {
+        f"dual.{name}" for name in qn.dual.__all__
+    }
+
+
+def public(name: str) -> Any:
+    """The public object of a name of ``public_functions()``: ``dual.mul`` is ``qn.dual.mul``."""
+    namespace, _, name = name.rpartition(".")
+    return getattr(getattr(qn, namespace) if namespace else qn, name)
+
+
+# ---------------------------------------------------------------- the single-item path
+
+
+def single_path(ufunc: np.ufunc, values: Any) -> Any:
+    """The gufunc's single-item fast path (``_gufuncs.single[ufunc]``) on these input values.
+
+    The path takes the call's ``(name, value)`` pairs, as ``_validation.call``
+    receives them; every test calls it through here.
+    """
+    return _gufuncs.single[ufunc](_as_pairs(ufunc, values))
+
+
+def _as_pairs(ufunc: np.ufunc, values: Any) -> Any:
+    """A tuple of values as the path's ``(name, value)`` pairs; anything else as
+    it is, to see it refused."""
+    if not isinstance(values, tuple):
+        return values
+    names = [*BY_GUFUNC[ufunc].input_names, *["extra"] * len(values)]
+    return tuple(zip(names, values, strict=False))
+
+
+# ---------------------------------------------------------------- results and operands
+
+
+def as_tuple(result: Any) -> tuple[Any, ...]:
+    """The results of one call, as a tuple (one item for single-result functions)."""
+    return result if isinstance(result, tuple) else (result,)
+
+
+class Sub(np.ndarray):
+    """A user's subclass of ndarray that adds nothing."""
+
+
+# A scalar of every kind: an operand of core shape () takes each; any other operand
+# refuses each with a ValueError naming it.
+SCALARS: dict[str, Any] = {
+    "np.float64": np.float64(0.375),
+    "np.float32": np.float32(0.375),
+    "np.int64": np.int64(3),
+    "0-d array": np.array(0.375),
+    "float": 0.375,
+    "int": 3,
+}
+
+
+def bad_operands(row: Row, operand: str, value: Array) -> Iterator[tuple[str, Any, type, str]]:
+    """``(label, bad value, exception type, message pattern)`` for the slot ``operand``.
+
+    ``value`` is a valid value for it (one item); each bad value is to be passed
+    in its place, the other operands valid.
+    """
+    core = row.accepts.get(operand, dict(row.form)[operand])
+    must = rf"^{operand} must"
+    if core and isinstance(core[-1], int):
+        wrong = np.ones((2, *value.shape[:-1], core[-1] + 1))
+        shapes, shape = re.escape(row.accepted_shapes(operand)), re.escape(str(wrong.shape))
+        pattern = rf"{must} have shape {shapes}; got shape {shape}$"
+        yield "wrong last axis", wrong, ValueError, pattern
+    if core:
+        for label, scalar in SCALARS.items():
+            pattern = rf"{must} have shape .*; got shape \(\)$"
+            yield label, scalar, ValueError, pattern
+    else:
+        pattern = rf"^{operand} is an integer too large for float64 \(about 332 digits\)$"
+        yield "huge int", 2**1100, ValueError, pattern
+    if operand not in row.optional:  # None leaves an optional operand out
+        yield "None", None, TypeError, rf"{must} be array_like of real numbers; got None$"
+    ragged = [np.zeros(value.shape).tolist(), [0.0]]
+    yield "ragged", ragged, ValueError, rf"{must} be array_like of real numbers; could not convert"
+    real = rf"{must} hold real numbers \(bool, int or float\); got"
+    yield "complex", value.astype(complex), TypeError, rf"{real} complex numbers$"
+    for dtype, text in [
+        (object, "object"),
+        (str, r"<U\d+"),
+        ("S1", r"\|S1"),
+        ("datetime64[s]", r"datetime64\[s\]"),
+        ("timedelta64[s]", r"timedelta64\[s\]"),
+    ]:
+        wrong = np.zeros(value.shape, dtype=dtype)
+        yield f"dtype {text}", wrong, TypeError, rf"{real} dtype {text}$"
+
+
+def bad_outs(row: Row, batch: tuple[int, ...]) -> Iterator[tuple[str, Any, type, str]]:
+    """``(label, bad out=, exception type, message pattern)`` for a call of result batch ``batch``."""
+    if row.out_core is None:
+        pattern = rf"^{row.function.__name__}\(\) got an unexpected keyword argument 'out'$"
+        yield "no out=", np.empty((*batch, 4)), TypeError, pattern
+        return
+    shape = (*batch, *concrete(row.out_core, {n: SIZE for n in row.dimension_names}))
+    for other in (np.zeros(shape).tolist(), 0.0, qn.Quaternion(np.zeros(4))):
+        name = type(other).__name__
+        yield f"out {name}", other, TypeError, rf"^out must be a numpy.ndarray; got {name}$"
+    for dtype in (np.int64, np.float16, np.complex128, np.bool_):
+        text = np.dtype(dtype).name
+        pattern = rf"^out must have dtype float32 or float64; got {text}$"
+        yield f"out {text}", np.empty(shape, dtype=dtype), TypeError, pattern
+    swapped = np.empty(shape, dtype=np.dtype(np.float64).newbyteorder())
+    pattern = r"^out must have dtype float32 or float64 in native byte order; got [<>]f8$"
+    yield "out byte-swapped", swapped, TypeError, pattern
+    wrong_shapes = [shape[len(batch) :], (*shape, 1)]
+    if shape:
+        wrong_shapes.append((*shape[:-1], shape[-1] + 1))
+    for wrong in wrong_shapes:
+        text = rf"^out must have shape {re.escape(str(shape))}; got shape {re.escape(str(wrong))}$"
+        yield f"out shape {wrong}", np.empty(wrong), ValueError, text
+    read_only = np.zeros(shape)
+    read_only.flags.writeable = False
+    yield "out read-only", read_only, ValueError, r"^out is read-only$"
+    broadcast = np.broadcast_to(np.zeros(shape[len(batch) :]), shape)
+    yield "out broadcast", broadcast, ValueError, r"^out is read-only$"

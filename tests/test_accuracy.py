@@ -76,6 +76,27 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     mean                        2.43 /  4.14**        0.50 /  0.50**      6 (f32: 1)
     align_vectors               3.63 /  5.95**        0.50 /  0.50**      8 (f32: 1)
     align_vectors rssd          19.66 / 67.84**       0.49 /  0.50**      100 (f32: 1)
+    dual.from_rotation_translation
+      real part                 1.73 /  2.58****       1.63 /  2.71****     3.5
+      dual part                 2.91 /  3.12****       2.41 /  2.69****     4
+    dual.to_rotation_translation
+      rotation                  2.10 /  2.60****       1.98 /  2.30****     3.5
+      translation               3.00 /  3.62****       2.73 /  4.01****     5
+    dual.mul, real part         1.44 /  2.25****       1.38 /  1.74****     3
+    dual.mul, dual part         2.00 /  2.25****       1.77 /  2.96****     4
+      (ULPs of its terms' size)
+    dual.conj                   0                     0                   0
+    dual.inv, real part         2.86 /  2.97****       1.79 /  3.41****     5
+    dual.inv, dual part         5.38 /  6.00****       3.80 /  8.00****     10
+    dual.normalize, real part   2.08 /  2.43****       1.59 /  2.59****     3.5
+    dual.normalize, dual part   3.92 /  5.04****       2.71 /  5.38****     7
+    dual.transform              13.65 / 12.58****      3.19 / 11.23****     16
+    dual.to_homogeneous
+      block                     2.84 /  4.07****       3.86 /  4.12****     6
+      translation               3.10 /  3.45****       2.01 /  4.42****     6
+    dual.from_homogeneous
+      real part                 1.71 /  2.70****       1.88 /  2.31****     3.5
+      dual part                 2.13 /  2.98****       3.04 /  2.96****     4
     dual.to_exp_coords          4.41 /  6.78*         4.67 /  5.66*       9
     dual.to_exp_coords rho      5.19 /  6.34*         3.79 /  6.74*       9
     dual.from_exp_coords        2.99 /  5.78*         3.48 /  5.65*       8
@@ -93,7 +114,9 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
 
 (* on 3000 samples, not 16000; ** on 2000; *** on 1500. The estimation kernels compute in
 double for float32 input too, so their float32 results are correctly rounded
-but for the rare double rounding: bound 1.)
+but for the rare double rounding: bound 1. **** on 5000 samples. A dual
+quaternion's real and dual parts, whose sizes are unrelated, are measured
+apart.)
 """
 
 from __future__ import annotations
@@ -1132,6 +1155,229 @@ ESTIMATION_CASES = [
 CASES += ESTIMATION_CASES
 
 
+# ---------------------------------------------------------------- dual: rigid motions
+# Each dual-quaternion result is measured as two parts, the real part (the
+# rotation, of size 1 or 1/‖r‖) and the dual part (the translation's size),
+# whose magnitudes are unrelated: ULPs of the largest of all eight would hide
+# the errors of the smaller part.
+
+
+def dual_quaternions(rng, n, dtype, scale=None):
+    """(r, d) with components as components() gives them, r and d at one scale
+    per item (from 10^-300 to 10^300 in float64, 10^±30 in float32), so that
+    the translation 2 vec(d r̄) / ‖r‖² is of order 1."""
+    s = scales(rng, n, dtype, True) if scale is None else scale
+    return components(rng, (n, 8), s).astype(dtype)
+
+
+def sample_dual_mul(rng, n, dtype):
+    # As sample_mul: the scales of a and b and of their product within the range.
+    e = {F64: 290, F32: 28}[dtype]
+    a = rng.uniform(-e, e, n)
+    b = rng.uniform(np.maximum(-e, -e - a), np.minimum(e, e - a))
+    return dual_quaternions(rng, n, dtype, 10.0**a), dual_quaternions(rng, n, dtype, 10.0**b)
+
+
+def sample_dual_inv(rng, n, dtype):
+    # r⁻¹ d r⁻¹ is of order 1/s for r and d of order s: s within the range's square root.
+    e = {F64: 150, F32: 15}[dtype]
+    return (dual_quaternions(rng, n, dtype, 10.0 ** rng.uniform(-e, e, n)),)
+
+
+def sample_unit_plus_along(rng, n, dtype):
+    """‖q‖ (r̂ + ε (½ t r̂ + λ r̂)): a unit dual quaternion with a part λ r̂ along
+    r̂ added to its dual part, |λ| up to |t| / 2, at the scales of quaternions().
+
+    Every reading of the motion drops that part: normalize by a subtraction,
+    the translation 2 vec(d r̄) / ‖r‖² by cancellation within the vector part.
+    Either is accurate to rounding of ‖d‖ / ‖r‖, not of what is left, so a d
+    almost along r leaves a translation that is all rounding (the problem's
+    condition, not the kernels'). With at most |t| / 2 along r, ULPs of the
+    result stay near those of ‖d‖ / ‖r‖.
+    """
+    q = quaternions(rng, n, dtype).astype(F64)
+    t = vectors(rng, n, dtype, wide=False).astype(F64)
+    length = np.linalg.norm(q / np.abs(q).max(-1, keepdims=True), axis=-1, keepdims=True)
+    length *= np.abs(q).max(-1, keepdims=True)
+    unit = q / length
+    d = 0.5 * hamilton(np.concatenate([np.zeros((n, 1)), t], -1), unit)
+    along = rng.uniform(-0.5, 0.5, (n, 1)) * np.linalg.norm(t, axis=-1, keepdims=True)
+    return (np.concatenate([unit, d + along * unit], -1) * length).astype(dtype)
+
+
+def sample_rigid_matrices(rng, n, dtype):
+    """[R t; 0 0 0 1] with R correctly rounded from the oracle's matrix of a random
+    rotation (|w| > 0.05: near a half-turn w ≥ 0 does not fix the sign of the
+    result, which the dual part inherits) and t as vectors() gives them."""
+    q = rng.normal(size=(4 * n, 4))
+    q = q[np.abs(q[:, 0]) > 0.05 * np.linalg.norm(q, axis=-1)][:n]
+    h = np.zeros((n, 4, 4))
+    h[:, :3, :3] = np.stack([oracle.rounded(oracle.to_matrix(item), F64) for item in q])
+    h[:, :3, 3] = vectors(rng, n, dtype).astype(F64)
+    h[:, 3, 3] = 1
+    return (h.astype(dtype),)
+
+
+def _terms_exponent(a, b):
+    """e with 2^e ≤ max(‖a_r‖∞ ‖b_d‖∞, ‖a_d‖∞ ‖b_r‖∞) < 2^(e+1), per item."""
+    a, b = np.abs(np.asarray(a, dtype=F64)), np.abs(np.asarray(b, dtype=F64))
+    size = np.maximum(
+        a[..., :4].max(-1) * b[..., 4:].max(-1), a[..., 4:].max(-1) * b[..., :4].max(-1)
+    )
+    return np.frexp(size)[1] - 1
+
+
+def _real(f):
+    return lambda *args: np.asarray(f(*args))[..., :4]
+
+
+def _dual_part(f):
+    return lambda *args: np.asarray(f(*args))[..., 4:]
+
+
+def _exact_real(f):
+    return lambda *args: f(*args)[:4]
+
+
+def _exact_dual(f):
+    return lambda *args: f(*args)[4:]
+
+
+def _dual_case(name, sample, real_each, bounds, why):
+    """The cases "dual.<name>" (the real part) and "dual.<name> dual part"."""
+    function, exact = getattr(qn.dual, name), getattr(oracle, f"dual_{name}")
+    real_bound, dual_bound = bounds
+    return [
+        Case(
+            f"dual.{name}", sample, _real(function), _exact_real(exact), real_each, real_bound, why
+        ),
+        Case(
+            f"dual.{name} dual part",
+            sample,
+            _dual_part(function),
+            _exact_dual(exact),
+            False,
+            dual_bound,
+            why,
+        ),
+    ]
+
+
+def _to_homogeneous_translation(dq):
+    return qn.dual.to_homogeneous(dq)[..., :3, 3]
+
+
+DUAL_CASES = [
+    *_dual_case(
+        "from_rotation_translation",
+        lambda rng, n, d: (quaternions(rng, n, d), vectors(rng, n, d)),
+        True,
+        ({F64: 3.5, F32: 3.5}, {F64: 4, F32: 4}),
+        "the real part is normalize(q); the dual part ½ (−t·v, w t + t × v) sums "
+        "three products of components of t and of the rounded unit r",
+    ),
+    Case(
+        "dual.to_rotation_translation",
+        lambda rng, n, d: (dual_quaternions(rng, n, d),),
+        lambda dq: qn.dual.to_rotation_translation(dq)[0],
+        lambda dq: oracle.dual_to_rotation_translation(dq)[0],
+        True,
+        {F64: 3.5, F32: 3.5},
+        "normalize(r)",
+    ),
+    Case(
+        "dual.to_rotation_translation translation",
+        lambda rng, n, d: (sample_unit_plus_along(rng, n, d),),
+        lambda dq: qn.dual.to_rotation_translation(dq)[1],
+        lambda dq: oracle.dual_to_rotation_translation(dq)[1],
+        False,
+        {F64: 5, F32: 5},
+        "2 vec(d r̄) / ‖r‖²: three products per component, which may cancel, and an "
+        "exact power-of-two rescaling of r and d",
+    ),
+    Case(
+        "dual.mul",
+        sample_dual_mul,
+        _real(qn.dual.mul),
+        _exact_real(oracle.dual_mul),
+        False,
+        {F64: 3, F32: 3},
+        "one Hamilton product, as mul",
+    ),
+    Case(
+        "dual.mul dual part",
+        sample_dual_mul,
+        lambda a, b: np.ldexp(qn.dual.mul(a, b)[..., 4:], -_terms_exponent(a, b)[..., None]),
+        lambda a, b: [
+            c * mpmath.mpf(2) ** -int(_terms_exponent(a, b)) for c in oracle.dual_mul(a, b)[4:]
+        ],
+        False,
+        {F64: 4, F32: 4},
+        "the sum of two Hamilton products a_r b_d + a_d b_r, which may cancel each "
+        "other (to 0 for b = a⁻¹): ULPs of the terms' size 2^e (the result scaled "
+        "by 2^-e exactly, ULPs of 1), a few roundings of each product and the sum",
+        of=1.0,
+    ),
+    *_dual_case(
+        "conj",
+        lambda rng, n, d: (dual_quaternions(rng, n, d),),
+        True,
+        ({F64: 0, F32: 0}, {F64: 0, F32: 0}),
+        "negation is exact",
+    ),
+    *_dual_case(
+        "inv",
+        sample_dual_inv,
+        True,
+        ({F64: 5, F32: 5}, {F64: 10, F32: 10}),
+        "r⁻¹ as inv; the dual part two Hamilton products with the rounded r⁻¹",
+    ),
+    *_dual_case(
+        "normalize",
+        lambda rng, n, d: (sample_unit_plus_along(rng, n, d),),
+        True,
+        ({F64: 3.5, F32: 3.5}, {F64: 7, F32: 7}),
+        "r / ‖r‖ as normalize; d / ‖r‖ less its part along r̂, which may cancel",
+    ),
+    Case(
+        "dual.transform",
+        lambda rng, n, d: (sample_unit_plus_along(rng, n, d), vectors(rng, n, d)),
+        qn.dual.transform,
+        oracle.dual_transform,
+        False,
+        {F64: 16, F32: 16},
+        "as rotate: R from the rounded unit r (entries to a few ε, as to_matrix), "
+        "three products of up to ‖p‖ each that may cancel, plus the translation",
+    ),
+    Case(
+        "dual.to_homogeneous",
+        lambda rng, n, d: (dual_quaternions(rng, n, d),),
+        lambda dq: qn.dual.to_homogeneous(dq)[..., :3, :3],
+        lambda dq: [row[:3] for row in oracle.dual_to_homogeneous(dq)[:3]],
+        False,
+        {F64: 6, F32: 6},
+        "the rotation block as to_matrix",
+    ),
+    Case(
+        "dual.to_homogeneous translation",
+        lambda rng, n, d: (sample_unit_plus_along(rng, n, d),),
+        _to_homogeneous_translation,
+        lambda dq: [row[3] for row in oracle.dual_to_homogeneous(dq)[:3]],
+        False,
+        {F64: 6, F32: 6},
+        "the translation as to_rotation_translation's",
+    ),
+    *_dual_case(
+        "from_homogeneous",
+        sample_rigid_matrices,
+        False,
+        ({F64: 3.5, F32: 3.5}, {F64: 4, F32: 4}),
+        "the rotation as from_matrix reads it; ½ (0, t) r of the rounded r",
+    ),
+]
+CASES += DUAL_CASES
+
+
 # ---------------------------------------------------------------- dual: screws, exponential coordinates
 
 
@@ -1500,6 +1746,34 @@ def test_the_oracle_inverts_itself(p, q, r):
 
 
 # ---------------------------------------------------------------- the kernels
+@pytest.mark.parametrize(("p", "q", "r"), ORACLE_INPUT)
+def test_the_dual_oracle_agrees_with_matrix_products(p, q, r):
+    # Rigid motions: the dual-number algebra against 4x4 homogeneous matrices.
+    with mpmath.workdps(oracle.DPS):
+        a, b = [*p, *q], [*q, *r]
+        ha, hb = (mpmath.matrix(oracle.dual_to_homogeneous(x)) for x in (a, b))
+        product = ha * hb
+        agree(oracle.dual_to_homogeneous(oracle.dual_mul(a, b)), product.tolist(), 100)
+        inverse = ha**-1
+        agree(oracle.dual_to_homogeneous(oracle.dual_inv(a)), inverse.tolist(), 100)
+        agree(oracle.dual_mul(a, oracle.dual_inv(a)), [1, 0, 0, 0, 0, 0, 0, 0], 10)
+        v = [*oracle.exact(r[:3]), mpmath.mpf(1)]
+        moved = ha * mpmath.matrix(v)
+        agree(oracle.dual_transform(a, r[:3]), [moved[i] for i in range(3)], 10)
+        # t = 2 vec(d r̄) / ‖r‖², the documented closed form
+        d_conj_r = oracle.mul(q, oracle.conj(p))
+        n2 = oracle.dot(oracle.exact(p), oracle.exact(p))
+        t = [2 * c / n2 for c in d_conj_r[1:]]
+        agree(oracle.dual_to_rotation_translation(a)[1], t, 10)
+        # round trips
+        unit = oracle.dual_normalize(a)
+        w_positive = [-c for c in unit] if unit[0] < 0 else unit
+        agree(oracle.dual_from_homogeneous(oracle.dual_to_homogeneous(a)), w_positive, 10)
+        q_back, t_back = oracle.dual_to_rotation_translation(
+            oracle.dual_from_rotation_translation(p, r[:3])
+        )
+        agree(q_back, oracle.normalize(p))
+        agree(t_back, oracle.exact(r[:3]), 10)
 
 
 @pytest.mark.parametrize("dtype", [F64, F32], ids=["float64", "float32"])

@@ -35,10 +35,13 @@ template <class T> inline T dot4(const Quat<T>& a, const Quat<T>& b)
 // largest component to [1, 2) (unit_binade_factor; exact, and the ratio is
 // unchanged): then ||c r||^2 lies in [1, 16) and the products c d c r cannot
 // overflow or underflow unless t itself does (a plain rescaling of r alone
-// overflowed for r = 1e150, d = 1e300, whose t is 2e150).
+// overflowed for r = 1e150, d = 1e300, whose t is 2e150). A zero r keeps
+// c = 1 (unit_binade_factor gives it a subnormal's factor, which would make
+// d overflow beside the NaN): 0/0 then raises the invalid flag alone.
 template <class T> inline Vec3<T> translation_of(const DualQuat<T>& dq)
 {
-    const T c = unit_binade_factor<T>(max_magnitude(dq.real));
+    const Bits<T> m = max_magnitude(dq.real);
+    const T c = select(m == 0, T(1), unit_binade_factor<T>(m));
     const Quat<T> s = scaled(dq.real, c), d = scaled(dq.dual, c);
     const Vec3<T> sv = vector_part(s), dv = vector_part(d);
     const Vec3<T> x = cross(sv, dv);
