@@ -263,7 +263,11 @@ def _squad_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[An
     p, q = twins.slerp(args["q0"], args["q1"], t), twins.slerp(args["s0"], args["s1"], t)
     _, _, ka, kb = twins.slerp_weights(p, q, outer_t)
     weights = (np.abs(ka) + np.abs(kb) + np.abs(outer_t) + np.abs(1 - outer_t) + 1)[..., None]
-    return [(1 + np.maximum(*inner)) * weights * (1 + np.abs(t[..., None]))]
+    size = (1 + np.maximum(*inner)) * weights * (1 + np.abs(t[..., None]))
+    # Beyond |t| = 2^26, 2t(1 − t) is past 2^53 and 1 − t is rounded to −t: the
+    # outer slerp's parameter, and so the result (NaN, where the inner slerps of
+    # parallel keyframes round to zero, or a unit quaternion), is rounding's alone.
+    return [np.where(np.abs(t[..., None]) > 2.0**26, np.inf, size)]
 
 
 def _squad_control_points_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:

@@ -1,6 +1,6 @@
 """Docstring fragments for the parameters every function has, filled in once.
 
-A typed function's docstring writes ``{q}``, ``{out}`` or ``{degrees}`` alone on
+A typed function's docstring writes ``{q}``, ``{dq}``, ``{out}`` or ``{degrees}`` alone on
 a line where the parameter's entry goes; :func:`fill` replaces each with the
 entry below, indented as the placeholder is. The shape in ``out``'s entry comes
 from the gufunc's signature, so it cannot disagree with what the call checks.
@@ -21,6 +21,9 @@ F = TypeVar("F", bound=Callable[..., object])
 _Q = """q : array_like, shape (..., 4)
     Quaternions ``(w, x, y, z) = w + xi + yj + zk``, scalar first."""
 
+_DQ = """dq : array_like, shape (..., 8)
+    Dual quaternions ``(r, d)``: the real part, then the dual part, each scalar first."""
+
 _OUT = """out : ndarray, shape {shape}, optional
     Where to write the result: a writeable float32 or float64 array of the
     inputs' broadcast batch shape. Returned."""
@@ -28,7 +31,7 @@ _OUT = """out : ndarray, shape {shape}, optional
 _DEGREES = """degrees : bool, optional
     Angles in degrees instead of radians (default ``False``)."""
 
-_PLACEHOLDER = re.compile(r"^([ \t]*)\{(q|out|degrees)\}[ \t]*$", re.MULTILINE)
+_PLACEHOLDER = re.compile(r"^([ \t]*)\{(q|dq|out|degrees)\}[ \t]*$", re.MULTILINE)
 
 
 def _indented(text: str, indent: str) -> str:
@@ -38,7 +41,7 @@ def _indented(text: str, indent: str) -> str:
 def fill(ufunc: np.ufunc) -> Callable[[F], F]:
     """Decorator: fill the placeholders of a function's docstring for ``ufunc``."""
     shape = core_text(core_shapes(signature_of(ufunc))[1][0])
-    fragments = {"q": _Q, "out": _OUT.format(shape=shape), "degrees": _DEGREES}
+    fragments = {"q": _Q, "dq": _DQ, "out": _OUT.format(shape=shape), "degrees": _DEGREES}
 
     def decorate(function: F) -> F:
         doc = function.__doc__ or ""

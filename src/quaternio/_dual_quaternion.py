@@ -16,7 +16,6 @@ to the methods here.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from typing import Any, SupportsIndex
 
 import numpy as np
@@ -24,15 +23,13 @@ from numpy.typing import ArrayLike, DTypeLike
 
 from . import _rotation
 from . import dual as _dual
+from ._batch import Batch
 from ._gufuncs import DualQuaternionBase
 from ._notation import format_quaternion
 from ._quaternion import (
-    _BATCH_DIGITS,
-    _BATCH_ITEMS_SHOWN,
     Quaternion,
     _float_dtype,
     _frozen,
-    _indexed_axes,
 )
 from ._validation import FloatArray, as_array, check_core, computation_dtype
 
@@ -52,7 +49,7 @@ def _dual_array_of(other: DualQuaternion | ArrayLike) -> Any:
     return other._dq if isinstance(other, DualQuaternion) else other
 
 
-class DualQuaternion(DualQuaternionBase):
+class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
     """One rigid motion ``p ↦ R p + t`` as a unit dual quaternion, or a batch of them, immutable.
 
     The convention is :mod:`quaternio.dual`'s: the eight numbers ``(r, d)``, the
@@ -95,6 +92,18 @@ class DualQuaternion(DualQuaternionBase):
     __slots__ = ()
     __array_ufunc__ = None  # NumPy operators defer to ours instead of unpacking us
     __hash__ = None  # type: ignore[assignment]  # compares element-wise, like arrays
+
+    # Batch (the shape, len, indexing, iteration, np.asarray, != and a batch's repr).
+    _NAME = "DualQuaternion"
+    _NOUN = "dual quaternion"
+    _PARTS = ".real, .dual or .array"
+
+    @property
+    def _items(self) -> FloatArray:
+        return self._dq
+
+    def _result(self, array: FloatArray) -> DualQuaternion:
+        return DualQuaternion._wrap(array)
 
     def __init__(
         self, dq: DualQuaternion | ArrayLike, /, *, dtype: DTypeLike | None = None
@@ -261,11 +270,6 @@ class DualQuaternion(DualQuaternionBase):
         return self._dq
 
     @property
-    def shape(self) -> tuple[int, ...]:
-        """The batch shape: ``()`` for a single motion."""
-        return self._dq.shape[:-1]
-
-    @property
     def real(self) -> Quaternion:
         """The real part ``r``, as stored (the rotation, up to its norm)."""
         return Quaternion._wrap(self._dq[..., :4].copy())
@@ -287,41 +291,6 @@ class DualQuaternion(DualQuaternionBase):
         _, t = _dual.to_rotation_translation(self._dq)
         return t
 
-    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> FloatArray:
-        if dtype is None or np.dtype(dtype) == self._dq.dtype:
-            return self._dq.copy() if copy else self._dq
-        if copy is False:
-            raise ValueError(
-                f"cannot give a {np.dtype(dtype)} view of a {self._dq.dtype} DualQuaternion"
-            )
-        result: FloatArray = self._dq.astype(dtype)
-        return result
-
-    def __len__(self) -> int:
-        if not self.shape:
-            raise TypeError("len() of a single dual quaternion")
-        return self.shape[0]
-
-    def __getitem__(self, key: Any) -> DualQuaternion:
-        """Index the batch axes; the component axis is never indexed."""
-        if not self.shape:
-            raise IndexError(
-                "a single dual quaternion cannot be indexed; use .real, .dual or .array"
-            )
-        key = key if isinstance(key, tuple) else (key,)
-        consumed = sum(_indexed_axes(k) for k in key)
-        if consumed > len(self.shape):
-            raise IndexError(
-                f"too many indices for a dual quaternion batch of shape {self.shape}: "
-                f"{consumed} axes indexed"
-            )
-        full = key + ((slice(None),) if any(k is Ellipsis for k in key) else (Ellipsis,))
-        return DualQuaternion._wrap(self._dq[full].copy())
-
-    def __iter__(self) -> Iterator[DualQuaternion]:
-        count = len(self)  # a single one fails here, at iter(), as a 0-d array does
-        return (self[index] for index in range(count))
-
     def __bool__(self) -> bool:
         """A single motion is true unless all eight numbers are zero; a batch is ambiguous."""
         if self.shape:
@@ -338,19 +307,12 @@ class DualQuaternion(DualQuaternionBase):
         return repr(self)
 
     def __repr__(self) -> str:
-        float64 = self._dq.dtype == np.float64
-        if not self.shape:  # Python that reads back: DualQuaternion(numbers, dtype='float32')
-            numbers = ", ".join(_number(value) for value in self._dq)
-            suffix = "" if float64 else f", dtype='{self._dq.dtype}'"
-            return f"DualQuaternion([{numbers}]{suffix})"
-        suffix = "" if float64 else f", dtype={self._dq.dtype}"
-        flat = self._dq.reshape(-1, 8)
-        if len(flat) > 2 * _BATCH_ITEMS_SHOWN:
-            shown = [*flat[:_BATCH_ITEMS_SHOWN], None, *flat[-_BATCH_ITEMS_SHOWN:]]
-        else:
-            shown = list(flat)
-        items = ["..." if dq is None else _dual_text(dq, _BATCH_DIGITS) for dq in shown]
-        return f"DualQuaternion(shape={self.shape}, [{', '.join(items)}]{suffix})"
+        if self.shape:
+            return self._batch_repr(_dual_text)
+        # Python that reads back: DualQuaternion([numbers], dtype='float32')
+        numbers = ", ".join(_number(value) for value in self._dq)
+        suffix = "" if self._dq.dtype == np.float64 else f", dtype='{self._dq.dtype}'"
+        return f"DualQuaternion([{numbers}]{suffix})"
 
     # ---------------------------------------------------------------- algebra
 
@@ -369,14 +331,8 @@ class DualQuaternion(DualQuaternionBase):
     def __eq__(self, other: object) -> Any:
         if not isinstance(other, DualQuaternion):
             return NotImplemented
-        equal = np.all(_broadcast_op(np.equal, self._dq, other._dq), axis=-1)
+        equal = np.all(self._broadcast(np.equal, self._dq, other._dq), axis=-1)
         return bool(equal) if equal.ndim == 0 else equal
-
-    def __ne__(self, other: object) -> Any:
-        equal = self.__eq__(other)
-        if equal is NotImplemented:
-            return NotImplemented
-        return not equal if isinstance(equal, bool) else ~equal
 
     def isclose(
         self,
@@ -406,10 +362,7 @@ class DualQuaternion(DualQuaternionBase):
             A bool for single ones, a bool array for batches.
         """
         array = DualQuaternion(other)._dq
-        close = np.isclose(self._dq, array, rtol=rtol, atol=atol).all(axis=-1)
-        if motion:
-            close |= np.isclose(self._dq, -array, rtol=rtol, atol=atol).all(axis=-1)
-        return bool(close) if close.ndim == 0 else close
+        return self._close(array, rtol, atol, either_sign=motion)
 
     def conj(self) -> DualQuaternion:
         """The conjugate of each part, ``r̄ + ε d̄``; see :func:`quaternio.dual.conj`.
@@ -532,12 +485,3 @@ class DualQuaternion(DualQuaternionBase):
 def _dual_text(dq: FloatArray, digits: int | None) -> str:
     """``(r) + ε(d)`` in the quaternion notation, for one dual quaternion of shape (8,)."""
     return f"({format_quaternion(dq[:4], digits)}) + ε({format_quaternion(dq[4:], digits)})"
-
-
-def _broadcast_op(op: np.ufunc, a: FloatArray, b: FloatArray) -> Any:
-    try:
-        return op(a, b)
-    except ValueError:
-        raise ValueError(
-            f"dual quaternion batches of shapes {a.shape[:-1]} and {b.shape[:-1]} do not broadcast"
-        ) from None

@@ -15,7 +15,6 @@ the cost of a C call; every other case comes back to the methods here.
 from __future__ import annotations
 
 import numbers
-from collections.abc import Iterator
 from typing import Any, Literal, SupportsIndex, overload
 
 import numpy as np
@@ -31,6 +30,7 @@ from . import (
     _rotation,
     _symmetry,
 )
+from ._batch import Batch
 from ._gufuncs import QuaternionBase
 from ._notation import format_quaternion, parse_quaternion
 from ._validation import (
@@ -41,9 +41,6 @@ from ._validation import (
     computation_dtype,
     huge_int_as_float,
 )
-
-_BATCH_ITEMS_SHOWN = 3  # a batch repr shows this many quaternions at each end
-_BATCH_DIGITS = 6  # and rounds them, as NumPy's array repr does
 
 
 def _real(value: object) -> Any:
@@ -91,7 +88,7 @@ def _scalar_or_array(array: FloatArray) -> float | FloatArray:
     return float(array) if array.ndim == 0 else _frozen(array)
 
 
-class Quaternion(QuaternionBase):
+class Quaternion(QuaternionBase, Batch["Quaternion"]):
     """One quaternion ``w + xi + yj + zk``, or a batch of them, immutable.
 
     Conventions are those of the module functions: scalar first ``(w, x, y, z)``,
@@ -134,6 +131,18 @@ class Quaternion(QuaternionBase):
     __slots__ = ()
     __array_ufunc__ = None  # NumPy operators defer to ours instead of unpacking us
     __hash__ = None  # type: ignore[assignment]  # compares element-wise, like arrays
+
+    # Batch (the shape, len, indexing, iteration, np.asarray, != and a batch's repr).
+    _NAME = "Quaternion"
+    _NOUN = "quaternion"
+    _PARTS = ".w, .x, .y, .z or .array"
+
+    @property
+    def _items(self) -> FloatArray:
+        return self._q
+
+    def _result(self, array: FloatArray) -> Quaternion:
+        return Quaternion._wrap(array)
 
     @overload
     def __init__(
@@ -476,11 +485,6 @@ class Quaternion(QuaternionBase):
         return self._q
 
     @property
-    def shape(self) -> tuple[int, ...]:
-        """The batch shape: ``()`` for a single quaternion."""
-        return self._q.shape[:-1]
-
-    @property
     def w(self) -> float | FloatArray:
         """The scalar part; a float for a single quaternion."""
         return _scalar_or_array(self._q[..., 0])
@@ -510,39 +514,6 @@ class Quaternion(QuaternionBase):
         """The vector (imaginary) part ``u`` of ``(s, u)``, shape ``(..., 3)``."""
         return self._q[..., 1:]
 
-    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> FloatArray:
-        if dtype is None or np.dtype(dtype) == self._q.dtype:
-            return self._q.copy() if copy else self._q
-        if copy is False:
-            raise ValueError(
-                f"cannot give a {np.dtype(dtype)} view of a {self._q.dtype} Quaternion"
-            )
-        result: FloatArray = self._q.astype(dtype)
-        return result
-
-    def __len__(self) -> int:
-        if not self.shape:
-            raise TypeError("len() of a single quaternion")
-        return self.shape[0]
-
-    def __getitem__(self, key: Any) -> Quaternion:
-        """Index the batch axes; the component axis is never indexed."""
-        if not self.shape:
-            raise IndexError("a single quaternion cannot be indexed; use .w, .x, .y, .z or .array")
-        key = key if isinstance(key, tuple) else (key,)
-        consumed = sum(_indexed_axes(k) for k in key)
-        if consumed > len(self.shape):
-            raise IndexError(
-                f"too many indices for a quaternion batch of shape {self.shape}: "
-                f"{consumed} axes indexed"
-            )
-        full = key + ((slice(None),) if any(k is Ellipsis for k in key) else (Ellipsis,))
-        return Quaternion._wrap(self._q[full].copy())
-
-    def __iter__(self) -> Iterator[Quaternion]:
-        count = len(self)  # a single quaternion fails here, at iter(), as a 0-d array does
-        return (self[index] for index in range(count))
-
     # ---------------------------------------------------------------- text
 
     def __str__(self) -> str:
@@ -551,16 +522,10 @@ class Quaternion(QuaternionBase):
         return repr(self)
 
     def __repr__(self) -> str:
+        if self.shape:
+            return self._batch_repr(format_quaternion)
         suffix = "" if self._q.dtype == np.float64 else f", dtype={self._q.dtype}"
-        if not self.shape:
-            return f"Quaternion({format_quaternion(self._q)}{suffix})"
-        flat = self._q.reshape(-1, 4)
-        if len(flat) > 2 * _BATCH_ITEMS_SHOWN:
-            shown = [*flat[:_BATCH_ITEMS_SHOWN], None, *flat[-_BATCH_ITEMS_SHOWN:]]
-        else:
-            shown = list(flat)
-        items = ["..." if q is None else format_quaternion(q, _BATCH_DIGITS) for q in shown]
-        return f"Quaternion(shape={self.shape}, [{', '.join(items)}]{suffix})"
+        return f"Quaternion({format_quaternion(self._q)}{suffix})"
 
     # ---------------------------------------------------------------- algebra
 
@@ -577,7 +542,7 @@ class Quaternion(QuaternionBase):
     def __add__(self, other: object) -> Quaternion:
         array = self._other(other)
         if array is not None:
-            return Quaternion._wrap(_broadcast_op(np.add, self._q, array))
+            return Quaternion._wrap(self._broadcast(np.add, self._q, array))
         if (real := _real(other)) is not None:
             return self._with_real_part(np.add, real)
         return NotImplemented
@@ -588,7 +553,7 @@ class Quaternion(QuaternionBase):
     def __sub__(self, other: object) -> Quaternion:
         array = self._other(other)
         if array is not None:
-            return Quaternion._wrap(_broadcast_op(np.subtract, self._q, array))
+            return Quaternion._wrap(self._broadcast(np.subtract, self._q, array))
         if (real := _real(other)) is not None:
             return self._with_real_part(np.subtract, real)
         return NotImplemented
@@ -639,19 +604,13 @@ class Quaternion(QuaternionBase):
     def __eq__(self, other: object) -> Any:
         array = self._other(other)
         if array is not None:
-            equal = np.all(_broadcast_op(np.equal, self._q, array), axis=-1)
+            equal = np.all(self._broadcast(np.equal, self._q, array), axis=-1)
         elif (real := _real(other)) is not None:
             # w == real under NumPy's promotion (no rounding of real to our dtype)
             equal = np.equal(self._q[..., 0], real) & np.all(self._q[..., 1:] == 0, axis=-1)
         else:
             return NotImplemented
         return bool(equal) if equal.ndim == 0 else equal
-
-    def __ne__(self, other: object) -> Any:
-        equal = self.__eq__(other)
-        if equal is NotImplemented:
-            return NotImplemented
-        return not equal if isinstance(equal, bool) else ~equal
 
     def __bool__(self) -> bool:
         """A single quaternion is true unless it is zero; a batch is ambiguous, as in NumPy."""
@@ -740,10 +699,7 @@ class Quaternion(QuaternionBase):
         (False, True)
         """
         array = Quaternion(other)._q if not isinstance(other, Quaternion) else other._q
-        close = np.isclose(self._q, array, rtol=rtol, atol=atol).all(axis=-1)
-        if rotation:
-            close |= np.isclose(self._q, -array, rtol=rtol, atol=atol).all(axis=-1)
-        return bool(close) if close.ndim == 0 else close
+        return self._close(array, rtol, atol, either_sign=rotation)
 
     # ---------------------------------------------------------------- rotation
 
@@ -1202,24 +1158,6 @@ def _array_of(other: Quaternion | ArrayLike) -> Any:
     """The array of a Quaternion, or any other operand as it is (the module
     function checks it)."""
     return other._q if isinstance(other, Quaternion) else other
-
-
-def _indexed_axes(key: object) -> int:
-    """How many array axes one entry of an index tuple consumes."""
-    if key is None or key is Ellipsis or isinstance(key, (bool, np.bool_)):
-        return 0  # a scalar bool, like None, adds an axis
-    if isinstance(key, np.ndarray) and key.dtype == np.bool_:
-        return key.ndim
-    return 1
-
-
-def _broadcast_op(op: np.ufunc, a: FloatArray, b: FloatArray) -> Any:
-    try:
-        return op(a, b)
-    except ValueError:
-        raise ValueError(
-            f"quaternion batches of shapes {a.shape[:-1]} and {b.shape[:-1]} do not broadcast"
-        ) from None
 
 
 i = Quaternion(0.0, 1.0, 0.0, 0.0)

@@ -100,8 +100,7 @@ def to_rotation_translation(dq: ArrayLike) -> tuple[FloatArray, FloatArray]:
 
     Parameters
     ----------
-    dq : array_like, shape (..., 8)
-        Dual quaternions ``(r, d)``.
+    {dq}
 
     Returns
     -------
@@ -161,8 +160,7 @@ def conj(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
 
     Parameters
     ----------
-    dq : array_like, shape (..., 8)
-        Dual quaternions ``(r, d)``.
+    {dq}
     {out}
 
     Returns
@@ -187,8 +185,7 @@ def inv(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
 
     Parameters
     ----------
-    dq : array_like, shape (..., 8)
-        Dual quaternions ``(r, d)``.
+    {dq}
     {out}
 
     Returns
@@ -243,8 +240,7 @@ def transform(dq: ArrayLike, points: ArrayLike, *, out: FloatArray | None = None
 
     Parameters
     ----------
-    dq : array_like, shape (..., 8)
-        Dual quaternions ``(r, d)``.
+    {dq}
     points : array_like, shape (..., 3)
         Broadcasts against the motions' batch.
     {out}
@@ -274,8 +270,7 @@ def to_homogeneous(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArra
 
     Parameters
     ----------
-    dq : array_like, shape (..., 8)
-        Dual quaternions ``(r, d)``.
+    {dq}
     {out}
 
     Returns
@@ -344,8 +339,7 @@ def to_exp_coords(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray
 
     Parameters
     ----------
-    dq : array_like, shape (..., 8)
-        Dual quaternions ``(r, d)``.
+    {dq}
     {out}
 
     Returns
@@ -428,8 +422,7 @@ def to_screw(dq: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray, FloatAr
 
     Parameters
     ----------
-    dq : array_like, shape (..., 8)
-        Dual quaternions ``(r, d)``.
+    {dq}
 
     Returns
     -------
@@ -657,8 +650,7 @@ def mean(
 
     Parameters
     ----------
-    dq : array_like, shape (..., 8)
-        Dual quaternions ``(r, d)``.
+    {dq}
     weights : array_like, optional
         Non-negative weights, broadcast against the batch shape of ``dq`` (one
         per motion); equal weights by default.

@@ -1,6 +1,7 @@
 py.install_sources(
   '__init__.py',
   '_algebra.py',
+  '_batch.py',
   '_conversions.py',
   '_docstrings.py',
   '_dual_quaternion.py',
