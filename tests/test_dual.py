@@ -1031,6 +1031,13 @@ def test_blend_with_equal_weights_is_the_screw_midpoint(rng):
     for weights in ([1.0, 1.0], [0.25, 0.25]):
         got = dual.to_homogeneous(dual.blend(dq[keep], weights))
         np.testing.assert_allclose(got, mid, rtol=0, atol=1e-9)
+    # and it is dual.sclerp's midpoint, whatever the signs of the two
+    signs = rng.choice([-1.0, 1.0], (300, 2, 1))
+    blended = dual.blend(dq * signs, [1.0, 1.0])
+    midpoint = dual.sclerp(dq[:, 0], dq[:, 1], 0.5)
+    np.testing.assert_allclose(
+        dual.to_homogeneous(blended), dual.to_homogeneous(midpoint), rtol=0, atol=1e-12
+    )
 
 
 def test_blend_does_not_depend_on_signs_but_the_first(rng):

@@ -10,7 +10,15 @@ from .inputs import BONES
 
 # Dual quaternions are compared up to sign, as quaternions are: dq and −dq are one motion.
 OPS = (
-    Op("dual_mul", qn.dual.mul, ("dq_a", "dq_b"), reads=16, writes=8, quaternion_result=True),
+    Op(
+        "dual_mul",
+        qn.dual.mul,
+        ("dq_a", "dq_b"),
+        reads=16,
+        writes=8,
+        quaternion_result=True,
+        latency=True,
+    ),
     Op(
         "dual_transform",
         qn.dual.transform,
@@ -18,6 +26,7 @@ OPS = (
         reads=11,
         writes=3,
         quaternion_result=False,
+        latency=True,
     ),
     # One motion moving a point cloud: the motion is read once.
     Op(
