@@ -147,7 +147,10 @@ def _slerp_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[An
     # The weights, and the terms of t Ω and (1 − t) Ω whose rounding sin amplifies.
     t = args["t"]
     _, _, ka, kb = twins.slerp_weights(args["p"], args["q"], t)
-    return [(np.abs(ka) + np.abs(kb) + np.abs(t) + np.abs(1 - t) + 1)[..., None]]
+    size = (np.abs(ka) + np.abs(kb) + np.abs(t) + np.abs(1 - t) + 1)[..., None]
+    # From |t| = 2^52 on, 1 − t rounds to −t, and (1 − t) p + t q of p = q may
+    # cancel to exactly 0 (NaN once normalized) or not, by rounding alone.
+    return [np.where(np.abs(t[..., None]) >= 2.0**52, np.inf, size)]
 
 
 def _from_rotvec_bound(args: Mapping[str, Array], results: Sequence[Array]) -> list[Any]:
