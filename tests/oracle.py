@@ -703,13 +703,8 @@ def align_vectors_rssd(a: Any, b: Any, weights: Any) -> Mp:
 
 
 def _motion(dq: Sequence[Mp]) -> tuple[list[Mp], list[Mp]]:
-    r, d = list(dq[:4]), list(dq[4:])
-    n2 = _norm2(r)
-    return _scaled(r, 1 / mpmath.sqrt(n2)), _scaled(_product(d, _conj(r))[1:], 2 / n2)
-
-
-def _dual_of(r: Sequence[Mp], t: Sequence[Mp]) -> list[Mp]:
-    return [*r, *_scaled(_product([mpmath.mpf(0), *t], r), mpmath.mpf(1) / 2)]
+    """The rotation r̂ and the translation of a motion (see the rigid motions below)."""
+    return _dual_unit(dq)[0], _dual_translation(dq)
 
 
 def _dual_product(a: Sequence[Mp], b: Sequence[Mp]) -> list[Mp]:
@@ -731,7 +726,7 @@ def dual_from_exp_coords(xi: Any) -> Mp:
     s = _skew(phi)
     tau = mpmath.matrix([[*s[i], rho[i]] for i in range(3)] + [[0, 0, 0, 0]])
     h = mpmath.expm(tau)
-    return _dual_of(from_rotvec(phi), [h[i, 3] for i in range(3)])
+    return _dual_from_parts(from_rotvec(phi), [h[i, 3] for i in range(3)])
 
 
 def _v_matrix(phi: Sequence[Mp]) -> Any:
@@ -785,7 +780,7 @@ def _from_screw(axis: Sequence[Mp], angle: Mp, pitch: Mp, moment: Sequence[Mp]) 
     p = cross(u, m)
     r = [mpmath.cos(angle / 2), *_scaled(u, mpmath.sin(angle / 2))]
     turned = _sandwich(r, p)
-    return _dual_of(r, [p[i] - turned[i] + pitch * u[i] for i in range(3)])
+    return _dual_from_parts(r, [p[i] - turned[i] + pitch * u[i] for i in range(3)])
 
 
 @at_high_precision
@@ -798,7 +793,7 @@ def dual_from_screw(axis: Any, angle: Any, pitch: Any, moment: Any) -> Mp:
 def dual_sclerp(a: Any, b: Any, t: Any) -> Mp:
     """a (a⁻¹ b)ᵗ: the relative motion a⁻¹ b (its sign with w ≥ 0) on its screw
     (l, θ, d, m), and a times the screw motion (l, t θ, t d, m)."""
-    ua, ub = _dual_of(*_motion(exact(a))), _dual_of(*_motion(exact(b)))
+    ua, ub = _dual_from_parts(*_motion(exact(a))), _dual_from_parts(*_motion(exact(b)))
     inverse = [*_conj(ua[:4]), *_conj(ua[4:])]
     relative = _dual_product(inverse, ub)
     if relative[0] < 0:
@@ -809,18 +804,8 @@ def dual_sclerp(a: Any, b: Any, t: Any) -> Mp:
 
 
 # ---------------------------------------------------------------- dual: blend and mean
-# quaternio.dual.blend and quaternio.dual.mean, as dual_blend and dual_mean. A
-# dual quaternion r + ε d stands for the motion of its unit form r̂ + ε d̂:
-# r̂ = r / ‖r‖, d̂ = d / ‖r‖ less its part along r̂; its translation is the
-# vector part of 2 d̂ r̂⁻¹.
-
-
-def _blend_unit(dq: Sequence[Mp]) -> list[Mp]:
-    r, d = list(dq[:4]), list(dq[4:])
-    n = mpmath.sqrt(_norm2(r))
-    r_hat, d_n = _scaled(r, 1 / n), _scaled(d, 1 / n)
-    along = dot(r_hat, d_n)
-    return [*r_hat, *(c - along * u for c, u in zip(d_n, r_hat, strict=True))]
+# quaternio.dual.blend and quaternio.dual.mean, as dual_blend and dual_mean,
+# with the unit form and translation of the rigid motions below.
 
 
 @at_high_precision
@@ -833,7 +818,8 @@ def dual_blend(dqs: Any, weights: Any) -> Mp:
     for wi, u in zip(w, units, strict=True):
         s = -1 if dot(units[0][:4], u[:4]) < 0 else 1
         total = [t + s * wi * c for t, c in zip(total, u, strict=True)]
-    return _blend_unit(total)
+    r_hat, d_hat = _dual_unit(total)
+    return [*r_hat, *d_hat]
 
 
 @at_high_precision
@@ -845,11 +831,8 @@ def dual_mean(dq: Any, weights: Any) -> Mp:
     m = mean([item[:4] for item in items], weights)
     t = [mpmath.mpf(0)] * 3
     for wi, item in zip(w, items, strict=True):
-        unit = _blend_unit(item)
-        ti = _scaled(_product(unit[4:], _inverse(unit[:4])), 2)[1:]
-        t = [a + wi * b for a, b in zip(t, ti, strict=True)]
-    t = _scaled(t, 1 / mpmath.fsum(w))
-    return [*m, *_scaled(_product([mpmath.mpf(0), *t], m), mpmath.mpf(1) / 2)]
+        t = [a + wi * b for a, b in zip(t, _dual_translation(item), strict=True)]
+    return _dual_from_parts(m, _scaled(t, 1 / mpmath.fsum(w)))
 
 
 # ---------------------------------------------------------------- dual: rigid motions
@@ -893,10 +876,7 @@ def dual_to_rotation_translation(dq: Any) -> tuple[Mp, Mp]:
 @at_high_precision
 def dual_mul(a: Any, b: Any) -> Mp:
     """(a_r + ε a_d)(b_r + ε b_d), ε² = 0."""
-    a, b = exact(a), exact(b)
-    real = _product(a[:4], b[:4])
-    dual = [x + y for x, y in zip(_product(a[:4], b[4:]), _product(a[4:], b[:4]), strict=True)]
-    return [*real, *dual]
+    return _dual_product(exact(a), exact(b))
 
 
 @at_high_precision
