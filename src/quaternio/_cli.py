@@ -155,15 +155,17 @@ def _rotation(args: argparse.Namespace) -> FloatArray | None:
     return None
 
 
-def _from_rotation_matrix(name: str, m: FloatArray) -> FloatArray:
-    """The rotation of a 3x3 matrix, refusing what is not (close to) one."""
+def _from_rotation_matrix(
+    name: str, m: FloatArray, error: type[CommandError] = UsageError
+) -> FloatArray:
+    """The rotation of a 3x3 matrix, refusing (with ``error``) what is not close to one."""
     if not np.isfinite(m).all():
-        raise UsageError(f"{name}: expected finite numbers")
+        raise error(f"{name}: expected finite numbers")
     if np.linalg.det(m) <= 0:
-        raise UsageError(f"{name}: not a rotation matrix (its determinant is ≤ 0)")
+        raise error(f"{name}: not a rotation matrix (its determinant is ≤ 0)")
     departure = float(np.abs(m.T @ m - np.eye(3)).max())
-    if departure > 1e-6:
-        raise UsageError(
+    if departure > 1e-3:  # printed matrices round their entries: take the nearest rotation
+        raise error(
             f"{name}: not a rotation matrix (MᵀM differs from the identity by {departure:.3g})"
         )
     return _conversions.from_matrix(m)
@@ -228,7 +230,10 @@ def _representation(name: str, option: str) -> tuple[str, str | None]:
     if name.startswith("euler:"):
         seq = name[len("euler:") :]
         try:
-            _euler.from_euler(seq, np.zeros(len(seq)))
+            if option == "--to":
+                _euler.to_euler(np.array([1.0, 0.0, 0.0, 0.0]), seq)
+            else:
+                _euler.from_euler(seq, np.zeros(len(seq)))
         except ValueError as error:
             raise UsageError(f"argument {option}: {error}") from None
         return "euler", seq
@@ -258,7 +263,7 @@ def _to_quaternions(
         return _conversions.from_mrp(rows)
     if kind == "euler":
         assert seq is not None
-        return _euler.from_euler(seq, rows, degrees=degrees)
+        return _euler.from_euler(seq, rows[:, 0] if len(seq) == 1 else rows, degrees=degrees)
     if kind == "matrix":
         matrices = rows.reshape(-1, 3, 3)
     else:
@@ -271,7 +276,10 @@ def _to_quaternions(
                 )
         matrices = h[:, :3, :3]
     return np.array(
-        [_from_rotation_matrix(place, m) for m, place in zip(matrices, where, strict=True)]
+        [
+            _from_rotation_matrix(place, m, DataError)
+            for m, place in zip(matrices, where, strict=True)
+        ]
     )
 
 
@@ -683,3 +691,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)
         return 130
+    except Exception as error:  # a bug of ours: still one line, the traceback on request
+        if args.debug:
+            raise
+        print(
+            f"{PROG}: error: internal error ({type(error).__name__}: {error});"
+            " rerun with --debug for the traceback",
+            file=sys.stderr,
+        )
+        return 1
