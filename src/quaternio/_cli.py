@@ -57,7 +57,7 @@ def _parser(name: str, subparsers: Any, help: str, description: str, examples: s
     return subparsers.add_parser(
         name,
         help=help,
-        description=description,
+        description=textwrap.fill(description, 79),
         epilog=_examples(examples),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -89,9 +89,9 @@ def _add_rotation(parser: argparse.ArgumentParser, *, required: bool) -> None:
     choice.add_argument(
         "--euler",
         nargs="+",
-        metavar="SEQ A",
-        help="Euler angles: a sequence such as ZYX (intrinsic) or xyz (extrinsic),"
-        " then one angle per axis",
+        metavar="VALUE",
+        help="Euler angles: a sequence, then one angle per axis, e.g. --euler ZYX 30 10 0"
+        " (upper case intrinsic, lower case extrinsic)",
     )
     choice.add_argument(
         "--rotvec",
@@ -104,7 +104,7 @@ def _add_rotation(parser: argparse.ArgumentParser, *, required: bool) -> None:
         "--matrix",
         nargs=9,
         type=float,
-        metavar="M",
+        metavar=tuple(f"M{row}{column}" for row in (1, 2, 3) for column in (1, 2, 3)),
         help="a 3x3 rotation matrix, nine numbers row by row",
     )
     group.add_argument("--angle", type=float, metavar="A", help="the angle about --axis")
