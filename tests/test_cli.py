@@ -11,8 +11,10 @@ from __future__ import annotations
 import json
 import math
 import re
+import shlex
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -392,6 +394,18 @@ def test_gimbal_lock_is_a_one_line_warning_and_the_result() -> None:
             "standard input, line 3: expected a number, got 'zero'",
         ),
         (
+            ["--from", "quat", "--to", "xyzw"],
+            "1 0 0 0\n0.5 nan 0.5 0.5\n",
+            1,
+            "standard input, line 2: expected finite numbers, got '0.5 nan 0.5 0.5'",
+        ),
+        (
+            ["--from", "euler:ZYX", "--to", "quat", "--degrees", "90", "1e999", "0"],
+            "",
+            1,
+            "the arguments: expected finite numbers",
+        ),
+        (
             ["--from", "quat", "--to", "xyzw", "1", "2"],
             "",
             1,
@@ -427,3 +441,33 @@ def test_convert_errors_name_the_row(args: list[str], stdin: str, status: int, w
     result = run("convert", *args, stdin=stdin)
     assert result.returncode == status
     assert words in error_line(result)
+
+
+# ---------------------------------------------------------------- docs/cli.md
+
+DOCS = Path(__file__).resolve().parent.parent / "docs" / "cli.md"
+_NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+
+
+def _console_examples() -> list[tuple[list[str], str]]:
+    """The ``$ quaternio explain|convert ...`` commands of docs/cli.md and the output shown."""
+    examples = []
+    for block in re.findall(r"```console\n(.*?)```", DOCS.read_text(encoding="utf-8"), re.DOTALL):
+        for command_line, shown in re.findall(r"^\$ (.*)\n((?:(?!\$ ).*\n)*)", block, re.M):
+            args = shlex.split(command_line)
+            if args[0] == "quaternio" and args[1] in {"explain", "convert"}:
+                examples.append((args[1:], shown))
+    return examples
+
+
+def test_the_docs_page_shows_what_explain_and_convert_print() -> None:
+    examples = _console_examples()
+    assert len(examples) >= 4
+    for args, shown in examples:
+        result = run(*args)
+        assert result.returncode == 0, (args, result.stderr)
+        # The words exactly; the numbers to rounding (another libm may differ in a last digit).
+        assert _NUMBER.sub("#", result.stdout) == _NUMBER.sub("#", shown), args
+        got = [float(x) for x in _NUMBER.findall(result.stdout)]
+        expected = [float(x) for x in _NUMBER.findall(shown)]
+        assert_allclose(got, expected, rtol=1e-14, atol=1e-15, err_msg=" ".join(args))

@@ -15,6 +15,7 @@ traceback only with ``--debug``.
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import math
 import os
@@ -317,53 +318,49 @@ def _rows_of(values: list[str], stdin: TextIO, source: str) -> Iterator[tuple[st
             yield f"{source}, line {number}", line.strip()
 
 
-def _parsed(place: str, text: str) -> tuple[float, float, float, float]:
-    try:
-        return parse_quaternion(text)
-    except ValueError as error:
-        raise DataError(f"{place}: {error}") from None
-
-
-def _is_number(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
+def _numbers(place: str, text: str, kind: str, size: int) -> list[float]:
+    """The numbers of one row, which must be ``size`` finite ones (``kind``: the REP's name)."""
+    if kind == "text":
+        try:
+            numbers = list(parse_quaternion(text))
+        except ValueError as error:
+            raise DataError(f"{place}: {error}") from None
+    else:
+        fields = _split(text)
+        if len(fields) != size:
+            raise DataError(f"{place}: {kind} takes {size} numbers, got {len(fields)}")
+        numbers = []
+        for field in fields:
+            try:
+                numbers.append(float(field))
+            except ValueError:
+                raise DataError(f"{place}: expected a number, got {field!r}") from None
+    if not all(map(math.isfinite, numbers)):
+        raise DataError(f"{place}: expected finite numbers, got {text!r}")
+    return numbers
 
 
 def _convert(args: argparse.Namespace) -> int:
     source_kind, source_seq = _representation(args.source, "--from")
     target_kind, target_seq = _representation(args.target, "--to")
+    size = 4 if source_kind == "text" else _row_size(source_kind, source_seq)
     rows = _rows_of(args.values, sys.stdin, "standard input")
-    while True:
-        batch = [row for _, row in zip(range(4096), rows)]  # noqa: B905 (an iterator, any length)
+    while True:  # in batches, so that standard input of any length streams
+        batch = list(itertools.islice(rows, 4096))
         if not batch:
             return 0
         where = [place for place, _ in batch]
+        numbers = np.array([_numbers(place, text, args.source, size) for place, text in batch])
         if source_kind == "text":
-            q = np.array([_parsed(place, text) for place, text in batch])
+            q = numbers
         else:
-            size = _row_size(source_kind, source_seq)
-            numbers = []
-            for place, text in batch:
-                fields = _split(text)
-                if len(fields) != size:
-                    raise DataError(
-                        f"{place}: {args.source} takes {size} numbers, got {len(fields)}"
-                    )
-                try:
-                    numbers.append([float(f) for f in fields])
-                except ValueError:
-                    bad = next(f for f in fields if not _is_number(f))
-                    raise DataError(f"{place}: expected a number, got {bad!r}") from None
-            q = _to_quaternions(source_kind, source_seq, np.array(numbers), args.degrees, where)
+            q = _to_quaternions(source_kind, source_seq, numbers, args.degrees, where)
         if target_kind == "text":
-            for item in q:
-                print(format_quaternion(item))
+            lines = [format_quaternion(item) for item in q]
         else:
-            for item in _from_quaternions(target_kind, target_seq, q, args.degrees):
-                print(" ".join(repr(float(v)) for v in item))
+            converted = _from_quaternions(target_kind, target_seq, q, args.degrees)
+            lines = [" ".join(repr(float(v)) for v in item) for item in converted]
+        print("\n".join(lines))
 
 
 # ---------------------------------------------------------------- transform, render, demo
