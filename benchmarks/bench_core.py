@@ -30,6 +30,11 @@ One process prints, in order:
    half of ``--threads-n`` items against one thread rotating both halves.
 7. **Import**: what ``import quaternio`` adds to ``import numpy``, from
    ``python -X importtime`` in fresh interpreters.
+8. **The command on a file**: ``quaternio transform`` of a ``--file-n``-point float64
+   ``.npy`` (streamed in chunks), beside a script that loads the whole file, rotates
+   it with ``qn.rotate`` (and with SciPy's ``Rotation.apply``) and saves it, and a
+   plain copy of the file (the floor); fresh interpreters, median wall time and the
+   peak resident memory of each.
 
 How it measures (``harness.py`` says each in full):
 
@@ -77,6 +82,7 @@ DEFAULTS = SimpleNamespace(
     latency_target_s=0.02,
     slow=False,
     imports=21,
+    file_n=10**7,
 )
 QUICK = SimpleNamespace(
     n=500,
@@ -86,6 +92,7 @@ QUICK = SimpleNamespace(
     latency_target_s=2e-4,
     slow=True,
     imports=3,
+    file_n=10**4,
 )
 CACHE_N = 10**4  # items of the arithmetic-alone section, at most
 
@@ -129,6 +136,12 @@ def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
         "--threads-n", type=int, help=f"items in the two-thread run (default {d.threads_n:_})"
     )
     parser.add_argument(
+        "--file-n",
+        type=int,
+        help="points of the .npy file that `quaternio transform` rotates "
+        f"(default {d.file_n:_}; 0 leaves the section out)",
+    )
+    parser.add_argument(
         "--slow",
         action="store_true",
         default=None,
@@ -137,12 +150,12 @@ def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
     )
     args = parser.parse_args(argv)
     preset = QUICK if args.quick else DEFAULTS
-    for name in ("n", "repeat", "dask_n", "threads_n", "slow"):
+    for name in ("n", "repeat", "dask_n", "threads_n", "slow", "file_n"):
         if getattr(args, name) is None:
             setattr(args, name, getattr(preset, name))
     args.latency_target_s = preset.latency_target_s
     args.imports = preset.imports
-    for name, least in (("n", 1), ("repeat", 1), ("dask_n", 1), ("threads_n", 2)):
+    for name, least in (("n", 1), ("repeat", 1), ("dask_n", 1), ("threads_n", 2), ("file_n", 0)):
         if getattr(args, name) < least:
             parser.error(f"--{name.replace('_', '-')} must be at least {least}")
     args.dtypes = [
@@ -158,6 +171,7 @@ class Results:
     throughput: list[Row]
     latency: list[Row]
     scaling: list[sections.Scaling]
+    files: list[sections.FileRun]
 
     @property
     def disagreements(self) -> list[Row]:
@@ -177,7 +191,8 @@ def main(argv: Sequence[str] | None = None) -> Results:
     sections.statements(report, args.repeat, args.latency_target_s)
     scaling = sections.threads(report, args.dtypes[0], args.dask_n, args.threads_n, args.repeat)
     sections.imports(report, args.imports)
-    results = Results(throughput_rows, latency_rows, scaling)
+    file_runs = sections.files(report, args.file_n, args.repeat) if args.file_n else []
+    results = Results(throughput_rows, latency_rows, scaling, file_runs)
     sections.disagreements(report, results.disagreements)
     return results
 

@@ -16,6 +16,8 @@ import platform
 import statistics
 import subprocess
 import sys
+import tempfile
+import time
 import timeit
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
@@ -366,3 +368,98 @@ def imports(report: Report, runs: int) -> None:
             f"{quaternio_s * 1e3:.1f} ms"
         ]
     )
+
+
+# ---------------------------------------------------------------- the command on a file
+
+# Each a fresh interpreter reading IN and writing OUT (.npy of (n, 3) float64 points),
+# so that start-up and file I/O are in every row alike. The copy is the floor: the
+# same bytes read and written, no arithmetic.
+AXIS, ANGLE = (1.0, 2.0, 3.0), 0.7
+_SCRIPTS = {
+    "copy the file (the floor)": "import shutil, sys; shutil.copyfile(sys.argv[1], sys.argv[2])",
+    "np.load, qn.rotate, np.save": (
+        "import sys, numpy as np, quaternio as qn; "
+        f"q = qn.from_axis_angle({AXIS}, {ANGLE}); "
+        "np.save(sys.argv[2], qn.rotate(q, np.load(sys.argv[1])))"
+    ),
+    "np.load, SciPy Rotation.apply, np.save": (
+        "import sys, numpy as np; from scipy.spatial.transform import Rotation; "
+        f"r = Rotation.from_rotvec(np.multiply({AXIS}, {ANGLE} / np.linalg.norm({AXIS}))); "
+        "np.save(sys.argv[2], r.apply(np.load(sys.argv[1])))"
+    ),
+}
+
+
+@dataclass(frozen=True)
+class FileRun:
+    """One way of rotating the points of a file: median wall time and peak RSS."""
+
+    label: str
+    seconds: float
+    peak_mib: float
+
+
+def _timed_process(command: list[str]) -> tuple[float, float]:
+    """Wall seconds and peak resident MiB of one child process."""
+    start = time.perf_counter()
+    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _, status, usage = os.wait4(child.pid, 0)
+    seconds = time.perf_counter() - start
+    if status != 0:
+        raise RuntimeError(
+            f"{command} failed: {child.stderr.read().decode() if child.stderr else ''}"
+        )
+    return seconds, usage.ru_maxrss / 1024  # KiB on Linux
+
+
+def file_transform(points: int, repeat: int, folder: str) -> list[FileRun]:
+    """``quaternio transform`` of a ``points``-point .npy file beside the same in a script."""
+    rng = np.random.default_rng(SEED)
+    source, target = os.path.join(folder, "in.npy"), os.path.join(folder, "out.npy")
+    np.save(source, rng.standard_normal((points, 3)))
+    command = os.path.join(os.path.dirname(sys.executable), "quaternio")
+    axis = [str(a) for a in AXIS]
+    commands = {
+        "quaternio transform (streamed)": [
+            command,
+            "transform",
+            source,
+            target,
+            "--axis",
+            *axis,
+            "--angle",
+            str(ANGLE),
+            "--force",
+        ],
+    }
+    for label, script in _SCRIPTS.items():
+        if "scipy" in script and optional("scipy") is None:
+            continue
+        commands[label] = [sys.executable, "-c", script, source, target]
+    samples: dict[str, list[tuple[float, float]]] = {label: [] for label in commands}
+    for _ in range(min(repeat, 7)):  # each round starts four interpreters
+        for label, argv in commands.items():
+            samples[label].append(_timed_process(argv))
+    return [
+        FileRun(label, statistics.median(s for s, _ in runs), max(m for _, m in runs))
+        for label, runs in samples.items()
+    ]
+
+
+def files(report: Report, points: int, repeat: int) -> list[FileRun]:
+    """The file section, printed: each way's time, × the copy, and its peak memory."""
+    report.heading(f"The command on a file: rotate {points:_} float64 points of a .npy")
+    with tempfile.TemporaryDirectory() as folder:
+        runs = file_transform(points, repeat, folder)
+    floor = runs[0].seconds if runs[0].label.startswith("copy") else math.nan
+    megabytes = points * 24 / 1e6
+    report.lines(
+        [f"{megabytes:.0f} MB in, {megabytes:.0f} MB out; fresh interpreters, median wall time"]
+        + [
+            f"{r.label}: {r.seconds * 1e3:.0f} ms, {r.seconds / floor:.2f}× the copy, "
+            f"peak RSS {r.peak_mib:.0f} MiB"
+            for r in sorted(runs, key=lambda r: not r.label.startswith("copy"))
+        ]
+    )
+    return runs

@@ -26,7 +26,20 @@ PUBLIC = {*qn.__all__, *(f"dual.{name}" for name in qn.dual.__all__)}
 
 BENCHMARKS = Path(__file__).resolve().parent.parent / "benchmarks"
 # Tiny sizes, and every dtype and code path (--quick also times the slow peer calls).
-ARGV = ["--quick", "--n", "200", "--repeat", "1", "--dask-n", "4000", "--threads-n", "400"]
+# The file section (interpreters started, a file written) only where a test asks for it.
+ARGV = [
+    "--quick",
+    "--n",
+    "200",
+    "--repeat",
+    "1",
+    "--dask-n",
+    "4000",
+    "--threads-n",
+    "400",
+    "--file-n",
+    "0",
+]
 # The modules that make each optional library; a run hides some of them.
 MODULES = {
     "scipy": ["scipy", "scipy.spatial", "scipy.spatial.transform"],
@@ -113,14 +126,17 @@ def test_quick_run_times_every_cell(
     bench = load()
     ops = set(bench.OP_NAMES)
     latency_ops = {op.name for op in bench.OPS if op.latency}
-    results = bench.main(ARGV)
+    results = bench.main([*ARGV, "--file-n", "1000"])
     out = capsys.readouterr().out
     assert not results.disagreements, out
+    labels = [run.label for run in results.files]
+    assert labels[:2] == ["quaternio transform (streamed)", "copy the file (the floor)"]
+    assert all(run.seconds > 0 and run.peak_mib > 0 for run in results.files)
     _check_cells(bench, results.throughput, ops, {"float64", "float32"})
     _check_cells(bench, results.latency, latency_ops, {"float64"})
     assert len(results.scaling) == (2 if bench.sections.dask is not None else 1)
     assert all(s.one_s > 0 and s.two_s > 0 for s in results.scaling)
-    for heading in ("Throughput", "Latency", "Threads", "NumPy", "thread pool"):
+    for heading in ("Throughput", "Latency", "Threads", "NumPy", "thread pool", "on a file"):
         assert heading in out
 
 
