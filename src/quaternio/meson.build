@@ -65,3 +65,6 @@ py.extension_module(
   install: true,
   subdir: 'quaternio',
 )
+
+# The model `quaternio render` draws when it is given none (made by data/make_airplane.py).
+py.install_sources('data/airplane.npz', subdir: 'quaternio/data')
