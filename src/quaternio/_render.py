@@ -32,7 +32,6 @@ from ._rotation import identity, rotate, slerp
 if TYPE_CHECKING:
     from matplotlib.artist import Artist
     from matplotlib.figure import Figure
-    from mpl_toolkits.mplot3d.axes3d import Axes3D  # type: ignore[import-untyped]
 
 FloatArray = npt.NDArray[np.floating[Any]]
 IntArray = npt.NDArray[np.integer[Any]]
@@ -209,13 +208,13 @@ def _figure(size: tuple[int, int]) -> Figure:
     return figure
 
 
-def _stage(figure: Figure, scene: _Scene, *, animated: bool) -> Axes3D:
+def _stage(figure: Figure, scene: _Scene, *, animated: bool) -> Any:
     """Draw what stays on ``figure``: the axes, the model's rotation axis, legend and title."""
     from matplotlib.colors import to_rgba
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
     from matplotlib.ticker import MaxNLocator
-    from mpl_toolkits.mplot3d.axes3d import Axes3D
+    from mpl_toolkits.mplot3d.axes3d import Axes3D  # type: ignore[import-untyped]
 
     figure.clear()
     ax = figure.add_axes((0.0, 0.07, 1.0, 0.79), projection="3d")
@@ -267,7 +266,7 @@ def _stage(figure: Figure, scene: _Scene, *, animated: bool) -> Axes3D:
     return ax
 
 
-def _place(ax: Axes3D, scene: _Scene, t: float) -> list[Artist]:
+def _place(ax: Any, scene: _Scene, t: float) -> list[Artist]:
     """Draw the model before and after the part ``t`` of the turn; return what was drawn."""
     from matplotlib.colors import LightSource, to_rgba
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # type: ignore[import-untyped]
