@@ -69,14 +69,14 @@ def _model_area(pixels: Pixels) -> Pixels:
     return pixels[int(0.15 * height) : int(0.92 * height)]
 
 
-def _check_picture(pixels: Pixels, size: tuple[int, int]) -> None:
+def _check_picture(pixels: Pixels, size: tuple[int, int], after: float = 0.01) -> None:
     width, height = size
     assert pixels.shape == (height, width, 3)
     colours = np.unique(pixels.reshape(-1, 3), axis=0)
     assert len(colours) > 50, "a drawing with shading has many colours"
     background = (pixels >= 250).all(axis=-1)
     assert 0.05 < 1 - background.mean() < 0.95
-    assert _after(_model_area(pixels)).mean() > 0.01, "the model after the rotation is drawn"
+    assert _after(_model_area(pixels)).mean() > after, "the model after the rotation is drawn"
 
 
 def _draw(tmp: Path, name: str, *args: str) -> Path:
@@ -259,8 +259,16 @@ def test_a_point_cloud_is_drawn(tmp_path: Path, rng: np.random.Generator) -> Non
         "240",
     )
     assert result.returncode == 0, result.stderr
-    _check_picture(_read(target), (320, 240))
+    _check_picture(_read(target), (320, 240), after=0.003)  # points cover less than triangles
     assert _path(_read(target)).any()
+    # A bad input file leaves an earlier picture as it was, even with --force, and no temporary.
+    (tmp_path / "bad.npy").write_bytes(b"not an array")
+    before = target.read_bytes()
+    result = run("render", str(tmp_path / "bad.npy"), *QUARTER_TURN, "-o", str(target), "--force")
+    assert result.returncode == 1
+    assert "bad.npy" in error_line(result)
+    assert target.read_bytes() == before
+    assert sorted(os.listdir(tmp_path)) == ["bad.npy", "cloud.npy", "cloud.png"]
 
 
 # ---------------------------------------------------------------- the shipped model
