@@ -114,15 +114,16 @@ def test_a_turn_and_the_identity_give_different_pictures(pictures: dict[str, Pat
     assert not _path(identity).any()
 
 
-def test_the_identity_hides_nothing_behind_the_model(pictures: dict[str, Path]) -> None:
-    # With no turn, "after" covers "before" exactly: the grey of "before" shows
-    # through nowhere, so the pixels that differ from the picture of the turn
-    # (outside the title) are where the turned model or its path are, or where
-    # the model stood (it is grey there in the picture of the turn).
+def test_a_turn_changes_only_the_model_the_axis_and_the_path(pictures: dict[str, Path]) -> None:
+    # Both pictures have the same view and box, and "before" in the same place; the
+    # identity's "after" covers its "before". So below the title they differ only
+    # where the model is after either rotation (blue in one of them), on the path
+    # (red) and on the axis (dark): nothing else may move.
     turn, identity = (_model_area(_read(pictures[name])) for name in ("turn", "identity"))
-    differ = (turn.astype(int) - identity).__abs__().max(axis=-1) > 40
+    differ = np.abs(turn.astype(int) - identity).max(axis=-1) > 40
     explained = _after(turn) | _after(identity) | _path(turn) | (turn.min(axis=-1) < 80)
     assert differ.mean() > 0.01
+    # Anti-aliased edges reach a pixel or two beyond the masks.
     assert (differ & ~_dilated(explained, 3)).mean() < 0.002
 
 
