@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import os
 import runpy
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 
@@ -26,7 +27,12 @@ import quaternio as qn
 from quaternio import _files, _render
 
 Image = pytest.importorskip("PIL.Image")  # comes with matplotlib, the 'viz' extra
-pytest.importorskip("matplotlib")
+with warnings.catch_warnings():
+    # matplotlib 3.9.0, the oldest supported, calls pyparsing functions that its newer
+    # releases deprecate, once, when matplotlib is imported (the tests make warnings errors).
+    warnings.simplefilter("ignore", DeprecationWarning)
+    pytest.importorskip("matplotlib.figure")
+    pytest.importorskip("matplotlib.backends.backend_agg")
 
 Pixels = npt.NDArray[np.uint8]
 Mask = npt.NDArray[np.bool_]
