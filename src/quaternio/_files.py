@@ -9,8 +9,16 @@ temporary file behind.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
+import importlib
+import io
+import itertools
+import json
 import os
+import struct
+import sys
 import tempfile
+import warnings
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
@@ -18,7 +26,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from ._errors import CommandError, UsageError
+from ._errors import CommandError, DataError, MissingExtraError, UsageError
 
 FloatArray = npt.NDArray[np.floating[Any]]
 
@@ -72,12 +80,78 @@ def replacing(target: Path, *, force: bool, source: Path | None = None) -> Itera
 # Points read, transformed and written at a time: 6 MiB of float64 coordinates.
 CHUNK_POINTS = 1 << 18
 
+IntArray = npt.NDArray[np.integer[Any]]
+Motion = Callable[[FloatArray], FloatArray]
+
+# ---------------------------------------------------------------- the formats
+
+# The families of formats; a file is transformed into another of its family.
+NPY, CSV, MESH = "npy", "csv", "mesh"
+FAMILIES = {
+    ".npy": NPY,
+    ".csv": CSV,
+    ".ply": MESH,
+    ".obj": MESH,
+    ".stl": MESH,
+    ".off": MESH,
+    ".glb": MESH,
+    ".gltf": MESH,
+}
+
+
+def _extension(path: Path, role: str) -> str:
+    """The lower-case extension of ``path``, refusing one no format has."""
+    extension = path.suffix.lower()
+    if extension not in FAMILIES:
+        known = ", ".join(FAMILIES)
+        got = f"{extension!r}" if extension else "none"
+        raise UsageError(f"{path}: unsupported {role} extension {got}; expected one of {known}")
+    return extension
+
+
+def _check_readable(source: Path) -> int:
+    """The size of ``source``, refusing a missing, unreadable or empty file."""
+    if not source.exists():
+        raise CommandError(f"{source}: no such file")
+    if source.is_dir():
+        raise CommandError(f"{source}: is a folder, not a file")
+    if not os.access(source, os.R_OK):
+        raise CommandError(f"{source}: cannot be read (permission denied)")
+    size = source.stat().st_size
+    if size == 0:
+        raise DataError(f"{source}: is empty")
+    return size
+
+
+@contextlib.contextmanager
+def _progress(total: int, unit: str) -> Iterator[Callable[[int], None]]:
+    """A progress bar on a terminal's standard error (tqdm, if installed) for long runs.
+
+    Nothing is shown when standard error is not a terminal or tqdm is missing,
+    and nothing for a run that ends within a second (tqdm's ``delay``).
+    """
+    bar: Any = None
+    if sys.stderr.isatty():
+        try:
+            tqdm: Any = importlib.import_module("tqdm")
+        except ImportError:
+            pass
+        else:
+            bar = tqdm.tqdm(
+                total=total, unit=unit, unit_scale=True, delay=1.0, leave=False, file=sys.stderr
+            )
+    try:
+        yield (lambda done: None) if bar is None else bar.update
+    finally:
+        if bar is not None:
+            bar.close()
+
 
 def transform_file(
     source: Path,
     target: Path,
-    points: Callable[[FloatArray], FloatArray],
-    directions: Callable[[FloatArray], FloatArray],
+    points: Motion,
+    directions: Motion,
     *,
     force: bool,
     chunk_points: int = CHUNK_POINTS,
@@ -86,6 +160,669 @@ def transform_file(
 
     Normals and other directions go through ``directions``; everything else in the
     file (faces, colours, other properties, a CSV header) is kept. The format is
-    that of each file's extension. Returns the number of points.
+    that of each file's extension (case-insensitive): ``.npy``, ``.csv``, or a mesh
+    (``.ply``, ``.obj``, ``.stl``, ``.off``, ``.glb``, ``.gltf``, through trimesh).
+    A ``.npy`` or ``.csv`` is streamed ``chunk_points`` points at a time, so memory
+    stays bounded by the chunk, not the file; a mesh is read whole. A mesh may be
+    written in another mesh format (what the target format cannot hold is lost);
+    a point file only in its own format. Nothing is written if anything is wrong:
+    ``target`` is replaced atomically (``replacing``). Returns the number of points.
+
+    Raises UsageError for an unsupported extension or a change of family,
+    CommandError for a missing or unreadable input or an existing output without
+    ``force``, DataError for a file whose content is not what its format says,
+    MissingExtraError where a mesh format needs trimesh.
     """
-    raise NotImplementedError
+    source, target = Path(source), Path(target)
+    kind = _extension(source, "input")
+    written = _extension(target, "output")
+    if FAMILIES[kind] != FAMILIES[written]:
+        raise UsageError(
+            f"{target}: cannot write a {written} file from a {kind} file; the output's"
+            " format must be the input's"
+            + (" (any mesh format to any other)" if FAMILIES[kind] == MESH else "")
+        )
+    size = _check_readable(source)
+    if FAMILIES[kind] == NPY:
+        layout = _npy_layout(source, size)
+        with replacing(target, force=force, source=source) as temporary:
+            _transform_npy(source, temporary, layout, points, chunk_points)
+        return layout.count
+    if FAMILIES[kind] == CSV:
+        with replacing(target, force=force, source=source) as temporary:
+            return _transform_csv(source, temporary, size, points, chunk_points)
+    model = _load_mesh(source, kind, size)
+    with replacing(target, force=force, source=source) as temporary:
+        count = _move_model(model, points, directions)
+        _save_mesh(model, temporary, written)
+    return count
+
+
+def read_model(source: Path) -> tuple[FloatArray, IntArray | None]:
+    """The points of a ``.npy``, ``.csv`` or mesh file, shape ``(n, 3)`` float64, and its faces.
+
+    The faces are an ``(m, 3)`` array of indices into the points for a mesh
+    (a glTF scene's meshes placed where its nodes put them, one set of points),
+    and None for a point file or a mesh of points only. The checks and the
+    errors are those of ``transform_file``.
+    """
+    source = Path(source)
+    kind = _extension(source, "input")
+    size = _check_readable(source)
+    if FAMILIES[kind] == NPY:
+        layout = _npy_layout(source, size)
+        with open(source, "rb") as file:
+            return _npy_rows(file, layout, 0, layout.count).astype(np.float64), None
+    if FAMILIES[kind] == CSV:
+        blocks = [values for values, _ in _csv_blocks(source, CHUNK_POINTS)[1]]
+        return np.concatenate([np.empty((0, 3)), *blocks]), None
+    return _flatten(_load_mesh(source, kind, size))
+
+
+# ---------------------------------------------------------------- .npy
+
+
+@dataclasses.dataclass(frozen=True)
+class _NpyLayout:
+    """Where a ``.npy`` file's ``(count, 3)`` array lies: its dtype, order and first byte."""
+
+    dtype: np.dtype[Any]
+    count: int
+    fortran: bool
+    offset: int
+
+    @property
+    def compute(self) -> type[np.floating[Any]]:
+        # float16 has no loops of its own: it computes in float32 and is rounded back.
+        return np.float32 if self.dtype.itemsize <= 4 else np.float64
+
+
+def _npy_layout(source: Path, size: int) -> _NpyLayout:
+    """Read and check a ``.npy`` header (never the data, never a pickle)."""
+    fmt = np.lib.format
+    with open(source, "rb") as file:
+        try:
+            version = fmt.read_magic(file)
+            if version == (1, 0):
+                shape, fortran, dtype = fmt.read_array_header_1_0(file)
+            elif version == (2, 0):
+                shape, fortran, dtype = fmt.read_array_header_2_0(file)
+            else:
+                raise ValueError(f"format version {version[0]}.{version[1]} is not supported")
+        except (ValueError, SyntaxError, TypeError, OSError) as error:
+            raise DataError(f"{source}: not a .npy file ({_one_line(error)})") from None
+        offset = file.tell()
+    holds = f"{source}: holds an array of {dtype}"
+    if dtype.hasobject:
+        raise DataError(f"{source}: holds Python objects (pickled); expected (n, 3) floats")
+    if dtype.names is not None or dtype.subdtype is not None:
+        raise DataError(f"{holds} (structured); expected an (n, 3) array of floats")
+    if dtype.kind != "f":
+        what = {"i": "integers", "u": "integers", "b": "booleans", "c": "complex numbers"}
+        raise DataError(
+            f"{holds} ({what.get(dtype.kind, 'not numbers')}); expected an (n, 3) array of"
+            " floats (float16, float32 or float64)"
+        )
+    if dtype.itemsize > 8:
+        raise DataError(
+            f"{holds} (long double); quaternio computes in float32 and float64:"
+            " convert it first, e.g. with a.astype(np.float64)"
+        )
+    if len(shape) != 2 or shape[1] != 3:
+        raise DataError(f"{source}: holds an array of shape {shape}; expected (n, 3)")
+    count = int(shape[0])
+    need = count * 3 * dtype.itemsize
+    if size - offset < need:
+        raise DataError(
+            f"{source}: is truncated: its header says {count} points ({need} bytes of data),"
+            f" the file holds {size - offset} bytes"
+        )
+    if size - offset > need:
+        raise DataError(
+            f"{source}: has {size - offset - need} bytes after the {count} points its header"
+            " describes"
+        )
+    return _NpyLayout(dtype, count, bool(fortran), offset)
+
+
+def _read_exactly(file: io.BufferedReader, into: npt.NDArray[np.uint8], source: object) -> None:
+    view = into.data
+    done = 0
+    while done < len(view):
+        got = file.readinto(view[done:])
+        if not got:
+            raise DataError(f"{source}: ended early (was it changed while being read?)")
+        done += got
+
+
+def _npy_rows(file: io.BufferedReader, layout: _NpyLayout, start: int, count: int) -> FloatArray:
+    """Rows ``start`` to ``start + count`` of the array, in its own dtype, by plain reads."""
+    item = layout.dtype.itemsize
+    raw = np.empty(count * 3 * item, dtype=np.uint8)
+    if layout.fortran:  # x, y, z each a column of `count` items, one after the other
+        block = raw.view(layout.dtype).reshape(3, count)
+        for column in range(3):
+            file.seek(layout.offset + (column * layout.count + start) * item)
+            _read_exactly(file, block[column].view(np.uint8), file.name)
+        rows: FloatArray = block.T
+        return rows
+    file.seek(layout.offset + start * 3 * item)
+    _read_exactly(file, raw, file.name)
+    return raw.view(layout.dtype).reshape(count, 3)
+
+
+def _write_rows(file: io.BufferedWriter, layout: _NpyLayout, start: int, rows: FloatArray) -> None:
+    item = layout.dtype.itemsize
+    if layout.fortran:
+        for column in range(3):
+            file.seek(layout.offset + (column * layout.count + start) * item)
+            file.write(np.ascontiguousarray(rows[:, column]).view(np.uint8).data)
+    else:
+        file.write(np.ascontiguousarray(rows).reshape(-1).view(np.uint8).data)
+
+
+def _transform_npy(
+    source: Path, temporary: Path, layout: _NpyLayout, points: Motion, chunk_points: int
+) -> None:
+    """Stream the ``(n, 3)`` array of ``source`` through ``points`` into ``temporary``.
+
+    The output has the input's dtype (byte order included) and memory order. The
+    points are read with plain reads, ``chunk_points`` rows at a time (no memory
+    map, whose pages would count as the process's memory), and each chunk is
+    written before the next is read.
+    """
+    header = {
+        "descr": np.lib.format.dtype_to_descr(layout.dtype),
+        "fortran_order": layout.fortran,
+        "shape": (layout.count, 3),
+    }
+    with open(source, "rb") as reading, open(temporary, "wb") as writing:
+        np.lib.format.write_array_header_1_0(writing, header)
+        out = dataclasses.replace(layout, offset=writing.tell())
+        with _progress(layout.count, "pt") as advance:
+            for start in range(0, layout.count, chunk_points):
+                count = min(chunk_points, layout.count - start)
+                rows = _npy_rows(reading, layout, start, count)
+                moved = points(np.asarray(rows, dtype=layout.compute))
+                _write_rows(writing, out, start, np.asarray(moved).astype(layout.dtype))
+                advance(count)
+
+
+# ---------------------------------------------------------------- .csv
+
+_DELIMITER_NAMES = {",": "commas", "\t": "tabs", " ": "spaces"}
+
+
+@dataclasses.dataclass
+class _CsvLayout:
+    """What the first lines of a CSV file say: its header, delimiter and line ending."""
+
+    header: bytes = b""
+    delimiter: str | None = None  # None until the first row is seen
+    newline: str = "\n"
+
+
+def _fields(line: str, delimiter: str) -> list[str]:
+    return line.split(",") if delimiter == "," else line.split()
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _csv_error(source: Path, lines: list[str], first: int, delimiter: str) -> DataError:
+    """The error of the first bad line in ``lines`` (numbered from ``first``)."""
+    name = _DELIMITER_NAMES[delimiter]
+    for number, line in enumerate(lines, start=first):
+        if not line.strip():
+            continue
+        fields = _fields(line, delimiter)
+        if len(fields) != 3:
+            return DataError(
+                f"{source}, line {number}: expected 3 numbers separated by {name},"
+                f" got {len(fields)} field{'s' * (len(fields) != 1)}"
+            )
+        for field in fields:
+            if not _is_number(field):
+                return DataError(f"{source}, line {number}: expected a number, got {field!r}")
+    last = first + len(lines) - 1
+    return DataError(f"{source}, lines {first} to {last}: not three numbers on each line")
+
+
+def _decode(source: Path, raw: list[bytes], first: int) -> list[str]:
+    try:
+        return b"".join(raw).decode("utf-8").replace("\r\n", "\n").split("\n")[: len(raw)]
+    except UnicodeDecodeError as error:
+        seen = 0
+        for number, line in enumerate(raw, start=first):
+            seen += len(line)
+            if seen > error.start:
+                raise DataError(
+                    f"{source}, line {number}: not text (bytes that are not UTF-8)"
+                ) from None
+        raise AssertionError("unreachable") from None
+
+
+def _csv_blocks(
+    source: Path, chunk_points: int
+) -> tuple[_CsvLayout, Iterator[tuple[FloatArray, int]]]:
+    """The layout of a CSV file and its rows, ``(values (k, 3), bytes read)`` a chunk at a time.
+
+    The first non-blank line is a header if one of its fields is not a number;
+    the delimiter is that of the first row: a comma, else a tab, else spaces.
+    Blank lines are skipped. The layout is complete once the first block is out.
+    """
+    layout = _CsvLayout()
+
+    def blocks() -> Iterator[tuple[FloatArray, int]]:
+        with open(source, "rb") as file:
+            first = 1
+            while raw := list(itertools.islice(file, chunk_points)):
+                lines = _decode(source, raw, first)
+                if layout.delimiter is None:
+                    lines, first = _csv_start(source, layout, raw, lines, first)
+                delimiter = layout.delimiter
+                assert delimiter is not None or not lines
+                if lines:
+                    assert delimiter is not None
+                    try:
+                        values = np.loadtxt(
+                            lines,
+                            delimiter=None if delimiter != "," else ",",
+                            comments=None,
+                            dtype=np.float64,
+                            ndmin=2,
+                            quotechar=None,
+                        )
+                    except ValueError:
+                        raise _csv_error(source, lines, first, delimiter) from None
+                    if values.shape[1] != 3:
+                        raise _csv_error(source, lines, first, delimiter)
+                else:
+                    values = np.empty((0, 3))
+                yield values, sum(len(line) for line in raw)
+                first += len(lines)
+
+    return layout, blocks()
+
+
+def _csv_start(
+    source: Path, layout: _CsvLayout, raw: list[bytes], lines: list[str], first: int
+) -> tuple[list[str], int]:
+    """Find the header, delimiter and line ending; the rest of ``lines`` and its first number."""
+    for index, line in enumerate(lines):
+        if not line.strip():
+            continue
+        number = first + index
+        if raw[index].endswith(b"\r\n"):
+            layout.newline = "\r\n"
+        if layout.header or all(_is_number(f) for f in line.replace(",", " ").split()):
+            layout.delimiter = "," if "," in line else "\t" if "\t" in line else " "
+            return lines[index:], number
+        layout.header = raw[index]  # kept byte for byte
+    return [], first + len(lines)
+
+
+def _transform_csv(
+    source: Path, temporary: Path, size: int, points: Motion, chunk_points: int
+) -> int:
+    """Stream the rows of a CSV file through ``points`` into ``temporary``.
+
+    The header line is written as it was; each row as three numbers in Python's
+    shortest round-trip form (they read back bit for bit), joined by the input's
+    delimiter (a comma, a tab or one space), ending as the input's first row ends.
+    """
+    layout, blocks = _csv_blocks(source, chunk_points)
+    count = 0
+    with open(temporary, "wb") as writing, _progress(size, "B") as advance:
+        for values, read in blocks:
+            if layout.header:
+                writing.write(layout.header)
+                if not layout.header.endswith(b"\n"):
+                    writing.write(layout.newline.encode())
+                layout.header = b""
+            if len(values):
+                assert layout.delimiter is not None
+                moved = np.asarray(points(values), dtype=np.float64)
+                row = layout.delimiter.join(["{!r}"] * 3) + layout.newline
+                text = "".join(row.format(*xyz) for xyz in moved.tolist())
+                writing.write(text.encode())
+            count += len(values)
+            advance(read)
+    if layout.delimiter is None and not count and not _had_header(source):
+        raise DataError(f"{source}: holds no rows (blank lines only)")
+    return count
+
+
+def _had_header(source: Path) -> bool:
+    with open(source, "rb") as file:
+        return any(line.strip() for line in file)
+
+
+# ---------------------------------------------------------------- meshes
+
+_MESH_NAMES = {
+    ".ply": "PLY",
+    ".obj": "OBJ",
+    ".stl": "STL",
+    ".off": "OFF",
+    ".glb": "glTF binary (.glb)",
+    ".gltf": "glTF",
+}
+_HEADER_LIMIT = 1 << 16  # a PLY or OFF header longer than this is not one
+
+
+@dataclasses.dataclass
+class _Model:
+    """A loaded mesh file: trimesh's object and what its writer needs to know."""
+
+    geometry: Any  # trimesh.Trimesh, trimesh.PointCloud or trimesh.Scene
+    encoding: str = "binary"  # of a PLY or STL input: "ascii" or "binary"
+
+
+def _trimesh(kind: str) -> Any:
+    try:
+        import trimesh
+    except ImportError:
+        raise MissingExtraError(f"reading {kind} files", "trimesh", "mesh") from None
+    return trimesh
+
+
+def _one_line(error: BaseException) -> str:
+    text = " ".join(str(error).split()) or type(error).__name__
+    return text if len(text) <= 200 else text[:197] + "..."
+
+
+def _load_mesh(source: Path, kind: str, size: int) -> _Model:
+    """Check the header of a mesh file against its size, then load it with trimesh.
+
+    trimesh is handed the file only once the counts its header claims fit in
+    the file, so that a forged count allocates nothing. It loads with
+    ``process=False`` (and ``maintain_order`` for OBJ), keeping the vertices in
+    their order and the faces as they are.
+    """
+    trimesh = _trimesh(kind)
+    encoding = _CHECKS[kind](source, size)
+    options: dict[str, Any] = {"process": False}
+    if kind == ".obj":
+        options["maintain_order"] = True
+    name = _MESH_NAMES[kind]
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            geometry = trimesh.load(str(source), file_type=kind[1:], **options)
+    except Exception as error:  # trimesh's readers raise anything on bad input
+        raise DataError(f"{source}: not a readable {name} file ({_one_line(error)})") from None
+    if isinstance(geometry, list):
+        raise DataError(f"{source}: holds several models; expected one")
+    parts = _parts(geometry)
+    if not parts or not any(len(part.vertices) for part, _ in parts):
+        raise DataError(f"{source}: holds no vertices; not a {name} model")
+    for part, _ in parts:
+        vertices = np.asarray(part.vertices)
+        faces = getattr(part, "faces", None)
+        if faces is not None and len(faces) and (faces.min() < 0 or faces.max() >= len(vertices)):
+            raise DataError(f"{source}: a face refers to a vertex that does not exist")
+    return _Model(geometry, encoding)
+
+
+def _parts(geometry: Any) -> list[tuple[Any, FloatArray | None]]:
+    """The meshes of a loaded file, each with the 4x4 transform that places it (None: identity).
+
+    A Trimesh or PointCloud is one part; a Scene gives one part per geometry,
+    placed by the one node that refers to it (a geometry drawn by several nodes
+    is refused: moving it for one would move it for all).
+    """
+    graph = getattr(geometry, "graph", None)
+    if graph is None:
+        return [(geometry, None)]
+    placed: dict[str, list[FloatArray]] = {}
+    for node in graph.nodes_geometry:
+        matrix, name = graph[node]
+        placed.setdefault(name, []).append(np.asarray(matrix, dtype=np.float64))
+    parts: list[tuple[Any, FloatArray | None]] = []
+    for name, matrices in placed.items():
+        if len(matrices) > 1:
+            raise DataError(
+                f"the mesh {name!r} is drawn {len(matrices)} times (instanced); not supported"
+            )
+        matrix = matrices[0]
+        parts.append((geometry.geometry[name], None if _is_identity(matrix) else matrix))
+    return parts
+
+
+def _is_identity(matrix: FloatArray) -> bool:
+    return bool(np.array_equal(matrix, np.eye(4)))
+
+
+def _move_model(model: _Model, points: Motion, directions: Motion) -> int:
+    """Move every vertex of ``model`` by ``points`` and turn its normals by ``directions``.
+
+    Vertex normals read from the file are kept, turned; face normals follow
+    from the moved triangles. A scene's mesh placed by a node transform ``T``
+    is moved in the scene's frame: ``T⁻¹ ∘ points ∘ T``, and its normals by the
+    inverse transpose of T's linear part around ``directions``.
+    """
+    trimesh = _trimesh(".ply")
+    count = 0
+    for part, matrix in _parts(model.geometry):
+        vertices = np.asarray(part.vertices, dtype=np.float64)
+        normals = None
+        if hasattr(part, "faces") and "vertex_normals" in part._cache:
+            normals = np.array(part.vertex_normals, dtype=np.float64)
+        if matrix is None:
+            moved = points(vertices)
+        else:
+            world = trimesh.transform_points(vertices, matrix)
+            moved = trimesh.transform_points(points(world), np.linalg.inv(matrix))
+        part.vertices = np.asarray(moved, dtype=np.float64)
+        if normals is not None:
+            if matrix is not None:
+                linear = matrix[:3, :3]
+                turned: FloatArray = directions(normals @ np.linalg.inv(linear)) @ linear
+                length = np.linalg.norm(turned, axis=1, keepdims=True)
+                turned = np.divide(turned, length, out=np.zeros_like(turned), where=length > 0)
+            else:
+                turned = directions(normals)
+            part.vertex_normals = np.asarray(turned, dtype=np.float64)
+        count += len(vertices)
+    return count
+
+
+def _flatten(model: _Model) -> tuple[FloatArray, IntArray | None]:
+    """All points of a model in its own frame, and its triangles (None if it has none)."""
+    trimesh = _trimesh(".ply")
+    points, faces, offset = [], [], 0
+    for part, matrix in _parts(model.geometry):
+        vertices: FloatArray = np.asarray(part.vertices, dtype=np.float64)
+        if matrix is not None:
+            vertices = trimesh.transform_points(vertices, matrix)
+        points.append(vertices)
+        triangles = getattr(part, "faces", None)
+        if triangles is not None and len(triangles):
+            faces.append(np.asarray(triangles, dtype=np.int64) + offset)
+        offset += len(vertices)
+    return np.concatenate(points), (np.concatenate(faces) if faces else None)
+
+
+def _save_mesh(model: _Model, temporary: Path, kind: str) -> None:
+    """Write ``model`` in the format of ``kind`` with trimesh's exporter.
+
+    A PLY or STL is written in the input's encoding (ASCII or binary) where the
+    input had that format, binary otherwise; numbers in text formats get 17
+    digits; a ``.gltf`` has its buffers embedded, so that it is one file.
+    """
+    options: dict[str, Any] = {"file_type": kind[1:]}
+    if kind == ".ply":
+        options["encoding"] = "ascii" if model.encoding == "ascii" else "binary"
+    elif kind == ".stl" and model.encoding == "ascii":
+        options["file_type"] = "stl_ascii"
+    elif kind in (".obj", ".off"):
+        options["digits"] = 17
+    elif kind == ".gltf":
+        options["embed_buffers"] = True
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        data = model.geometry.export(**options)
+    if isinstance(data, dict):  # a glTF with its buffers apart: the one named .gltf
+        data = next(v for k, v in data.items() if k.endswith(".gltf"))
+    with open(temporary, "wb") as file:
+        file.write(data.encode() if isinstance(data, str) else data)
+
+
+# -------- the header checks, run before trimesh sees a file: each returns the encoding
+
+_PLY_SIZES = {
+    "char": 1, "uchar": 1, "int8": 1, "uint8": 1,
+    "short": 2, "ushort": 2, "int16": 2, "uint16": 2,
+    "int": 4, "uint": 4, "int32": 4, "uint32": 4, "float": 4, "float32": 4,
+    "double": 8, "float64": 8,
+}  # fmt: skip
+
+
+def _head(source: Path, limit: int = _HEADER_LIMIT) -> bytes:
+    with open(source, "rb") as file:
+        return file.read(limit)
+
+
+def _check_ply(source: Path, size: int) -> str:
+    """Check a PLY header; the least each element can take must fit in the file."""
+    head = _head(source)
+    end = head.find(b"end_header")
+    if not head.startswith(b"ply") or end < 0:
+        raise DataError(f"{source}: not a PLY file (no 'ply ... end_header' header)")
+    newline = head.find(b"\n", end)
+    body = size - (newline + 1 if newline >= 0 else len(head))
+    try:
+        lines = head[:end].decode("ascii").splitlines()
+    except UnicodeDecodeError:
+        raise DataError(f"{source}: not a PLY file (its header is not text)") from None
+    encoding, least = None, 0
+    elements: list[list[Any]] = []  # [name, count, least bytes of one]
+    for number, line in enumerate(lines[1:], start=2):
+        words = line.split()
+        if not words or words[0] in ("comment", "obj_info"):
+            continue
+        where = f"{source}, header line {number}"
+        if words[0] == "format" and len(words) == 3:
+            if words[1] not in ("ascii", "binary_little_endian", "binary_big_endian"):
+                raise DataError(f"{where}: unknown PLY format {words[1]!r}")
+            encoding = "ascii" if words[1] == "ascii" else "binary"
+        elif words[0] == "element" and len(words) == 3:
+            if not words[2].isdigit():
+                raise DataError(f"{where}: expected an element count, got {words[2]!r}")
+            elements.append([words[1], int(words[2]), 0])
+        elif words[0] == "property" and elements:
+            if len(words) == 5 and words[1] == "list" and words[2] in _PLY_SIZES:
+                one = _PLY_SIZES[words[2]]  # at least its count
+            elif len(words) == 3 and words[1] in _PLY_SIZES:
+                one = _PLY_SIZES[words[1]]
+            else:
+                raise DataError(f"{where}: malformed property {line.strip()!r}")
+            elements[-1][2] += one if encoding != "ascii" else 2  # a digit and a space
+        else:
+            raise DataError(f"{where}: unexpected {line.strip()!r}")
+    if encoding is None:
+        raise DataError(f"{source}: not a PLY file (no format line)")
+    for name, count, one in elements:
+        least += count * one
+        if least > body:
+            raise DataError(
+                f"{source}: its header claims {count} {name} elements, more than the"
+                f" {body} bytes after it can hold"
+            )
+    return encoding
+
+
+def _check_off(source: Path, size: int) -> str:
+    """Check an OFF header: the vertex and face counts must fit in the file."""
+    head = _head(source)
+    try:
+        text = head.decode("ascii")
+    except UnicodeDecodeError:
+        raise DataError(f"{source}: not an OFF file (not text)") from None
+    words = [w for line in text.splitlines() for w in line.split("#")[0].split()][:4]
+    if not words or not words[0].endswith("OFF"):
+        raise DataError(f"{source}: not an OFF file (it does not begin with 'OFF')")
+    counts = words[1:4]
+    if len(counts) < 3 or not all(c.isdigit() for c in counts):
+        raise DataError(f"{source}: malformed OFF header: expected three counts after 'OFF'")
+    vertices, faces = int(counts[0]), int(counts[1])
+    least = vertices * 6 + faces * 8  # "x y z\n" and "3 a b c\n" at their shortest
+    if least > size:
+        raise DataError(
+            f"{source}: its header claims {vertices} vertices and {faces} faces, more than"
+            f" its {size} bytes can hold"
+        )
+    return "ascii"
+
+
+def _check_stl(source: Path, size: int) -> str:
+    """Tell binary from ASCII STL; a binary one's triangle count must match its size."""
+    head = _head(source, 1024)
+    if size >= 84:
+        (count,) = struct.unpack("<I", head[80:84])
+        if size == 84 + 50 * count:
+            return "binary"
+    if head.lstrip().startswith(b"solid") and b"\x00" not in head:
+        return "ascii"
+    if size < 84:
+        raise DataError(f"{source}: not an STL file (too short for a binary STL's header)")
+    raise DataError(
+        f"{source}: not an STL file: as a binary STL its header claims {count} triangles"
+        f" ({84 + 50 * count} bytes), the file has {size} bytes"
+    )
+
+
+def _check_obj(source: Path, size: int) -> str:
+    """An OBJ is text: refuse binary data before trimesh reads it."""
+    head = _head(source)
+    if b"\x00" in head:
+        raise DataError(f"{source}: not an OBJ file (binary data, not text)")
+    try:
+        head.decode("utf-8")
+    except UnicodeDecodeError as error:
+        if error.start < len(head) - 4:  # not a character cut at the end of what was read
+            raise DataError(f"{source}: not an OBJ file (not UTF-8 text)") from None
+    return "ascii"
+
+
+def _check_glb(source: Path, size: int) -> str:
+    """A GLB's header: magic, version 2, a length equal to the file's, chunks inside it."""
+    head = _head(source, 20)
+    if len(head) < 20 or head[:4] != b"glTF":
+        raise DataError(f"{source}: not a glTF binary file (no 'glTF' header)")
+    version, length, chunk = struct.unpack("<III", head[4:16])
+    if version != 2:
+        raise DataError(f"{source}: glTF binary version {version}; expected 2")
+    if length != size or 20 + chunk > size:
+        raise DataError(
+            f"{source}: its header claims {max(length, 20 + chunk)} bytes, the file has {size}"
+        )
+    return "binary"
+
+
+def _check_gltf(source: Path, size: int) -> str:
+    """A .gltf is a JSON object with an 'asset'."""
+    try:
+        with open(source, "rb") as file:
+            document = json.load(file)
+    except (ValueError, UnicodeDecodeError) as error:
+        raise DataError(f"{source}: not a glTF file (not JSON: {_one_line(error)})") from None
+    if not isinstance(document, dict) or "asset" not in document:
+        raise DataError(f"{source}: not a glTF file (no 'asset' in its JSON)")
+    return "ascii"
+
+
+_CHECKS: dict[str, Callable[[Path, int], str]] = {
+    ".ply": _check_ply,
+    ".off": _check_off,
+    ".stl": _check_stl,
+    ".obj": _check_obj,
+    ".glb": _check_glb,
+    ".gltf": _check_gltf,
+}
