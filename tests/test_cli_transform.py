@@ -388,7 +388,8 @@ def test_csv_refused(tmp_path: Path, name: str) -> None:
         source.write_bytes(b"1,2,3\n" + np.random.default_rng(2).bytes(3000))
     else:
         source.write_text(text)
-    refused(transform(source, target, *ROTATION), 1, str(source), *words)
+    # a line at a time, so that the line numbers are counted across chunks
+    refused(transform(source, target, *ROTATION, "--chunk-size", "1"), 1, str(source), *words)
     untouched(target, None)
 
 

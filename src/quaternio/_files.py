@@ -4,6 +4,36 @@ Nothing is lost: every output is written to a temporary file in the target's
 folder and renamed over the target only when complete (``replacing``), so a
 failure or Ctrl-C half way leaves an earlier file at that path as it was, and no
 temporary file behind.
+
+The formats, by extension (any case), one function family each:
+
+- ``.npy``: an ``(n, 3)`` array of float16, float32 or float64, either byte
+  order, C or Fortran order, all kept. Streamed in chunks with plain reads;
+  float16 computes in float32. Refused: integers, complex numbers, objects
+  (never unpickled), structured arrays, long double (convert it to float64
+  first: the core computes in float32 and float64), other shapes, a size that
+  disagrees with the header.
+- ``.csv``: three numbers a row, separated by commas, tabs or spaces; one header
+  line (the first, if it is not all numbers) kept byte for byte; the delimiter
+  (one space for any run of blanks) and the line ending kept; blank lines
+  dropped; numbers written in the shortest form that reads back bit for bit.
+  Streamed in chunks of lines.
+- meshes, through trimesh (the ``mesh`` extra), read whole with
+  ``process=False`` (and ``maintain_order`` for OBJ), so vertices keep their
+  order and faces their indices; vertex normals read from the file are turned,
+  face normals follow the triangles. What is kept is what trimesh reads and
+  writes: ``.ply`` (ASCII or binary as read; vertex colours and normals kept;
+  coordinates written as float32, big-endian written little-endian, comments
+  and other elements not kept), ``.obj`` (normals and UVs kept, 17 digits; the
+  material library is not rewritten), ``.stl`` (ASCII or binary as read;
+  binary is float32; facet normals recomputed), ``.off`` (17 digits; no
+  colours), ``.glb`` / ``.gltf`` (float32 by the format; normals, UVs,
+  materials and the scene's nodes kept; a ``.gltf`` is written with its
+  buffers embedded). A mesh may be written in another mesh format.
+
+Every header is checked against the file's size before anything is allocated
+from its counts (a ``.npy`` shape, PLY element counts, OFF counts, a binary
+STL's triangle count, a GLB's length).
 """
 
 from __future__ import annotations
@@ -194,7 +224,7 @@ def transform_file(
     model = _load_mesh(source, kind, size)
     with replacing(target, force=force, source=source) as temporary:
         count = _move_model(model, points, directions)
-        _save_mesh(model, temporary, written)
+        _save_mesh(model, temporary, target, written)
     return count
 
 
@@ -426,21 +456,23 @@ def _csv_blocks(
                 if layout.delimiter is None:
                     lines, first = _csv_start(source, layout, raw, lines, first)
                 delimiter = layout.delimiter
-                assert delimiter is not None or not lines
-                if lines:
-                    assert delimiter is not None
+                if lines and delimiter is not None:
                     try:
-                        values = np.loadtxt(
-                            lines,
-                            delimiter=None if delimiter != "," else ",",
-                            comments=None,
-                            dtype=np.float64,
-                            ndmin=2,
-                            quotechar=None,
-                        )
+                        with warnings.catch_warnings():  # a chunk of blank lines says so
+                            warnings.simplefilter("ignore")
+                            values = np.loadtxt(
+                                lines,
+                                delimiter="," if delimiter == "," else None,  # or any blanks
+                                comments=None,
+                                dtype=np.float64,
+                                ndmin=2,
+                                quotechar=None,
+                            )
                     except ValueError:
                         raise _csv_error(source, lines, first, delimiter) from None
-                    if values.shape[1] != 3:
+                    if not len(values):
+                        values = np.empty((0, 3))
+                    elif values.shape[1] != 3:
                         raise _csv_error(source, lines, first, delimiter)
                 else:
                     values = np.empty((0, 3))
@@ -460,7 +492,7 @@ def _csv_start(
         number = first + index
         if raw[index].endswith(b"\r\n"):
             layout.newline = "\r\n"
-        if layout.header or all(_is_number(f) for f in line.replace(",", " ").split()):
+        if layout.header or all(map(_is_number, line.replace(",", " ").split())):
             layout.delimiter = "," if "," in line else "\t" if "\t" in line else " "
             return lines[index:], number
         layout.header = raw[index]  # kept byte for byte
@@ -477,30 +509,24 @@ def _transform_csv(
     delimiter (a comma, a tab or one space), ending as the input's first row ends.
     """
     layout, blocks = _csv_blocks(source, chunk_points)
-    count = 0
+    count, header = 0, False
     with open(temporary, "wb") as writing, _progress(size, "B") as advance:
         for values, read in blocks:
-            if layout.header:
+            if layout.header and not header:
+                header = True
                 writing.write(layout.header)
-                if not layout.header.endswith(b"\n"):
+                if not layout.header.endswith(b"\n"):  # the last line, without an end
                     writing.write(layout.newline.encode())
-                layout.header = b""
             if len(values):
                 assert layout.delimiter is not None
                 moved = np.asarray(points(values), dtype=np.float64)
                 row = layout.delimiter.join(["{!r}"] * 3) + layout.newline
-                text = "".join(row.format(*xyz) for xyz in moved.tolist())
-                writing.write(text.encode())
+                writing.write("".join(row.format(*xyz) for xyz in moved.tolist()).encode())
             count += len(values)
             advance(read)
-    if layout.delimiter is None and not count and not _had_header(source):
+    if not header and not count:
         raise DataError(f"{source}: holds no rows (blank lines only)")
     return count
-
-
-def _had_header(source: Path) -> bool:
-    with open(source, "rb") as file:
-        return any(line.strip() for line in file)
 
 
 # ---------------------------------------------------------------- meshes
@@ -612,6 +638,8 @@ def _move_model(model: _Model, points: Motion, directions: Motion) -> int:
     for part, matrix in _parts(model.geometry):
         vertices = np.asarray(part.vertices, dtype=np.float64)
         normals = None
+        # Normals the file gave are in trimesh's cache; asking for them otherwise
+        # would make them up from the faces (and add them to the output).
         if hasattr(part, "faces") and "vertex_normals" in part._cache:
             normals = np.array(part.vertex_normals, dtype=np.float64)
         if matrix is None:
@@ -649,7 +677,7 @@ def _flatten(model: _Model) -> tuple[FloatArray, IntArray | None]:
     return np.concatenate(points), (np.concatenate(faces) if faces else None)
 
 
-def _save_mesh(model: _Model, temporary: Path, kind: str) -> None:
+def _save_mesh(model: _Model, temporary: Path, target: Path, kind: str) -> None:
     """Write ``model`` in the format of ``kind`` with trimesh's exporter.
 
     A PLY or STL is written in the input's encoding (ASCII or binary) where the
@@ -665,9 +693,13 @@ def _save_mesh(model: _Model, temporary: Path, kind: str) -> None:
         options["digits"] = 17
     elif kind == ".gltf":
         options["embed_buffers"] = True
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        data = model.geometry.export(**options)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            data = model.geometry.export(**options)
+    except Exception as error:  # what trimesh's writers raise is theirs to choose
+        name = _MESH_NAMES[kind]
+        raise DataError(f"{target}: cannot be written as {name}: {_one_line(error)}") from None
     if isinstance(data, dict):  # a glTF with its buffers apart: the one named .gltf
         data = next(v for k, v in data.items() if k.endswith(".gltf"))
     with open(temporary, "wb") as file:
