@@ -115,25 +115,36 @@ Motion = Callable[[FloatArray], FloatArray]
 
 # ---------------------------------------------------------------- the formats
 
-# The families of formats; a file is transformed into another of its family.
-NPY, CSV, MESH = "npy", "csv", "mesh"
-FAMILIES = {
-    ".npy": NPY,
-    ".csv": CSV,
-    ".ply": MESH,
-    ".obj": MESH,
-    ".stl": MESH,
-    ".off": MESH,
-    ".glb": MESH,
-    ".gltf": MESH,
-}
+
+@dataclasses.dataclass(frozen=True)
+class _Job:
+    """One ``transform_file`` call: the files, their extensions and the motion."""
+
+    source: Path
+    target: Path
+    kind: str  # the input's extension, lower case
+    written: str  # the output's
+    size: int  # the input's, in bytes
+    points: Motion
+    directions: Motion
+    force: bool
+    chunk_points: int
+
+
+@dataclasses.dataclass(frozen=True)
+class _Family:
+    """The formats one pair of functions reads and writes; a file becomes another of its family."""
+
+    name: str
+    transform: Callable[[_Job], int]  # write job.target; the number of points
+    read: Callable[[Path, str, int], tuple[FloatArray, IntArray | None]]  # (path, kind, size)
 
 
 def _extension(path: Path, role: str) -> str:
     """The lower-case extension of ``path``, refusing one no format has."""
     extension = path.suffix.lower()
-    if extension not in FAMILIES:
-        known = ", ".join(FAMILIES)
+    if extension not in FORMATS:
+        known = ", ".join(FORMATS)
         got = f"{extension!r}" if extension else "none"
         raise UsageError(f"{path}: unsupported {role} extension {got}; expected one of {known}")
     return extension
@@ -206,26 +217,16 @@ def transform_file(
     source, target = Path(source), Path(target)
     kind = _extension(source, "input")
     written = _extension(target, "output")
-    if FAMILIES[kind] != FAMILIES[written]:
+    family = FORMATS[kind]
+    if family is not FORMATS[written]:
         raise UsageError(
             f"{target}: cannot write a {written} file from a {kind} file; the output's"
             " format must be the input's"
-            + (" (any mesh format to any other)" if FAMILIES[kind] == MESH else "")
+            + (" (any mesh format to any other)" if family.name == "mesh" else "")
         )
     size = _check_readable(source)
-    if FAMILIES[kind] == NPY:
-        layout = _npy_layout(source, size)
-        with replacing(target, force=force, source=source) as temporary:
-            _transform_npy(source, temporary, layout, points, chunk_points)
-        return layout.count
-    if FAMILIES[kind] == CSV:
-        with replacing(target, force=force, source=source) as temporary:
-            return _transform_csv(source, temporary, size, points, chunk_points)
-    model = _load_mesh(source, kind, size)
-    with replacing(target, force=force, source=source) as temporary:
-        count = _move_model(model, points, directions)
-        _save_mesh(model, temporary, target, written)
-    return count
+    job = _Job(source, target, kind, written, size, points, directions, force, chunk_points)
+    return family.transform(job)
 
 
 def read_model(source: Path) -> tuple[FloatArray, IntArray | None]:
@@ -238,15 +239,7 @@ def read_model(source: Path) -> tuple[FloatArray, IntArray | None]:
     """
     source = Path(source)
     kind = _extension(source, "input")
-    size = _check_readable(source)
-    if FAMILIES[kind] == NPY:
-        layout = _npy_layout(source, size)
-        with open(source, "rb") as file:
-            return _npy_rows(file, layout, 0, layout.count).astype(np.float64), None
-    if FAMILIES[kind] == CSV:
-        blocks = [values for values, _ in _csv_blocks(source, CHUNK_POINTS)[1]]
-        return np.concatenate([np.empty((0, 3)), *blocks]), None
-    return _flatten(_load_mesh(source, kind, size))
+    return FORMATS[kind].read(source, kind, _check_readable(source))
 
 
 # ---------------------------------------------------------------- .npy
@@ -351,7 +344,21 @@ def _write_rows(file: io.BufferedWriter, layout: _NpyLayout, start: int, rows: F
         file.write(np.ascontiguousarray(rows).reshape(-1).view(np.uint8).data)
 
 
-def _transform_npy(
+def _npy_transform(job: _Job) -> int:
+    """Check the header, then stream the array into the target (``_npy_stream``)."""
+    layout = _npy_layout(job.source, job.size)
+    with replacing(job.target, force=job.force, source=job.source) as temporary:
+        _npy_stream(job.source, temporary, layout, job.points, job.chunk_points)
+    return layout.count
+
+
+def _npy_read(source: Path, kind: str, size: int) -> tuple[FloatArray, IntArray | None]:
+    layout = _npy_layout(source, size)
+    with open(source, "rb") as file:
+        return _npy_rows(file, layout, 0, layout.count).astype(np.float64), None
+
+
+def _npy_stream(
     source: Path, temporary: Path, layout: _NpyLayout, points: Motion, chunk_points: int
 ) -> None:
     """Stream the ``(n, 3)`` array of ``source`` through ``points`` into ``temporary``.
@@ -499,9 +506,17 @@ def _csv_start(
     return [], first + len(lines)
 
 
-def _transform_csv(
-    source: Path, temporary: Path, size: int, points: Motion, chunk_points: int
-) -> int:
+def _csv_transform(job: _Job) -> int:
+    with replacing(job.target, force=job.force, source=job.source) as temporary:
+        return _csv_stream(job.source, temporary, job.size, job.points, job.chunk_points)
+
+
+def _csv_read(source: Path, kind: str, size: int) -> tuple[FloatArray, IntArray | None]:
+    blocks = [values for values, _ in _csv_blocks(source, CHUNK_POINTS)[1]]
+    return np.concatenate([np.empty((0, 3)), *blocks]), None
+
+
+def _csv_stream(source: Path, temporary: Path, size: int, points: Motion, chunk_points: int) -> int:
     """Stream the rows of a CSV file through ``points`` into ``temporary``.
 
     The header line is written as it was; each row as three numbers in Python's
@@ -561,6 +576,19 @@ def _trimesh(kind: str) -> Any:
 def _one_line(error: BaseException) -> str:
     text = " ".join(str(error).split()) or type(error).__name__
     return text if len(text) <= 200 else text[:197] + "..."
+
+
+def _mesh_transform(job: _Job) -> int:
+    """Load the mesh (``_load_mesh``), move it, write it in the target's format."""
+    model = _load_mesh(job.source, job.kind, job.size)
+    with replacing(job.target, force=job.force, source=job.source) as temporary:
+        count = _move_model(model, job.points, job.directions)
+        _save_mesh(model, temporary, job.target, job.written)
+    return count
+
+
+def _mesh_read(source: Path, kind: str, size: int) -> tuple[FloatArray, IntArray | None]:
+    return _flatten(_load_mesh(source, kind, size))
 
 
 def _load_mesh(source: Path, kind: str, size: int) -> _Model:
@@ -857,4 +885,21 @@ _CHECKS: dict[str, Callable[[Path, int], str]] = {
     ".obj": _check_obj,
     ".glb": _check_glb,
     ".gltf": _check_gltf,
+}
+
+
+# ---------------------------------------------------------------- the table
+
+_NPY = _Family("npy", _npy_transform, _npy_read)
+_CSV = _Family("csv", _csv_transform, _csv_read)
+_MESH = _Family("mesh", _mesh_transform, _mesh_read)
+FORMATS = {
+    ".npy": _NPY,
+    ".csv": _CSV,
+    ".ply": _MESH,
+    ".obj": _MESH,
+    ".stl": _MESH,
+    ".off": _MESH,
+    ".glb": _MESH,
+    ".gltf": _MESH,
 }
