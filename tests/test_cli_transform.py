@@ -494,6 +494,18 @@ def test_ply_point_cloud_keeps_its_colours(tmp_path: Path, rng: np.random.Genera
     assert_array_equal(out.colors, colours)
 
 
+def _world(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A one-mesh scene's vertices and vertex normals where its node places them; its faces."""
+    scene = trimesh.load(str(path), process=False)
+    (node,) = scene.graph.nodes_geometry
+    matrix, name = scene.graph[node]
+    mesh = scene.geometry[name]
+    assert "vertex_normals" in mesh._cache
+    normals = np.asarray(mesh.vertex_normals) @ np.linalg.inv(matrix[:3, :3])  # (A⁻ᵀ n)ᵀ
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    return trimesh.transform_points(mesh.vertices, matrix), normals, np.asarray(mesh.faces)
+
+
 def test_glb_scene_with_a_placed_node(tmp_path: Path, rng: np.random.Generator) -> None:
     """A mesh a node places (translated, rotated, scaled) moves in the scene's frame."""
     mesh = _mesh(rng, set())
@@ -504,16 +516,14 @@ def test_glb_scene_with_a_placed_node(tmp_path: Path, rng: np.random.Generator) 
     scene.add_geometry(mesh, node_name="part", transform=place)
     source, target = tmp_path / "scene.glb", tmp_path / "out.glb"
     source.write_bytes(scene.export(file_type="glb"))
-    world = trimesh.load(str(source), process=False).to_geometry()
+    before, normals, faces = _world(source)
     succeeded(transform(source, target, *MOTION))
-    loaded = trimesh.load(str(target), process=False)
-    assert len(loaded.graph.nodes_geometry) == 1
-    out = loaded.to_geometry()
-    assert_allclose(out.vertices, reference(world.vertices), rtol=0, atol=1e-5)
-    points, faces = _files.read_model(target)
-    assert_allclose(points, out.vertices, rtol=0, atol=1e-12)
-    assert faces is not None
-    assert_array_equal(faces, out.faces)
+    after, after_normals, after_faces = _world(target)
+    assert_allclose(after, reference(before), rtol=0, atol=1e-5)
+    assert_allclose(after_normals, reference(normals, moved=False), rtol=0, atol=1e-5)
+    assert_array_equal(after_faces, faces)
+    assert_allclose(_files.read_model(target)[0], after, rtol=0, atol=1e-12)
+    assert_array_equal(_files.read_model(target)[1], faces)
 
 
 def test_mesh_to_another_mesh_format(tmp_path: Path, rng: np.random.Generator) -> None:
