@@ -494,6 +494,114 @@ def test_ply_point_cloud_keeps_its_colours(tmp_path: Path, rng: np.random.Genera
     assert_array_equal(out.colors, colours)
 
 
+# A PLY with what scans carry: comments, doubles, colours, normals, a quality,
+# faces and an element of its own after them. A PLY to PLY keeps every byte of
+# it but the coordinates and normals.
+PLY_VERTEX = [
+    ("x", "f8", "double"), ("y", "f8", "double"), ("z", "f8", "double"),
+    ("red", "u1", "uchar"), ("nx", "f4", "float"), ("ny", "f4", "float"),
+    ("nz", "f4", "float"), ("quality", "f4", "float"), ("label", "i4", "int"),
+]  # fmt: skip
+
+
+def _scan(rng: np.random.Generator, form: str, count: int) -> tuple[bytes, bytes, np.ndarray]:
+    """``(header, the rest after the vertices, the vertex records)`` of a PLY file."""
+    order = ">" if form == "binary_big_endian" else "<"
+    dtype = np.dtype([(name, order + code) for name, code, _ in PLY_VERTEX])
+    records = np.zeros(count, dtype=dtype)
+    for name in ("x", "y", "z"):
+        records[name] = rng.normal(size=count) * 10
+    normals = rng.normal(size=(count, 3))
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    for i, name in enumerate(("nx", "ny", "nz")):
+        records[name] = normals[:, i]
+    records["red"] = rng.integers(0, 256, count)
+    records["quality"] = rng.random(count)
+    records["label"] = rng.integers(-5, 5, count)
+    header = "".join(
+        ["ply\n", f"format {form} 1.0\n", "comment made by a scanner\n", "obj_info serial 7\n"]
+        + [f"element vertex {count}\n"]
+        + [f"property {kind} {name}\n" for name, _, kind in PLY_VERTEX]
+        + ["element face 2\n", "property list uchar int vertex_indices\n"]
+        + ["element material 1\n", "property uchar shine\n", "end_header\n"]
+    ).encode()
+    if form == "ascii":
+        rest = b"3 0 1 2\n3 2 1 0\n9\n"
+    else:
+        faces = np.array(
+            [(3, (0, 1, 2)), (3, (2, 1, 0))], dtype=[("n", "u1"), ("i", order + "i4", 3)]
+        )
+        rest = faces.tobytes() + b"\x09"
+    return header, rest, records
+
+
+def _scan_text(records: np.ndarray) -> bytes:
+    def text(name: str, value: Any) -> str:
+        return str(value) if name not in ("x", "y", "z") else repr(float(value))
+
+    return "".join(
+        " ".join(text(name, record[name]) for name, _, _ in PLY_VERTEX) + "\n" for record in records
+    ).encode()
+
+
+def _scan_records(
+    data: bytes, header: bytes, rest: bytes, like: np.ndarray, form: str
+) -> np.ndarray:
+    """The vertex records of a PLY file written by the command, checking the bytes around them."""
+    assert data.startswith(header)
+    assert data.endswith(rest)
+    body = data[len(header) : len(data) - len(rest)]
+    if form != "ascii":
+        return np.frombuffer(body, dtype=like.dtype)
+    lines = body.decode().splitlines()
+    records = np.zeros(len(lines), dtype=like.dtype)
+    for i, line in enumerate(lines):
+        records[i] = tuple(line.split())
+    return records
+
+
+@pytest.mark.parametrize("form", ["ascii", "binary_little_endian", "binary_big_endian"])
+def test_ply_keeps_every_byte_but_the_coordinates(
+    tmp_path: Path, rng: np.random.Generator, form: str
+) -> None:
+    header, rest, records = _scan(rng, form, 50)
+    body = _scan_text(records) if form == "ascii" else records.tobytes()
+    source, moved, chunks = tmp_path / "scan.ply", tmp_path / "moved.ply", tmp_path / "chunks.ply"
+    source.write_bytes(header + body + rest)
+    succeeded(transform(source, moved, *MOTION))
+    succeeded(transform(source, chunks, *MOTION, "--chunk-size", "7"))
+    assert chunks.read_bytes() == moved.read_bytes()
+    out = _scan_records(moved.read_bytes(), header, rest, records, form)
+    for name in ("red", "quality", "label"):
+        assert_array_equal(out[name], records[name])
+    xyz = np.stack([records[c] for c in "xyz"], axis=1).astype(np.float64)
+    moved_xyz = np.stack([out[c] for c in "xyz"], axis=1).astype(np.float64)
+    assert_allclose(moved_xyz, reference(xyz), rtol=0, atol=4 * F64 * scale(xyz))
+    normals = np.stack([records[c] for c in ("nx", "ny", "nz")], axis=1).astype(np.float64)
+    turned = np.stack([out[c] for c in ("nx", "ny", "nz")], axis=1).astype(np.float64)
+    assert_allclose(turned, reference(normals, moved=False), rtol=0, atol=4 * F32)
+
+    back = tmp_path / "back.ply"
+    succeeded(transform(moved, back, *ROTATION))  # and back, about the origin
+    restored = records.copy()
+    restored_xyz = np.stack([out[c] for c in "xyz"], axis=1).astype(np.float64)
+    shifted = tmp_path / "shifted.ply"
+    for i, c in enumerate("xyz"):
+        restored[c] = restored_xyz[:, i] - TRANSLATION[i]
+    for c in ("nx", "ny", "nz"):
+        restored[c] = out[c]
+    inverse = [*INVERSE, "--center", *map(str, CENTER)]
+    shifted.write_bytes(
+        header + (_scan_text(restored) if form == "ascii" else restored.tobytes()) + rest
+    )
+    succeeded(transform(shifted, back, *inverse, "--force"))
+    again = _scan_records(back.read_bytes(), header, rest, records, form)
+    for c in "xyz":
+        assert_allclose(again[c], records[c], rtol=0, atol=8 * F64 * scale(xyz))
+    for c in ("nx", "ny", "nz"):
+        assert_allclose(again[c], records[c], rtol=0, atol=8 * F32)
+
+
 def _world(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A one-mesh scene's vertices and vertex normals where its node places them; its faces."""
     scene = trimesh.load(str(path), process=False)
@@ -563,7 +671,10 @@ MESH_BAD = {
     "ply words": ("in.ply", b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                   b"property float y\nproperty float z\nelement face 1\n"
                   b"property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n"
-                  b"zero one two\n3 0 1 2\n", ["not a readable PLY"]),
+                  b"zero one two\n3 0 1 2\n", ["line 12", "'zero'"]),
+    "ply short vertex": ("in.ply", b"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                         b"property float y\nproperty float z\nend_header\n0.0 0.0 0.0\n1.0 0.0\n",
+                         ["line 9", "3 values, got 2"]),
     "obj garbage": ("in.obj", None, ["not an OBJ"]),
     "obj no vertices": ("in.obj", b"# nothing here\ng group\n", ["no vertices"]),
     "obj bad face": ("in.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", ["not a readable OBJ"]),
@@ -595,18 +706,28 @@ def test_mesh_refused(tmp_path: Path, name: str) -> None:
     untouched(target, b"earlier")
 
 
-def test_mesh_needs_the_extra(tmp_path: Path, rng: np.random.Generator) -> None:
+def test_mesh_needs_the_extra_but_ply_to_ply_does_not(
+    tmp_path: Path, rng: np.random.Generator
+) -> None:
     hidden = tmp_path / "hide"
     (hidden / "trimesh").mkdir(parents=True)
     (hidden / "trimesh" / "__init__.py").write_text("raise ImportError('hidden')\n")
-    source = tmp_path / "in.ply"
-    _export(_mesh(rng, set()), source, "ply", {})
+    env = {"PYTHONPATH": str(hidden)}
+    mesh = _mesh(rng, set())
+    _export(mesh, tmp_path / "in.stl", "stl", {})
     result = run(
-        "transform", str(source), str(tmp_path / "out.ply"), *ROTATION,
-        env={"PYTHONPATH": str(hidden)},
-    )  # fmt: skip
-    refused(result, 1, "reading .ply files needs trimesh", "pip install 'quaternio[mesh]'")
-    untouched(tmp_path / "out.ply", None)
+        "transform", str(tmp_path / "in.stl"), str(tmp_path / "out.stl"), *ROTATION, env=env
+    )
+    refused(result, 1, "reading .stl files needs trimesh", "pip install 'quaternio[mesh]'")
+    untouched(tmp_path / "out.stl", None)
+    _export(mesh, tmp_path / "in.ply", "ply", {})
+    result = run(
+        "transform", str(tmp_path / "in.ply"), str(tmp_path / "out.ply"), *ROTATION, env=env
+    )
+    succeeded(result)
+    assert_allclose(
+        _load(tmp_path / "out.ply").vertices, reference(mesh.vertices, moved=False), atol=1e-5
+    )
 
 
 # ---------------------------------------------------------------- files and names

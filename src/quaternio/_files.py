@@ -45,6 +45,7 @@ import io
 import itertools
 import json
 import os
+import shutil
 import struct
 import sys
 import tempfile
@@ -218,7 +219,7 @@ def transform_file(
     kind = _extension(source, "input")
     written = _extension(target, "output")
     family = FORMATS[kind]
-    if family is not FORMATS[written]:
+    if family.name != FORMATS[written].name:
         raise UsageError(
             f"{target}: cannot write a {written} file from a {kind} file; the output's"
             " format must be the input's"
@@ -734,13 +735,191 @@ def _save_mesh(model: _Model, temporary: Path, target: Path, kind: str) -> None:
         file.write(data.encode() if isinstance(data, str) else data)
 
 
+# ---------------------------------------------------------------- .ply, exactly
+
+_XYZ, _NORMALS = ("x", "y", "z"), ("nx", "ny", "nz")
+
+
+@dataclasses.dataclass(frozen=True)
+class _PlyPlan:
+    """How to stream a PLY file: where its vertices are and which of their columns move."""
+
+    header: _PlyHeader
+    before: list[_PlyElement]  # the elements ahead of the vertices, copied as they are
+    vertex: _PlyElement
+    normals: bool  # whether nx, ny, nz are turned too
+
+
+def _ply_plan(header: _PlyHeader) -> _PlyPlan | None:
+    """The plan for a PLY file whose vertices can be moved in place, or None.
+
+    That is: a ``vertex`` element of scalar properties with floating-point
+    x, y, z (and, if present, nx, ny, nz), and in a binary file no list
+    property among the elements ahead of it (their size must be known).
+    """
+    names = [element.name for element in header.elements]
+    if names.count("vertex") != 1:
+        return None
+    index = names.index("vertex")
+    vertex, before = header.elements[index], header.elements[:index]
+    kinds = {name: (kind, counted) for name, kind, counted in vertex.properties}
+    if len(kinds) != len(vertex.properties) or any(c is not None for _, c in kinds.values()):
+        return None
+
+    def floats(columns: tuple[str, ...]) -> bool:
+        return all(kinds.get(c, ("", None))[0] in ("float", "float32", "double", "float64")
+                   for c in columns)  # fmt: skip
+
+    if not floats(_XYZ):
+        return None
+    order = ">" if header.format == "binary_big_endian" else "<"
+    if header.format != "ascii" and any(e.dtype(order) is None for e in before):
+        return None
+    return _PlyPlan(header, before, vertex, floats(_NORMALS))
+
+
+def _ply_transform(job: _Job) -> int:
+    """A PLY to PLY keeps every byte but the moved coordinates and turned normals.
+
+    The header, comments, other properties (colours, quality, ...) and other
+    elements (faces, edges, anything) are copied as they are, and the vertices
+    are streamed a chunk at a time, each coordinate written back in its own
+    type (float or double; in an ASCII file as the shortest text that reads
+    back as that value). A PLY this cannot handle (see ``_ply_plan``), or one
+    written as another format, goes through trimesh.
+    """
+    plan = _ply_plan(_ply_header(job.source, job.size)) if job.written == ".ply" else None
+    if plan is None:
+        return _mesh_transform(job)
+    stream = _ply_ascii if plan.header.format == "ascii" else _ply_binary
+    with (
+        replacing(job.target, force=job.force, source=job.source) as temporary,
+        open(job.source, "rb") as reading,
+        open(temporary, "wb") as writing,
+        _progress(plan.vertex.count, "pt") as advance,
+    ):
+        writing.write(reading.read(len(plan.header.raw)))
+        stream(job, plan, reading, writing, advance)
+        shutil.copyfileobj(reading, writing, 1 << 20)  # the elements after the vertices
+    return plan.vertex.count
+
+
+def _move_columns(records: Any, job: _Job, plan: _PlyPlan) -> None:
+    """Move x, y, z (and turn nx, ny, nz) of a chunk of vertex records, in place."""
+    xyz = np.stack([np.asarray(records[c], dtype=np.float64) for c in _XYZ], axis=1)
+    moved = np.asarray(job.points(xyz))
+    for i, c in enumerate(_XYZ):
+        records[c] = moved[:, i]
+    if plan.normals:
+        normals = np.stack([np.asarray(records[c], dtype=np.float64) for c in _NORMALS], axis=1)
+        turned = np.asarray(job.directions(normals))
+        for i, c in enumerate(_NORMALS):
+            records[c] = turned[:, i]
+
+
+def _ply_binary(
+    job: _Job,
+    plan: _PlyPlan,
+    reading: io.BufferedReader,
+    writing: io.BufferedWriter,
+    advance: Callable[[int], None],
+) -> None:
+    order = ">" if plan.header.format == "binary_big_endian" else "<"
+    ahead = 0
+    for element in plan.before:
+        dtype = element.dtype(order)
+        assert dtype is not None
+        ahead += element.count * dtype.itemsize
+    _copy(reading, writing, ahead, job.source)
+    dtype = plan.vertex.dtype(order)
+    assert dtype is not None
+    for start in range(0, plan.vertex.count, job.chunk_points):
+        count = min(job.chunk_points, plan.vertex.count - start)
+        raw = np.empty(count * dtype.itemsize, dtype=np.uint8)
+        _read_exactly(reading, raw, job.source)
+        _move_columns(raw.view(dtype), job, plan)
+        writing.write(raw.data)
+        advance(count)
+
+
+def _copy(reading: io.BufferedReader, writing: io.BufferedWriter, size: int, source: Path) -> None:
+    """Copy the next ``size`` bytes; a file that ends first is a DataError."""
+    while size:
+        data = reading.read(min(size, 1 << 20))
+        if not data:
+            raise DataError(f"{source}: ended early (its header claims more)")
+        writing.write(data)
+        size -= len(data)
+
+
+def _ply_ascii(
+    job: _Job,
+    plan: _PlyPlan,
+    reading: io.BufferedReader,
+    writing: io.BufferedWriter,
+    advance: Callable[[int], None],
+) -> None:
+    number = plan.header.raw.count(b"\n") + 1  # the line after end_header
+    for element in plan.before:  # one line each
+        for start in range(0, element.count, job.chunk_points):
+            lines = list(itertools.islice(reading, min(job.chunk_points, element.count - start)))
+            if len(lines) < min(job.chunk_points, element.count - start):
+                raise DataError(f"{job.source}: ends within its {element.name} elements")
+            writing.writelines(lines)
+            number += len(lines)
+    names = [name for name, _, _ in plan.vertex.properties]
+    columns = [names.index(c) for c in _XYZ + (_NORMALS if plan.normals else ())]
+    singles = {
+        i for i, (_, kind, _) in enumerate(plan.vertex.properties) if kind in ("float", "float32")
+    }
+    width = len(names)
+    for start in range(0, plan.vertex.count, job.chunk_points):
+        count = min(job.chunk_points, plan.vertex.count - start)
+        raw = list(itertools.islice(reading, count))
+        try:
+            rows = [line.decode("ascii").split() for line in raw]
+        except UnicodeDecodeError:
+            rows = []
+        if len(raw) < count or len(rows) < count or any(len(r) != width for r in rows):
+            bad = next((i for i, r in enumerate(rows) if len(r) != width), len(rows))
+            got = f"{len(rows[bad])} values" if bad < len(rows) else "the end of the file"
+            raise DataError(
+                f"{job.source}, line {number + bad}: expected a vertex of {width} values, got {got}"
+            )
+        try:
+            records = np.array([[r[i] for i in columns] for r in rows], dtype=np.float64)
+        except ValueError:
+            for i, r in enumerate(rows):
+                for c in columns:
+                    if not _is_number(r[c]):
+                        raise DataError(
+                            f"{job.source}, line {number + i}: expected a number, got {r[c]!r}"
+                        ) from None
+            raise
+        table = np.zeros(count, dtype=[(n, "f8") for n in (_XYZ + _NORMALS)[: len(columns)]])
+        for k, name in enumerate(table.dtype.names or ()):
+            table[name] = records[:, k]
+        _move_columns(table, job, plan)
+        newline = b"\r\n" if raw and raw[0].endswith(b"\r\n") else b"\n"
+        for k, c in enumerate(columns):
+            values = table[table.dtype.names[k]]  # type: ignore[index]
+            texts = (
+                map(str, values.astype(np.float32)) if c in singles else map(repr, values.tolist())
+            )
+            for r, text in zip(rows, texts, strict=True):
+                r[c] = text
+        writing.write(b"".join(" ".join(r).encode() + newline for r in rows))
+        number += count
+        advance(count)
+
+
 # -------- the header checks, run before trimesh sees a file: each returns the encoding
 
-_PLY_SIZES = {
-    "char": 1, "uchar": 1, "int8": 1, "uint8": 1,
-    "short": 2, "ushort": 2, "int16": 2, "uint16": 2,
-    "int": 4, "uint": 4, "int32": 4, "uint32": 4, "float": 4, "float32": 4,
-    "double": 8, "float64": 8,
+_PLY_NUMPY = {
+    "char": "i1", "uchar": "u1", "int8": "i1", "uint8": "u1",
+    "short": "i2", "ushort": "u2", "int16": "i2", "uint16": "u2",
+    "int": "i4", "uint": "u4", "int32": "i4", "uint32": "u4",
+    "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
 }  # fmt: skip
 
 
@@ -749,20 +928,47 @@ def _head(source: Path, limit: int = _HEADER_LIMIT) -> bytes:
         return file.read(limit)
 
 
-def _check_ply(source: Path, size: int) -> str:
-    """Check a PLY header; the least each element can take must fit in the file."""
+@dataclasses.dataclass(frozen=True)
+class _PlyElement:
+    """One ``element`` of a PLY header: its name, count and ``(name, type, list count type)``s."""
+
+    name: str
+    count: int
+    properties: list[tuple[str, str, str | None]]
+
+    def dtype(self, order: str) -> np.dtype[Any] | None:
+        """The record of one element in a binary file, or None if it has a list property."""
+        if any(counted is not None for _, _, counted in self.properties):
+            return None
+        try:
+            return np.dtype([(name, order + _PLY_NUMPY[kind]) for name, kind, _ in self.properties])
+        except ValueError:  # two properties of one name
+            return None
+
+
+@dataclasses.dataclass(frozen=True)
+class _PlyHeader:
+    """A PLY file's header: its bytes (up to the data), format and elements."""
+
+    raw: bytes
+    format: str  # ascii, binary_little_endian or binary_big_endian
+    elements: list[_PlyElement]
+
+
+def _ply_header(source: Path, size: int) -> _PlyHeader:
+    """Read a PLY header, checking that the least each element takes fits in the file."""
     head = _head(source)
     end = head.find(b"end_header")
-    if not head.startswith(b"ply") or end < 0:
-        raise DataError(f"{source}: not a PLY file (no 'ply ... end_header' header)")
     newline = head.find(b"\n", end)
-    body = size - (newline + 1 if newline >= 0 else len(head))
+    if not head.startswith(b"ply") or end < 0 or newline < 0:
+        raise DataError(f"{source}: not a PLY file (no 'ply ... end_header' header)")
+    body = size - (newline + 1)
     try:
         lines = head[:end].decode("ascii").splitlines()
     except UnicodeDecodeError:
         raise DataError(f"{source}: not a PLY file (its header is not text)") from None
-    encoding, least = None, 0
-    elements: list[list[Any]] = []  # [name, count, least bytes of one]
+    form = None
+    elements: list[_PlyElement] = []
     for number, line in enumerate(lines[1:], start=2):
         words = line.split()
         if not words or words[0] in ("comment", "obj_info"):
@@ -771,31 +977,40 @@ def _check_ply(source: Path, size: int) -> str:
         if words[0] == "format" and len(words) == 3:
             if words[1] not in ("ascii", "binary_little_endian", "binary_big_endian"):
                 raise DataError(f"{where}: unknown PLY format {words[1]!r}")
-            encoding = "ascii" if words[1] == "ascii" else "binary"
+            form = words[1]
         elif words[0] == "element" and len(words) == 3:
             if not words[2].isdigit():
                 raise DataError(f"{where}: expected an element count, got {words[2]!r}")
-            elements.append([words[1], int(words[2]), 0])
+            elements.append(_PlyElement(words[1], int(words[2]), []))
         elif words[0] == "property" and elements:
-            if len(words) == 5 and words[1] == "list" and words[2] in _PLY_SIZES:
-                one = _PLY_SIZES[words[2]]  # at least its count
-            elif len(words) == 3 and words[1] in _PLY_SIZES:
-                one = _PLY_SIZES[words[1]]
+            if len(words) == 5 and words[1] == "list" and {*words[2:4]} <= {*_PLY_NUMPY}:
+                elements[-1].properties.append((words[4], words[3], words[2]))
+            elif len(words) == 3 and words[1] in _PLY_NUMPY:
+                elements[-1].properties.append((words[2], words[1], None))
             else:
                 raise DataError(f"{where}: malformed property {line.strip()!r}")
-            elements[-1][2] += one if encoding != "ascii" else 2  # a digit and a space
         else:
             raise DataError(f"{where}: unexpected {line.strip()!r}")
-    if encoding is None:
+    if form is None:
         raise DataError(f"{source}: not a PLY file (no format line)")
-    for name, count, one in elements:
-        least += count * one
+    least = 0
+    for element in elements:
+        if form == "ascii":  # a digit and a blank a value, at least
+            one = 2 * len(element.properties)
+        else:  # each value, or a list's count
+            one = sum(np.dtype(_PLY_NUMPY[counted or kind]).itemsize
+                      for _, kind, counted in element.properties)  # fmt: skip
+        least += element.count * one
         if least > body:
             raise DataError(
-                f"{source}: its header claims {count} {name} elements, more than the"
-                f" {body} bytes after it can hold"
+                f"{source}: its header claims {element.count} {element.name} elements, more"
+                f" than the {body} bytes after it can hold"
             )
-    return encoding
+    return _PlyHeader(head[: newline + 1], form, elements)
+
+
+def _check_ply(source: Path, size: int) -> str:
+    return "ascii" if _ply_header(source, size).format == "ascii" else "binary"
 
 
 def _check_off(source: Path, size: int) -> str:
@@ -893,10 +1108,11 @@ _CHECKS: dict[str, Callable[[Path, int], str]] = {
 _NPY = _Family("npy", _npy_transform, _npy_read)
 _CSV = _Family("csv", _csv_transform, _csv_read)
 _MESH = _Family("mesh", _mesh_transform, _mesh_read)
+_PLY = dataclasses.replace(_MESH, transform=_ply_transform)  # a mesh format, read exactly
 FORMATS = {
     ".npy": _NPY,
     ".csv": _CSV,
-    ".ply": _MESH,
+    ".ply": _PLY,
     ".obj": _MESH,
     ".stl": _MESH,
     ".off": _MESH,
