@@ -18,18 +18,26 @@ The formats, by extension (any case), one function family each:
   (one space for any run of blanks) and the line ending kept; blank lines
   dropped; numbers written in the shortest form that reads back bit for bit.
   Streamed in chunks of lines.
-- meshes, through trimesh (the ``mesh`` extra), read whole with
+- ``.ply`` to ``.ply``: streamed in chunks of vertices, every byte kept but the
+  moved x, y, z and turned nx, ny, nz, each written back in its own type (float
+  or double; in ASCII as the shortest text that reads back as that value, one
+  space between the values of a vertex line): the header and its comments,
+  colours and other properties, faces and other elements, the byte order. No
+  extra is needed. (A PLY whose vertices this cannot find in place, such as one
+  with list properties ahead of them in a binary file or integer coordinates,
+  goes through trimesh like the other meshes.)
+- the other meshes, through trimesh (the ``mesh`` extra), read whole with
   ``process=False`` (and ``maintain_order`` for OBJ), so vertices keep their
   order and faces their indices; vertex normals read from the file are turned,
   face normals follow the triangles. What is kept is what trimesh reads and
-  writes: ``.ply`` (ASCII or binary as read; vertex colours and normals kept;
-  coordinates written as float32, big-endian written little-endian, comments
-  and other elements not kept), ``.obj`` (normals and UVs kept, 17 digits; the
-  material library is not rewritten), ``.stl`` (ASCII or binary as read;
-  binary is float32; facet normals recomputed), ``.off`` (17 digits; no
-  colours), ``.glb`` / ``.gltf`` (float32 by the format; normals, UVs,
-  materials and the scene's nodes kept; a ``.gltf`` is written with its
-  buffers embedded). A mesh may be written in another mesh format.
+  writes: ``.obj`` (normals and UVs, 17 decimals; the material library is not
+  rewritten, several objects become one), ``.stl`` (ASCII or binary as read;
+  binary is float32 by the format; facet normals recomputed), ``.off`` (17
+  decimals; no colours), ``.glb`` / ``.gltf`` (float32 by the format; normals,
+  UVs, materials and the scene's nodes kept; a mesh a node places is moved in
+  the scene's frame; a ``.gltf`` is written with its buffers embedded), a PLY
+  written through trimesh (float32 coordinates, vertex colours and normals).
+  A mesh may be written in another mesh format.
 
 Every header is checked against the file's size before anything is allocated
 from its counts (a ``.npy`` shape, PLY element counts, OFF counts, a binary
@@ -204,8 +212,9 @@ def transform_file(
     file (faces, colours, other properties, a CSV header) is kept. The format is
     that of each file's extension (case-insensitive): ``.npy``, ``.csv``, or a mesh
     (``.ply``, ``.obj``, ``.stl``, ``.off``, ``.glb``, ``.gltf``, through trimesh).
-    A ``.npy`` or ``.csv`` is streamed ``chunk_points`` points at a time, so memory
-    stays bounded by the chunk, not the file; a mesh is read whole. A mesh may be
+    A ``.npy``, ``.csv`` or PLY to PLY is streamed ``chunk_points`` points at a
+    time, so memory stays bounded by the chunk, not the file; other meshes are
+    read whole. A mesh may be
     written in another mesh format (what the target format cannot hold is lost);
     a point file only in its own format. Nothing is written if anything is wrong:
     ``target`` is replaced atomically (``replacing``). Returns the number of points.
