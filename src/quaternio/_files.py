@@ -398,6 +398,10 @@ def _npy_stream(
 # ---------------------------------------------------------------- .csv
 
 _DELIMITER_NAMES = {",": "commas", "\t": "tabs", " ": "spaces"}
+# Lines of text (CSV rows, ASCII PLY vertices) read at a time, at most: their
+# text, split or in NumPy's reader (four bytes a character), takes ten times the
+# memory of their numbers.
+TEXT_LINES = 1 << 15
 
 
 @dataclasses.dataclass
@@ -440,18 +444,13 @@ def _csv_error(source: Path, lines: list[str], first: int, delimiter: str) -> Da
     return DataError(f"{source}, lines {first} to {last}: not three numbers on each line")
 
 
-def _decode(source: Path, raw: list[bytes], first: int) -> list[str]:
+def _decode(source: Path, data: bytes, first: int) -> str:
+    """The text of a chunk of lines numbered from ``first``; bytes not UTF-8 are a DataError."""
     try:
-        return b"".join(raw).decode("utf-8").replace("\r\n", "\n").split("\n")[: len(raw)]
+        return data.decode("utf-8")
     except UnicodeDecodeError as error:
-        seen = 0
-        for number, line in enumerate(raw, start=first):
-            seen += len(line)
-            if seen > error.start:
-                raise DataError(
-                    f"{source}, line {number}: not text (bytes that are not UTF-8)"
-                ) from None
-        raise AssertionError("unreachable") from None
+        number = first + data.count(b"\n", 0, error.start)
+        raise DataError(f"{source}, line {number}: not text (bytes that are not UTF-8)") from None
 
 
 def _csv_blocks(
@@ -462,58 +461,69 @@ def _csv_blocks(
     The first non-blank line is a header if one of its fields is not a number;
     the delimiter is that of the first row: a comma, else a tab, else spaces.
     Blank lines are skipped. The layout is complete once the first block is out.
+    A chunk is held as one string and parsed by NumPy's ``loadtxt`` (its C
+    reader); only a chunk that fails is read again line by line, to name the line.
     """
     layout = _CsvLayout()
 
     def blocks() -> Iterator[tuple[FloatArray, int]]:
         with open(source, "rb") as file:
             first = 1
-            while raw := list(itertools.islice(file, chunk_points)):
-                lines = _decode(source, raw, first)
+            while data := b"".join(itertools.islice(file, min(chunk_points, TEXT_LINES))):
+                lines = data.count(b"\n") + (not data.endswith(b"\n"))
+                text = _decode(source, data, first)
+                size, data = len(data), b""
+                number = first
                 if layout.delimiter is None:
-                    lines, first = _csv_start(source, layout, raw, lines, first)
-                delimiter = layout.delimiter
-                if lines and delimiter is not None:
-                    try:
-                        with warnings.catch_warnings():  # a chunk of blank lines says so
-                            warnings.simplefilter("ignore")
-                            values = np.loadtxt(
-                                lines,
-                                delimiter="," if delimiter == "," else None,  # or any blanks
-                                comments=None,
-                                dtype=np.float64,
-                                ndmin=2,
-                                quotechar=None,
-                            )
-                    except ValueError:
-                        raise _csv_error(source, lines, first, delimiter) from None
-                    if not len(values):
-                        values = np.empty((0, 3))
-                    elif values.shape[1] != 3:
-                        raise _csv_error(source, lines, first, delimiter)
-                else:
-                    values = np.empty((0, 3))
-                yield values, sum(len(line) for line in raw)
-                first += len(lines)
+                    text, number = _csv_start(layout, text, first)
+                values: FloatArray = np.empty((0, 3))
+                if layout.delimiter is not None and text and not text.isspace():
+                    values = _csv_values(
+                        source, text.replace("\r\n", "\n"), number, layout.delimiter
+                    )
+                yield values, size
+                first += lines
 
     return layout, blocks()
 
 
-def _csv_start(
-    source: Path, layout: _CsvLayout, raw: list[bytes], lines: list[str], first: int
-) -> tuple[list[str], int]:
-    """Find the header, delimiter and line ending; the rest of ``lines`` and its first number."""
+def _csv_values(source: Path, text: str, first: int, delimiter: str) -> FloatArray:
+    """The ``(k, 3)`` numbers of a chunk of CSV lines, the first numbered ``first``."""
+    try:
+        with warnings.catch_warnings():  # a chunk of blank lines says so
+            warnings.simplefilter("ignore")
+            values = np.loadtxt(
+                io.StringIO(text),
+                delimiter="," if delimiter == "," else None,  # or any run of blanks
+                comments=None,
+                dtype=np.float64,
+                ndmin=2,
+                quotechar=None,
+            )
+    except ValueError:
+        raise _csv_error(source, text.split("\n"), first, delimiter) from None
+    if not len(values):
+        return np.empty((0, 3))
+    if values.shape[1] != 3:
+        raise _csv_error(source, text.split("\n"), first, delimiter)
+    return values
+
+
+def _csv_start(layout: _CsvLayout, text: str, first: int) -> tuple[str, int]:
+    """Find the header, delimiter and line ending in the first chunk (``text``, from line
+    ``first``); the text from the first row on, and that row's number."""
+    lines = text.split("\n")
     for index, line in enumerate(lines):
         if not line.strip():
             continue
-        number = first + index
-        if raw[index].endswith(b"\r\n"):
+        ended = index < len(lines) - 1
+        if line.endswith("\r") and ended:
             layout.newline = "\r\n"
         if layout.header or all(map(_is_number, line.replace(",", " ").split())):
             layout.delimiter = "," if "," in line else "\t" if "\t" in line else " "
-            return lines[index:], number
-        layout.header = raw[index]  # kept byte for byte
-    return [], first + len(lines)
+            return "\n".join(lines[index:]), first + index
+        layout.header = (line + "\n" * ended).encode()  # kept byte for byte
+    return "", first + len(lines)
 
 
 def _csv_transform(job: _Job) -> int:
@@ -546,7 +556,9 @@ def _csv_stream(source: Path, temporary: Path, size: int, points: Motion, chunk_
                 assert layout.delimiter is not None
                 moved = np.asarray(points(values), dtype=np.float64)
                 row = layout.delimiter.join(["{!r}"] * 3) + layout.newline
-                writing.write("".join(row.format(*xyz) for xyz in moved.tolist()).encode())
+                for start in range(0, len(moved), 1 << 14):  # a few MB of text at a time
+                    rows = moved[start : start + (1 << 14)].tolist()
+                    writing.write("".join(row.format(*xyz) for xyz in rows).encode())
             count += len(values)
             advance(read)
     if not header and not count:
@@ -881,9 +893,9 @@ def _ply_ascii(
     singles = {
         i for i, (_, kind, _) in enumerate(plan.vertex.properties) if kind in ("float", "float32")
     }
-    width = len(names)
-    for start in range(0, plan.vertex.count, job.chunk_points):
-        count = min(job.chunk_points, plan.vertex.count - start)
+    width, chunk = len(names), min(job.chunk_points, TEXT_LINES)
+    for start in range(0, plan.vertex.count, chunk):
+        count = min(chunk, plan.vertex.count - start)
         raw = list(itertools.islice(reading, count))
         try:
             rows = [line.decode("ascii").split() for line in raw]
