@@ -259,17 +259,22 @@ def peak_mib(*args: str) -> float:
 def test_a_240_mb_point_cloud_streams_in_bounded_memory(tmp_path: Path) -> None:
     count = 10_000_000  # 240 MB of float64 coordinates
     source, target = tmp_path / "big.npy", tmp_path / "big-out.npy"
-    _write_big_npy(source, count)
-    assert source.stat().st_size > 240_000_000
-    start = peak_mib("--version")
-    peak = peak_mib("transform", str(source), str(target), *MOTION)
-    print(f"peak RSS: {peak:.1f} MiB transforming {count} points, {start:.1f} MiB to start")
-    assert peak < 100, f"peak RSS {peak:.1f} MiB"
-    p = np.load(source, mmap_mode="r")
-    out = np.load(target, mmap_mode="r")
-    assert out.shape == (count, 3)
-    rows = np.r_[0:1000, count // 2 : count // 2 + 1000, count - 1000 : count]
-    assert_allclose(out[rows], reference(p[rows]), rtol=0, atol=1e-13)
+    try:
+        _write_big_npy(source, count)
+        assert source.stat().st_size > 240_000_000
+        start = peak_mib("--version")
+        peak = peak_mib("transform", str(source), str(target), *MOTION)
+        print(f"peak RSS: {peak:.1f} MiB transforming {count} points, {start:.1f} MiB to start")
+        assert peak < 100, f"peak RSS {peak:.1f} MiB"
+        p = np.load(source, mmap_mode="r")
+        out = np.load(target, mmap_mode="r")
+        assert out.shape == (count, 3)
+        rows = np.r_[0:1000, count // 2 : count // 2 + 1000, count - 1000 : count]
+        assert_allclose(out[rows], reference(p[rows]), rtol=0, atol=1e-13)
+        del p, out
+    finally:  # pytest keeps the last runs' folders: not 480 MB of them
+        source.unlink(missing_ok=True)
+        target.unlink(missing_ok=True)
 
 
 # ---------------------------------------------------------------- atomic writes
