@@ -17,7 +17,6 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 import timeit
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
@@ -400,17 +399,28 @@ class FileRun:
     peak_mib: float
 
 
+# A small interpreter that starts a command and prints its wall time and peak resident
+# memory (KiB on Linux): started from here, the child's ru_maxrss would count the pages
+# it shares with this process between fork and exec, the benchmark's arrays among them.
+_LAUNCHER = """
+import os, subprocess, sys, time
+start = time.perf_counter()
+child = subprocess.Popen(sys.argv[1:], stdout=subprocess.DEVNULL)
+_, status, usage = os.wait4(child.pid, 0)
+child.returncode = os.waitstatus_to_exitcode(status)
+print(time.perf_counter() - start, usage.ru_maxrss, child.returncode)
+"""
+
+
 def _timed_process(command: list[str]) -> tuple[float, float]:
-    """Wall seconds and peak resident MiB of one child process."""
-    start = time.perf_counter()
-    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    _, status, usage = os.wait4(child.pid, 0)
-    seconds = time.perf_counter() - start
-    if status != 0:
-        raise RuntimeError(
-            f"{command} failed: {child.stderr.read().decode() if child.stderr else ''}"
-        )
-    return seconds, usage.ru_maxrss / 1024  # KiB on Linux
+    """Wall seconds and peak resident MiB of one run of ``command``."""
+    launched = subprocess.run(
+        [sys.executable, "-c", _LAUNCHER, *command], capture_output=True, text=True, check=True
+    )
+    seconds, kib, status = launched.stdout.split()
+    if int(status) != 0:
+        raise RuntimeError(f"{command} failed: {launched.stderr}")
+    return float(seconds), int(kib) / 1024
 
 
 def file_transform(points: int, repeat: int, folder: str) -> list[FileRun]:
@@ -452,7 +462,7 @@ def files(report: Report, points: int, repeat: int) -> list[FileRun]:
     report.heading(f"The command on a file: rotate {points:_} float64 points of a .npy")
     with tempfile.TemporaryDirectory() as folder:
         runs = file_transform(points, repeat, folder)
-    floor = runs[0].seconds if runs[0].label.startswith("copy") else math.nan
+    floor = next(r.seconds for r in runs if r.label.startswith("copy"))
     megabytes = points * 24 / 1e6
     report.lines(
         [f"{megabytes:.0f} MB in, {megabytes:.0f} MB out; fresh interpreters, median wall time"]

@@ -24,7 +24,7 @@ import pytest
 from clitools import error_line, run
 
 import quaternio as qn
-from quaternio import _files, _render
+from quaternio import _render
 
 Image = pytest.importorskip("PIL.Image")  # comes with matplotlib, the 'viz' extra
 with warnings.catch_warnings():
@@ -241,10 +241,6 @@ def test_demo_explains_and_draws(tmp_path: Path) -> None:
     _check_picture(_read(picture), (960, 720))
 
 
-@pytest.mark.skipif(
-    not hasattr(_files, "read_model"),
-    reason="reading model files (_files.read_model) is not there yet",
-)
 def test_a_point_cloud_is_drawn(tmp_path: Path, rng: np.random.Generator) -> None:
     # An L of points: a long bar along x and a short one along y.
     cloud = np.concatenate(

@@ -77,7 +77,7 @@ def _model(source: Path | None) -> _Model:
     if source is None:
         vertices, triangles = shipped_model()
         return _Model(vertices, triangles, "")
-    from ._files import read_model  # type: ignore[attr-defined]
+    from ._files import read_model
 
     read: tuple[FloatArray, IntArray | None] = read_model(source)
     points = np.asarray(read[0], dtype=np.float64)
