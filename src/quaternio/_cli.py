@@ -580,7 +580,7 @@ def build_parser() -> argparse.ArgumentParser:
         type=int,
         default=_files.CHUNK_POINTS,
         metavar="N",
-        help=f"points read and written at a time (default {_files.CHUNK_POINTS})",
+        help=f"points read and written at a time, at most (default {_files.CHUNK_POINTS})",
     )
     p.set_defaults(run=_transform)
 

@@ -68,6 +68,8 @@ import numpy.typing as npt
 from ._errors import CommandError, DataError, MissingExtraError, UsageError
 
 FloatArray = npt.NDArray[np.floating[Any]]
+IntArray = npt.NDArray[np.integer[Any]]
+Motion = Callable[[FloatArray], FloatArray]  # points (or directions) in, moved ones out
 
 
 def _same_file(a: Path, b: Path) -> bool:
@@ -118,9 +120,6 @@ def replacing(target: Path, *, force: bool, source: Path | None = None) -> Itera
 
 # Points read, transformed and written at a time: 6 MiB of float64 coordinates.
 CHUNK_POINTS = 1 << 18
-
-IntArray = npt.NDArray[np.integer[Any]]
-Motion = Callable[[FloatArray], FloatArray]
 
 # ---------------------------------------------------------------- the formats
 
