@@ -12,6 +12,7 @@ import json
 import math
 import re
 import shlex
+import struct
 import subprocess
 import sys
 from pathlib import Path
@@ -471,3 +472,20 @@ def test_the_docs_page_shows_what_explain_and_convert_print() -> None:
         got = [float(x) for x in _NUMBER.findall(result.stdout)]
         expected = [float(x) for x in _NUMBER.findall(shown)]
         assert_allclose(got, expected, rtol=1e-14, atol=1e-15, err_msg=" ".join(args))
+
+
+def test_the_docs_pictures_are_there_as_their_commands_say() -> None:
+    # Each picture of docs/cli.md follows the render command that made it, at its size.
+    text = DOCS.read_text(encoding="utf-8")
+    pairs = re.findall(r"```bash\n(quaternio render .*)\n```\n\n!\[[^\]]+\]\(([^)]+)\)", text)
+    assert len(pairs) >= 3
+    shown = set()
+    for command_line, picture in pairs:
+        args = shlex.split(command_line)
+        assert args[args.index("-o") + 1] == f"docs/{picture}"
+        width, height = map(int, args[args.index("--size") + 1 : args.index("--size") + 3])
+        png = (DOCS.parent / picture).read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n"
+        assert struct.unpack(">II", png[16:24]) == (width, height)  # the IHDR chunk
+        shown.add(picture)
+    assert shown == {f"images/{p.name}" for p in (DOCS.parent / "images").glob("*.png")}
