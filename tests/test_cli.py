@@ -16,6 +16,7 @@ import struct
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -25,6 +26,17 @@ from numpy.testing import assert_allclose, assert_array_equal
 import quaternio as qn
 
 Rotation = pytest.importorskip("scipy.spatial.transform").Rotation
+
+
+def _wxyz(xyzw: np.ndarray) -> np.ndarray:
+    """SciPy's scalar-last quaternions, scalar first (SciPy 1.13 has no scalar_first=)."""
+    return np.asarray(xyzw)[..., [3, 0, 1, 2]]
+
+
+def _rotation(wxyz: np.ndarray) -> Any:
+    """SciPy's Rotation of scalar-first quaternions."""
+    return Rotation.from_quat(np.asarray(wxyz)[..., [1, 2, 3, 0]])
+
 
 SUBCOMMANDS = ["explain", "convert", "transform", "render", "demo"]
 
@@ -253,7 +265,7 @@ def _convert(*args: str, stdin: str | None = None) -> list[list[float]]:
 @pytest.fixture(scope="module")
 def rotations() -> np.ndarray:
     """Random unit quaternions, scalar first, w ≥ 0 (as SciPy's canonical form)."""
-    q = Rotation.random(40, random_state=7).as_quat(canonical=True, scalar_first=True)
+    q = _wxyz(Rotation.random(40, random_state=7).as_quat(canonical=True))
     return np.asarray(q, dtype=np.float64)
 
 
@@ -292,16 +304,14 @@ def test_stdin_rows_may_be_comma_or_space_separated_with_blank_lines() -> None:
 
 def test_many_rows_stream_in_order() -> None:
     # More rows than one batch of the command's reader.
-    q = Rotation.random(10_000, random_state=3).as_quat(scalar_first=True)
+    q = _wxyz(Rotation.random(10_000, random_state=3).as_quat())
     rows = np.array(_convert("--from", "quat", "--to", "matrix", stdin=_lines(q)))
     assert rows.shape == (10_000, 9)
-    assert_allclose(
-        rows.reshape(-1, 3, 3), Rotation.from_quat(q, scalar_first=True).as_matrix(), atol=1e-15
-    )
+    assert_allclose(rows.reshape(-1, 3, 3), _rotation(q).as_matrix(), atol=1e-15)
 
 
 def test_to_other_representations_agrees_with_scipy(rotations: np.ndarray) -> None:
-    r = Rotation.from_quat(rotations, scalar_first=True)
+    r = _rotation(rotations)
     stdin = _lines(rotations)
     cases = {
         "rotvec": r.as_rotvec(),
@@ -332,7 +342,7 @@ def _same_rotation(a: np.ndarray, b: np.ndarray, atol: float = 5e-15) -> None:
 
 
 def test_from_other_representations_agrees_with_scipy(rotations: np.ndarray) -> None:
-    r = Rotation.from_quat(rotations, scalar_first=True)
+    r = _rotation(rotations)
     sources = {
         "rotvec": r.as_rotvec(),
         "mrp": r.as_mrp(),
@@ -357,9 +367,7 @@ def test_from_other_representations_agrees_with_scipy(rotations: np.ndarray) -> 
 
 def test_a_one_axis_euler_sequence_takes_one_angle() -> None:
     got = _convert("--from", "euler:z", "--to", "quat", "--degrees", "90")
-    _same_rotation(
-        np.array(got), Rotation.from_euler("z", 90, degrees=True).as_quat(scalar_first=True)[None]
-    )
+    _same_rotation(np.array(got), _wxyz(Rotation.from_euler("z", 90, degrees=True).as_quat())[None])
 
 
 def test_gimbal_lock_is_a_one_line_warning_and_the_result() -> None:
