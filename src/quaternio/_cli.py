@@ -630,8 +630,8 @@ def build_parser() -> argparse.ArgumentParser:
         subparsers,
         "the lecture's example, explained and drawn",
         f"Explain the lecture's example (x̂ rotated 90° about ẑ) and write {DEMO_PICTURE}"
-        " in the current folder (replacing an earlier one): the shipped model rotated about a tilted axis. Needs the"
-        " 'viz' extra for the picture.",
+        " in the current folder (replacing an earlier one): the shipped model rotated about"
+        " a tilted axis. Needs the 'viz' extra for the picture.",
         """
             quaternio demo
             """,
