@@ -390,7 +390,7 @@ def _npy_stream(
                 count = min(chunk_points, layout.count - start)
                 rows = _npy_rows(reading, layout, start, count)
                 moved = points(np.asarray(rows, dtype=layout.compute))
-                _write_rows(writing, out, start, np.asarray(moved).astype(layout.dtype))
+                _write_rows(writing, out, start, np.asarray(moved).astype(layout.dtype, copy=False))
                 advance(count)
 
 
