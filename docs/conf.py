@@ -177,7 +177,7 @@ plot_include_source = False
 plot_html_show_source_link = False
 plot_html_show_formats = False
 plot_formats = [("png", 110)]
-plot_pre_code = "import numpy as np\nimport quaternio as qn\n"
+plot_pre_code = ""  # the scripts in pictures/ import what they use
 
 # ---------------------------------------------------------------- HTML
 html_theme = "pydata_sphinx_theme"

@@ -1,7 +1,7 @@
 """The documentation site's parts that run outside Sphinx.
 
-The gallery's scripts run standalone (each checks its own result with asserts
-and exits non-zero if one fails), and ``docs/check_site.py`` finds a site whose
+The gallery's scripts and the conventions page's pictures run standalone (the
+gallery's check their own results with asserts and exit non-zero if one fails), and ``docs/check_site.py`` finds a site whose
 pictures are missing. The site itself is built by
 ``python -m sphinx -W --keep-going -b html docs docs/_build/html``.
 """
@@ -20,6 +20,7 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 GALLERY = ROOT / "examples" / "gallery"
 SCRIPTS = sorted(GALLERY.glob("plot_*.py"))
+PICTURES = sorted((ROOT / "docs" / "pictures").glob("*.py"))
 
 
 def _check_site() -> types.ModuleType:
@@ -40,8 +41,15 @@ def test_the_gallery_has_the_promised_scripts() -> None:
     }
 
 
-@pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.stem)
-def test_gallery_script_runs_standalone(script: Path, tmp_path: Path) -> None:
+def test_the_conventions_page_draws_its_pictures() -> None:
+    page = (ROOT / "docs" / "conventions.md").read_text(encoding="utf-8")
+    assert len(PICTURES) == 3
+    for picture in PICTURES:
+        assert f".. plot:: pictures/{picture.name}" in page
+
+
+@pytest.mark.parametrize("script", SCRIPTS + PICTURES, ids=lambda p: p.stem)
+def test_script_runs_standalone(script: Path, tmp_path: Path) -> None:
     pytest.importorskip("matplotlib")
     env = {**os.environ, "MPLBACKEND": "Agg"}
     done = subprocess.run(
