@@ -87,6 +87,12 @@ def test_wheels_cover_the_supported_pythons() -> None:
     # Every CPython from requires-python's lower bound on, with no gap.
     assert built == list(range(int(lowest[1]), built[-1] + 1))
     assert built[-1] >= 13
+    classified = sorted(
+        int(c.rsplit(".", 1)[1])
+        for c in PYPROJECT["project"]["classifiers"]
+        if re.fullmatch(r"Programming Language :: Python :: 3\.\d+", c)
+    )
+    assert classified == built
     assert config["test-extras"] == ["test"]
     assert "{project}/tests" in config["test-command"]
     assert set(config["linux"]["archs"]) == {"x86_64", "aarch64"}
