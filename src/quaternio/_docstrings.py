@@ -28,6 +28,11 @@ _OUT = """out : ndarray, shape {shape}, optional
     Where to write the result: a writeable float32 or float64 array of the
     inputs' broadcast batch shape. Returned."""
 
+_OUTS = """out : tuple of {count} ndarrays, optional
+    Where to write the results, one array for each, as a ufunc with several
+    outputs takes them: writeable float32 or float64 arrays of shapes {shapes}
+    for the inputs' broadcast batch shape. Returned, as a tuple of the same arrays."""
+
 _DEGREES = """degrees : bool, optional
     Angles in degrees instead of radians (default ``False``)."""
 
@@ -40,8 +45,13 @@ def _indented(text: str, indent: str) -> str:
 
 def fill(ufunc: np.ufunc) -> Callable[[F], F]:
     """Decorator: fill the placeholders of a function's docstring for ``ufunc``."""
-    shape = core_text(core_shapes(signature_of(ufunc))[1][0])
-    fragments = {"q": _Q, "dq": _DQ, "out": _OUT.format(shape=shape), "degrees": _DEGREES}
+    shapes = [core_text(core) for core in core_shapes(signature_of(ufunc))[1]]
+    out = (
+        _OUT.format(shape=shapes[0])
+        if len(shapes) == 1
+        else _OUTS.format(count=len(shapes), shapes=", ".join(shapes))
+    )
+    fragments = {"q": _Q, "dq": _DQ, "out": out, "degrees": _DEGREES}
 
     def decorate(function: F) -> F:
         doc = function.__doc__ or ""

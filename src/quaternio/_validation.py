@@ -209,17 +209,44 @@ def prepare(*operands: tuple[str, object, Core]) -> Prepared:
     return Prepared(arrays, dtype, batch, lengths)
 
 
-def check_out(out: object, shape: tuple[int, ...] | None) -> npt.NDArray[Any]:
-    """Raise unless ``out`` is a writeable float ndarray of the result's shape."""
+def check_out(
+    out: object,
+    shape: tuple[int, ...] | None,
+    name: str = "out",
+    dtypes: tuple[np.dtype[Any], ...] = (_FLOAT32, _FLOAT64),
+) -> npt.NDArray[Any]:
+    """Raise unless ``out`` is a writeable ndarray of one of ``dtypes`` and the result's shape.
+
+    ``name`` is how the messages call it: ``out``, or ``out[1]`` for the second
+    array of a tuple given to a function with several results.
+    """
     if not isinstance(out, np.ndarray):
-        raise TypeError(f"out must be a numpy.ndarray; got {type(out).__name__}")
-    if out.dtype not in (_FLOAT32, _FLOAT64):
+        raise TypeError(f"{name} must be a numpy.ndarray; got {type(out).__name__}")
+    if out.dtype not in dtypes:
         order = "" if out.dtype.isnative else " in native byte order"
-        raise TypeError(f"out must have dtype float32 or float64{order}; got {out.dtype}")
+        allowed = " or ".join(str(d) for d in dtypes)
+        raise TypeError(f"{name} must have dtype {allowed}{order}; got {out.dtype}")
     if shape is not None and out.shape != shape:
-        raise ValueError(f"out must have shape {shape}; got shape {out.shape}")
+        raise ValueError(f"{name} must have shape {shape}; got shape {out.shape}")
     if not out.flags.writeable:
-        raise ValueError("out is read-only")
+        raise ValueError(f"{name} is read-only")
+    return out
+
+
+def check_outs(out: object, count: int) -> tuple[object, ...]:
+    """``out`` of a function with ``count`` results as a tuple of that length, or raise.
+
+    As for a ufunc with several outputs, ``out`` is a tuple holding one array
+    per result.
+    """
+    if not isinstance(out, tuple):
+        raise TypeError(
+            f"out must be a tuple of {count} arrays, one for each result; got {type(out).__name__}"
+        )
+    if len(out) != count:
+        raise ValueError(
+            f"out must be a tuple of {count} arrays, one for each result; got a tuple of {len(out)}"
+        )
     return out
 
 
@@ -293,22 +320,38 @@ def _apply_lazy(ufunc: np.ufunc, prepared: Prepared) -> Any:
 
 
 def apply(ufunc: np.ufunc, prepared: Prepared, out: object = None) -> Any:
-    """Call ``ufunc`` on validated operands, into ``out`` if given (its first output)."""
+    """Call ``ufunc`` on validated operands, into ``out`` if given.
+
+    ``out`` is one array, or for a gufunc with several results a tuple of one
+    array per result (named ``out[0]``, ``out[1]``, ... in the messages).
+    """
     if any(is_lazy(array) for array in prepared.arrays):
         if out is not None:
             raise TypeError("out= is not supported with Dask arrays; the result is lazy")
         return _apply_lazy(ufunc, prepared)
+    keywords, results = loop_for(ufunc, prepared.dtype)
     if out is None:
-        return ufunc(*prepared.arrays, **loop_for(ufunc, prepared.dtype)[0])
-    out_core = core_shapes(signature_of(ufunc))[1][0]
-    shape = None
-    if prepared.batch is not None and all(
-        isinstance(d, int) or d in prepared.lengths for d in out_core
-    ):
-        shape = prepared.batch + tuple(
-            d if isinstance(d, int) else prepared.lengths[d] for d in out_core
+        return ufunc(*prepared.arrays, **keywords)
+    outs = (out,) if ufunc.nout == 1 else check_outs(out, ufunc.nout)
+    checked = tuple(
+        check_out(
+            array,
+            _result_shape(prepared, core),
+            "out" if ufunc.nout == 1 else f"out[{k}]",
+            (_FLOAT32, _FLOAT64) if dtype.kind == "f" else (dtype,),
         )
-    return ufunc(*prepared.arrays, out=check_out(out, shape), dtype=prepared.dtype)
+        for k, (array, core, dtype) in enumerate(
+            zip(outs, core_shapes(signature_of(ufunc))[1], results, strict=True)
+        )
+    )
+    return ufunc(*prepared.arrays, out=checked if ufunc.nout > 1 else checked[0], **keywords)
+
+
+def _result_shape(prepared: Prepared, core: Core) -> tuple[int, ...] | None:
+    """The shape of a result of core shape ``core``; None where a length is not known."""
+    if prepared.batch is None or not all(isinstance(d, int) or d in prepared.lengths for d in core):
+        return None
+    return prepared.batch + tuple(d if isinstance(d, int) else prepared.lengths[d] for d in core)
 
 
 # ---------------------------------------------------------------- the call
@@ -330,6 +373,8 @@ def _out_fits(out: object, ufunc: np.ufunc, values: Sequence[object]) -> bool:
     """
     if not (type(out) is np.ndarray and out.dtype in _DIRECT):
         return False
+    if loop_for(ufunc, out.dtype)[1][0].kind != "f":
+        return False  # a bool result (approx_equal): NumPy would cast it into a float out
     in_cores, out_cores = core_shapes(signature_of(ufunc))
     if not all(isinstance(d, int) for core in (*in_cores, out_cores[0]) for d in core):
         return False
@@ -387,6 +432,21 @@ def call(
         prepared.arrays[degrees_at] = np.deg2rad(angle)
     result: FloatArray = reported(3, apply, ufunc, prepared, out)
     return result
+
+
+def degrees_flag(degrees: object) -> bool:
+    """``degrees`` as a bool; TypeError for anything but ``bool`` or ``np.bool_``.
+
+    A truthy string (``degrees="no"``) or a number would otherwise silently
+    select degrees: only the two booleans say which unit is meant.
+    """
+    if isinstance(degrees, bool | np.bool_):
+        return bool(degrees)
+    text = repr(degrees)
+    text = text if len(text) <= 40 else text[:37] + "..."
+    raise TypeError(
+        f"degrees must be a bool (True or False); got {text} of type {type(degrees).__name__}"
+    )
 
 
 def in_degrees(result: FloatArray) -> FloatArray:
