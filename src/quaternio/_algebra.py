@@ -1,3 +1,5 @@
+# mypy: disable-error-code="overload-overlap"
+# (Each float32 overload is narrower than the float64 one after it, by design: see _typing.)
 """The algebra family: the Hamilton product, conjugate, norm, normalization,
 inverse, canonical sign, exponential, logarithm and real power (kernels: ``_core/kernels/algebra.hpp``; gufunc
 table: ``_core/algebra.cpp``; tests: ``tests/test_algebra.py``).
@@ -7,13 +9,28 @@ The conventions every function shares are in ``quaternio``'s module docstring.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _gufuncs
 from ._docstrings import fill
+from ._typing import (
+    Batch,
+    Batch32,
+    Float32,
+    Float32In,
+    Float32Weak,
+    Float64,
+    Floats,
+    One,
+    One32,
+    Out,
+    UnknownFloat,
+    UnknownShape,
+    UnknownShape32,
+)
 from ._validation import FloatArray, call
 
 __all__ = [
@@ -29,6 +46,16 @@ __all__ = [
 ]
 
 
+@overload
+def mul(p: ArrayLike, q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def mul(p: UnknownFloat, q: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def mul(p: ArrayLike, q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def mul(p: Float32In, q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def mul(p: ArrayLike, q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.mul)
 def mul(p: ArrayLike, q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Hamilton product ``p q``.
@@ -55,6 +82,14 @@ def mul(p: ArrayLike, q: ArrayLike, *, out: FloatArray | None = None) -> FloatAr
     return call(_gufuncs.mul, out, ("p", p), ("q", q))
 
 
+@overload
+def conj(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def conj(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def conj(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def conj(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.conj)
 def conj(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Conjugate ``q̄ = (s, −u)``; the inverse rotation for a unit quaternion.
@@ -76,6 +111,26 @@ def conj(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.conj, out, ("q", q))
 
 
+@overload
+def norm(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def norm(q: UnknownFloat, *, out: None = None) -> Floats | np.floating[Any]: ...
+@overload
+def norm(q: UnknownShape32, *, out: None = None) -> Float32 | np.float32: ...
+@overload
+def norm(q: One32, *, out: None = None) -> np.float32: ...
+@overload
+def norm(q: Batch32, *, out: None = None) -> Float32: ...
+@overload
+def norm(q: Float32In, *, out: None = None) -> Float32 | np.float32: ...
+@overload
+def norm(q: UnknownShape, *, out: None = None) -> Float64 | np.float64: ...
+@overload
+def norm(q: One, *, out: None = None) -> np.float64: ...
+@overload
+def norm(q: Batch, *, out: None = None) -> Float64: ...
+@overload
+def norm(q: ArrayLike, *, out: None = None) -> Float64 | np.float64: ...
 @fill(_gufuncs.norm)
 def norm(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray | np.floating[Any]:
     """Euclidean norm ``‖q‖ = √(q q̄) = √(w² + x² + y² + z²)``.
@@ -103,6 +158,14 @@ def norm(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray | np.floa
     return call(_gufuncs.norm, out, ("q", q))
 
 
+@overload
+def normalize(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def normalize(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def normalize(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def normalize(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.normalize)
 def normalize(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The versor ``q / ‖q‖``.
@@ -127,6 +190,14 @@ def normalize(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.normalize, out, ("q", q))
 
 
+@overload
+def inv(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def inv(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def inv(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def inv(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.inv)
 def inv(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Inverse ``q⁻¹ = q̄ / ‖q‖²``, so that ``q q⁻¹ = q⁻¹ q = 1``.
@@ -151,6 +222,14 @@ def inv(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.inv, out, ("q", q))
 
 
+@overload
+def canonical(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def canonical(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def canonical(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def canonical(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.canonical)
 def canonical(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The same rotation with ``w ≥ 0``: ``q`` or ``−q``, as SciPy's canonical form.
@@ -180,6 +259,14 @@ def canonical(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.canonical, out, ("q", q))
 
 
+@overload
+def exp(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def exp(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def exp(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def exp(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.exp)
 def exp(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The exponential ``exp(q) = e^w (cos ‖u‖, sin ‖u‖ u/‖u‖)`` of ``q = (w, u)``.
@@ -218,6 +305,14 @@ def exp(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.exp, out, ("q", q))
 
 
+@overload
+def log(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def log(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def log(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def log(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.log)
 def log(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The principal logarithm ``log(q) = (ln ‖q‖, θ u/‖u‖)``, ``θ = atan2(‖u‖, w)``.
@@ -262,6 +357,16 @@ def log(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.log, out, ("q", q))
 
 
+@overload
+def power(q: ArrayLike, t: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def power(q: UnknownFloat, t: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def power(q: ArrayLike, t: np.float64, *, out: None = None) -> Float64: ...
+@overload
+def power(q: Float32In, t: Float32Weak, *, out: None = None) -> Float32: ...
+@overload
+def power(q: ArrayLike, t: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.power)
 def power(q: ArrayLike, t: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The real power ``qᵗ = exp(t log q) = ‖q‖ᵗ (cos tθ, sin tθ n)``.

@@ -1,3 +1,5 @@
+# mypy: disable-error-code="overload-overlap"
+# (Each float32 overload is narrower than the float64 one after it, by design: see _typing.)
 """The conversions family: axis-angle, rotation vectors, 3x3 and 4x4 matrices,
 modified Rodrigues parameters, scalar-last storage (kernels: ``_core/kernels/conversions.hpp``; gufunc table:
 ``_core/conversions.cpp``; tests: ``tests/test_conversions.py``).
@@ -5,12 +7,30 @@ modified Rodrigues parameters, scalar-last storage (kernels: ``_core/kernels/con
 
 from __future__ import annotations
 
+from typing import Any, overload
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _gufuncs
 from ._docstrings import fill
-from ._validation import MATRIX3, MATRIX4, FloatArray, as_array, call, in_degrees
+from ._typing import (
+    Batch,
+    Batch32,
+    Float32,
+    Float32In,
+    Float32Weak,
+    Float64,
+    Floats,
+    One,
+    One32,
+    Out,
+    Out1,
+    UnknownFloat,
+    UnknownShape,
+    UnknownShape32,
+)
+from ._validation import MATRIX3, MATRIX4, FloatArray, as_array, call, degrees_flag, in_degrees
 
 __all__ = [
     "from_axis_angle",
@@ -32,6 +52,26 @@ _NO_TRANSLATION = np.zeros(3, dtype=np.float32)
 _NO_TRANSLATION.flags.writeable = False
 
 
+@overload
+def from_axis_angle(
+    axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False, out: Out
+) -> Out: ...
+@overload
+def from_axis_angle(
+    axis: UnknownFloat, angle: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Floats: ...
+@overload
+def from_axis_angle(
+    axis: ArrayLike, angle: np.float64, *, degrees: bool = False, out: None = None
+) -> Float64: ...
+@overload
+def from_axis_angle(
+    axis: Float32In, angle: Float32Weak, *, degrees: bool = False, out: None = None
+) -> Float32: ...
+@overload
+def from_axis_angle(
+    axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.from_axis_angle)
 def from_axis_angle(
     axis: ArrayLike,
@@ -50,7 +90,11 @@ def from_axis_angle(
     ----------
     axis : array_like, shape (..., 3)
     angle : array_like, shape (...)
-        Right-handed about ``axis``; radians unless ``degrees=True``.
+        Right-handed about ``axis``; radians unless ``degrees=True``. Its shape
+        broadcasts against the batch shape of ``axis``: axes ``(N, 3)`` take
+        angles ``(N,)`` (one each) or a scalar (one for all). Angles ``(N, 1)``
+        beside axes ``(N, 3)`` are refused with a ``ValueError``: write
+        ``angle[..., 0]``, or ``axis[None]`` for the deliberate outer product.
     {degrees}
     {out}
 
@@ -63,6 +107,7 @@ def from_axis_angle(
     >>> from_axis_angle([0, 0, 2], 180, degrees=True).round(12)
     array([0., 0., 0., 1.])
     """
+    degrees = degrees_flag(degrees)
     return call(
         _gufuncs.from_axis_angle,
         out,
@@ -72,8 +117,53 @@ def from_axis_angle(
     )
 
 
+@overload
+def to_axis_angle(
+    q: ArrayLike, *, degrees: bool = False, out: tuple[Out, Out1]
+) -> tuple[Out, Out1]: ...
+@overload
+def to_axis_angle(
+    q: UnknownFloat, *, degrees: bool = False, out: None = None
+) -> tuple[Floats, Floats]: ...
+@overload
+def to_axis_angle(
+    q: UnknownShape32, *, degrees: bool = False, out: None = None
+) -> tuple[Float32, Float32 | np.float32]: ...
+@overload
+def to_axis_angle(
+    q: One32, *, degrees: bool = False, out: None = None
+) -> tuple[Float32, np.float32]: ...
+@overload
+def to_axis_angle(
+    q: Batch32, *, degrees: bool = False, out: None = None
+) -> tuple[Float32, Float32]: ...
+@overload
+def to_axis_angle(
+    q: Float32In, *, degrees: bool = False, out: None = None
+) -> tuple[Float32, Float32 | np.float32]: ...
+@overload
+def to_axis_angle(
+    q: UnknownShape, *, degrees: bool = False, out: None = None
+) -> tuple[Float64, Float64 | np.float64]: ...
+@overload
+def to_axis_angle(
+    q: One, *, degrees: bool = False, out: None = None
+) -> tuple[Float64, np.float64]: ...
+@overload
+def to_axis_angle(
+    q: Batch, *, degrees: bool = False, out: None = None
+) -> tuple[Float64, Float64]: ...
+@overload
+def to_axis_angle(
+    q: ArrayLike, *, degrees: bool = False, out: None = None
+) -> tuple[Float64, Float64 | np.float64]: ...
 @fill(_gufuncs.to_axis_angle)
-def to_axis_angle(q: ArrayLike, *, degrees: bool = False) -> tuple[FloatArray, FloatArray]:
+def to_axis_angle(
+    q: ArrayLike,
+    *,
+    degrees: bool = False,
+    out: tuple[FloatArray, FloatArray] | None = None,
+) -> tuple[FloatArray, FloatArray | np.floating[Any]]:
     """The axis and angle of the rotation ``q / ‖q‖``, with the angle in [0, π].
 
     ``q`` and ``−q`` are the same rotation; the sign of ``w`` is folded into the
@@ -87,6 +177,7 @@ def to_axis_angle(q: ArrayLike, *, degrees: bool = False) -> tuple[FloatArray, F
     {q}
     degrees : bool, optional
         Return the angle in degrees.
+    {out}
 
     Returns
     -------
@@ -100,12 +191,19 @@ def to_axis_angle(q: ArrayLike, *, degrees: bool = False) -> tuple[FloatArray, F
     >>> axis, float(angle)
     (array([0., 0., 1.]), 180.0)
     """
-    axis, angle = call(_gufuncs.to_axis_angle, None, ("q", q))
-    if degrees:
-        angle = np.rad2deg(angle)
-    return axis, angle
+    degrees = degrees_flag(degrees)
+    axis, angle = call(_gufuncs.to_axis_angle, out, ("q", q))
+    return axis, in_degrees(angle) if degrees else angle
 
 
+@overload
+def from_rotvec(rotvec: ArrayLike, *, degrees: bool = False, out: Out) -> Out: ...
+@overload
+def from_rotvec(rotvec: UnknownFloat, *, degrees: bool = False, out: None = None) -> Floats: ...
+@overload
+def from_rotvec(rotvec: Float32In, *, degrees: bool = False, out: None = None) -> Float32: ...
+@overload
+def from_rotvec(rotvec: ArrayLike, *, degrees: bool = False, out: None = None) -> Float64: ...
 @fill(_gufuncs.from_rotvec)
 def from_rotvec(
     rotvec: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None
@@ -133,6 +231,7 @@ def from_rotvec(
     >>> from_rotvec([0, 0, np.pi]).round(12)
     array([0., 0., 0., 1.])
     """
+    degrees = degrees_flag(degrees)
     return call(
         _gufuncs.from_rotvec,
         out,
@@ -141,6 +240,14 @@ def from_rotvec(
     )
 
 
+@overload
+def to_rotvec(q: ArrayLike, *, degrees: bool = False, out: Out) -> Out: ...
+@overload
+def to_rotvec(q: UnknownFloat, *, degrees: bool = False, out: None = None) -> Floats: ...
+@overload
+def to_rotvec(q: Float32In, *, degrees: bool = False, out: None = None) -> Float32: ...
+@overload
+def to_rotvec(q: ArrayLike, *, degrees: bool = False, out: None = None) -> Float64: ...
 @fill(_gufuncs.to_rotvec)
 def to_rotvec(q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None) -> FloatArray:
     """The rotation vector ``θ û`` of ``q / ‖q‖``, with θ in [0, π].
@@ -165,10 +272,19 @@ def to_rotvec(q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = N
     >>> to_rotvec([0, 0, 0, 1], degrees=True)
     array([  0.,   0., 180.])
     """
+    degrees = degrees_flag(degrees)
     result = call(_gufuncs.to_rotvec, out, ("q", q))
     return in_degrees(result) if degrees else result
 
 
+@overload
+def to_matrix(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def to_matrix(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def to_matrix(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def to_matrix(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.to_matrix)
 def to_matrix(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The 3x3 rotation matrix of ``q / ‖q‖``, so that ``to_matrix(q) @ v == rotate(q, v)``.
@@ -202,6 +318,20 @@ def to_matrix(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.to_matrix, out, ("q", q))
 
 
+@overload
+def to_homogeneous(q: ArrayLike, translation: ArrayLike | None = None, *, out: Out) -> Out: ...
+@overload
+def to_homogeneous(
+    q: UnknownFloat, translation: ArrayLike | None = None, *, out: None = None
+) -> Floats: ...
+@overload
+def to_homogeneous(
+    q: Float32In, translation: Float32In | None = None, *, out: None = None
+) -> Float32: ...
+@overload
+def to_homogeneous(
+    q: ArrayLike, translation: ArrayLike | None = None, *, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.to_homogeneous)
 def to_homogeneous(
     q: ArrayLike,
@@ -236,6 +366,14 @@ def to_homogeneous(
     return call(_gufuncs.to_homogeneous, out, ("q", q), ("translation", t))
 
 
+@overload
+def from_matrix(m: ArrayLike, *, assume_valid: bool = False, out: Out) -> Out: ...
+@overload
+def from_matrix(m: UnknownFloat, *, assume_valid: bool = False, out: None = None) -> Floats: ...
+@overload
+def from_matrix(m: Float32In, *, assume_valid: bool = False, out: None = None) -> Float32: ...
+@overload
+def from_matrix(m: ArrayLike, *, assume_valid: bool = False, out: None = None) -> Float64: ...
 @fill(_gufuncs.from_matrix)
 def from_matrix(
     m: ArrayLike, *, assume_valid: bool = False, out: FloatArray | None = None
@@ -310,6 +448,14 @@ def from_matrix(
     return call(gufunc, out, ("m", array))
 
 
+@overload
+def from_xyzw(a: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def from_xyzw(a: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def from_xyzw(a: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def from_xyzw(a: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.from_xyzw)
 def from_xyzw(a: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Scalar-last ``(x, y, z, w)`` to quaternio's scalar-first ``(w, x, y, z)``.
@@ -334,6 +480,14 @@ def from_xyzw(a: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.from_xyzw, out, ("a", a))
 
 
+@overload
+def to_xyzw(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def to_xyzw(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def to_xyzw(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def to_xyzw(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.to_xyzw)
 def to_xyzw(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Scalar-first ``(w, x, y, z)`` to scalar-last ``(x, y, z, w)``.
@@ -357,6 +511,14 @@ def to_xyzw(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.to_xyzw, out, ("q", q))
 
 
+@overload
+def from_mrp(p: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def from_mrp(p: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def from_mrp(p: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def from_mrp(p: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.from_mrp)
 def from_mrp(p: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The unit quaternion of modified Rodrigues parameters ``p = n̂ tan(θ/4)``.
@@ -387,6 +549,14 @@ def from_mrp(p: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.from_mrp, out, ("p", p))
 
 
+@overload
+def to_mrp(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def to_mrp(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def to_mrp(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def to_mrp(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.to_mrp)
 def to_mrp(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The modified Rodrigues parameters ``n̂ tan(θ/4)`` of ``q / ‖q‖``, with ``‖p‖ ≤ 1``.

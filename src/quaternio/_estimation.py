@@ -1,3 +1,5 @@
+# mypy: disable-error-code="overload-overlap"
+# (Each float32 overload is narrower than the float64 one after it, by design: see _typing.)
 """The estimation family: the mean of many rotations and the rotation that best
 aligns two sets of vectors (Wahba's problem), each the eigenvector of the
 largest eigenvalue of a symmetric 4x4 matrix (kernels:
@@ -17,6 +19,7 @@ from . import _gufuncs
 from ._conversions import from_axis_angle  # noqa: F401  (the doctests use it)
 from ._docstrings import fill
 from ._rotation import angle_between, rotate  # noqa: F401  (the doctests use them)
+from ._typing import Float32, Float32In, Float64, Floats, Out, Out1, Out2, UnknownFloat
 from ._validation import FloatArray, as_array, call, check_core, is_lazy
 
 __all__ = ["align_vectors", "mean"]
@@ -104,6 +107,38 @@ def gathered(
     return array, w
 
 
+@overload
+def mean(
+    q: ArrayLike,
+    weights: ArrayLike | None = None,
+    axis: int | tuple[int, ...] | None = None,
+    *,
+    out: Out,
+) -> Out: ...
+@overload
+def mean(
+    q: UnknownFloat,
+    weights: ArrayLike | None = None,
+    axis: int | tuple[int, ...] | None = None,
+    *,
+    out: None = None,
+) -> Floats: ...
+@overload
+def mean(
+    q: Float32In,
+    weights: Float32In | None = None,
+    axis: int | tuple[int, ...] | None = None,
+    *,
+    out: None = None,
+) -> Float32: ...
+@overload
+def mean(
+    q: ArrayLike,
+    weights: ArrayLike | None = None,
+    axis: int | tuple[int, ...] | None = None,
+    *,
+    out: None = None,
+) -> Float64: ...
 @fill(_gufuncs.mean)
 def mean(
     q: ArrayLike,
@@ -178,7 +213,9 @@ def align_vectors(
     b: ArrayLike,
     weights: ArrayLike | None = None,
     return_sensitivity: Literal[False] = False,
-) -> tuple[FloatArray, FloatArray]: ...
+    *,
+    out: tuple[Out, Out1],
+) -> tuple[Out, Out1]: ...
 @overload
 def align_vectors(
     a: ArrayLike,
@@ -186,27 +223,115 @@ def align_vectors(
     weights: ArrayLike | None = None,
     *,
     return_sensitivity: Literal[True],
-) -> tuple[FloatArray, FloatArray, FloatArray]: ...
+    out: tuple[Out, Out1, Out2],
+) -> tuple[Out, Out1, Out2]: ...
 @overload
 def align_vectors(
     a: ArrayLike,
     b: ArrayLike,
     weights: ArrayLike | None,
     return_sensitivity: Literal[True],
-) -> tuple[FloatArray, FloatArray, FloatArray]: ...
+    *,
+    out: tuple[Out, Out1, Out2],
+) -> tuple[Out, Out1, Out2]: ...
+@overload
+def align_vectors(
+    a: UnknownFloat,
+    b: UnknownFloat,
+    weights: ArrayLike | None = None,
+    return_sensitivity: Literal[False] = False,
+    *,
+    out: None = None,
+) -> tuple[Floats, Floats]: ...
+@overload
+def align_vectors(
+    a: UnknownFloat,
+    b: UnknownFloat,
+    weights: ArrayLike | None = None,
+    *,
+    return_sensitivity: Literal[True],
+    out: None = None,
+) -> tuple[Floats, Floats, Floats]: ...
+@overload
+def align_vectors(
+    a: UnknownFloat,
+    b: UnknownFloat,
+    weights: ArrayLike | None,
+    return_sensitivity: Literal[True],
+    *,
+    out: None = None,
+) -> tuple[Floats, Floats, Floats]: ...
+@overload
+def align_vectors(
+    a: Float32In,
+    b: Float32In,
+    weights: Float32In | None = None,
+    return_sensitivity: Literal[False] = False,
+    *,
+    out: None = None,
+) -> tuple[Float32, Float32 | np.float32]: ...
+@overload
+def align_vectors(
+    a: Float32In,
+    b: Float32In,
+    weights: Float32In | None = None,
+    *,
+    return_sensitivity: Literal[True],
+    out: None = None,
+) -> tuple[Float32, Float32 | np.float32, Float32]: ...
+@overload
+def align_vectors(
+    a: Float32In,
+    b: Float32In,
+    weights: Float32In | None,
+    return_sensitivity: Literal[True],
+    *,
+    out: None = None,
+) -> tuple[Float32, Float32 | np.float32, Float32]: ...
+@overload
+def align_vectors(
+    a: ArrayLike,
+    b: ArrayLike,
+    weights: ArrayLike | None = None,
+    return_sensitivity: Literal[False] = False,
+    *,
+    out: None = None,
+) -> tuple[Float64, Float64 | np.float64]: ...
+@overload
+def align_vectors(
+    a: ArrayLike,
+    b: ArrayLike,
+    weights: ArrayLike | None = None,
+    *,
+    return_sensitivity: Literal[True],
+    out: None = None,
+) -> tuple[Float64, Float64 | np.float64, Float64]: ...
+@overload
+def align_vectors(
+    a: ArrayLike,
+    b: ArrayLike,
+    weights: ArrayLike | None,
+    return_sensitivity: Literal[True],
+    *,
+    out: None = None,
+) -> tuple[Float64, Float64 | np.float64, Float64]: ...
 @overload
 def align_vectors(
     a: ArrayLike,
     b: ArrayLike,
     weights: ArrayLike | None = None,
     return_sensitivity: bool = False,
+    *,
+    out: tuple[FloatArray, ...] | None = None,
 ) -> tuple[FloatArray, ...]: ...
 def align_vectors(
     a: ArrayLike,
     b: ArrayLike,
     weights: ArrayLike | None = None,
     return_sensitivity: bool = False,
-) -> tuple[FloatArray, ...]:
+    *,
+    out: tuple[FloatArray, ...] | None = None,
+) -> tuple[FloatArray | np.floating[Any], ...]:
     """The rotation that best maps the vectors ``b`` onto ``a``: SciPy's ``Rotation.align_vectors``.
 
     The unit quaternion ``q`` that minimizes ``Σ wᵢ ‖aᵢ − q bᵢ q⁻¹‖²``
@@ -254,6 +379,12 @@ def align_vectors(
         Non-negative weights of the pairs; equal weights by default.
     return_sensitivity : bool, optional
         Also return the sensitivity matrix (default ``False``).
+    out : tuple of ndarrays, optional
+        Where to write the results, one array for each, as a ufunc with several
+        outputs takes them: ``(q, rssd)``, or ``(q, rssd, sensitivity)`` with
+        ``return_sensitivity=True``, writeable float32 or float64 arrays of shapes
+        ``(..., 4)``, ``(...)`` and ``(..., 3, 3)`` for the problems' broadcast
+        batch shape. Returned, as a tuple of the same arrays.
 
     Returns
     -------
@@ -297,6 +428,6 @@ def align_vectors(
     else:
         ufunc = _gufuncs.align_vectors
     result: tuple[FloatArray, ...] = call(  # type: ignore[assignment]
-        ufunc, None, ("a", first), ("b", second), ("weights", w)
+        ufunc, out, ("a", first), ("b", second), ("weights", w)
     )
     return result

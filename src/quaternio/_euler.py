@@ -1,3 +1,5 @@
+# mypy: disable-error-code="overload-overlap"
+# (Each float32 overload is narrower than the float64 one after it, by design: see _typing.)
 """The euler family: a rotation as rotations about given axes in turn, both ways
 (kernels: ``_core/kernels/euler.hpp``; gufunc table: ``_core/euler.cpp``; tests:
 ``tests/test_euler.py``).
@@ -11,14 +13,15 @@ from __future__ import annotations
 
 import itertools
 import re
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _gufuncs
 from ._docstrings import fill
-from ._validation import FloatArray, as_array, call, in_degrees
+from ._typing import Float32, Float32In, Float32Weak, Float64, Floats, Out, UnknownFloat
+from ._validation import FloatArray, as_array, call, degrees_flag, in_degrees
 
 __all__ = ["from_davenport", "from_euler", "to_davenport", "to_euler"]
 
@@ -82,6 +85,28 @@ def _decomposition(extrinsic: bool) -> np.ufunc:
     return _gufuncs.to_davenport_extrinsic if extrinsic else _gufuncs.to_davenport_intrinsic
 
 
+@overload
+def from_euler(seq: str, angles: ArrayLike, *, degrees: bool = False, out: Out) -> Out: ...
+@overload
+def from_euler(
+    seq: str, angles: UnknownFloat, *, degrees: bool = False, out: None = None
+) -> Floats: ...
+@overload
+def from_euler(
+    seq: str, angles: np.float64, *, degrees: bool = False, out: None = None
+) -> Float64: ...
+@overload
+def from_euler(
+    seq: str,
+    angles: Float32In | np.float32 | np.float16,
+    *,
+    degrees: bool = False,
+    out: None = None,
+) -> Float32: ...
+@overload
+def from_euler(
+    seq: str, angles: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.from_davenport_extrinsic)
 def from_euler(
     seq: str, angles: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None
@@ -101,7 +126,9 @@ def from_euler(
         Such as ``"xyz"``, ``"ZYX"``, ``"zxz"`` or ``"y"``.
     angles : array_like, shape (..., len(seq))
         One angle per axis, in the order of ``seq``; for a one-axis ``seq``
-        plain angles, shape ``(...)``. Radians unless ``degrees=True``.
+        plain angles, shape ``(...)``, which is the batch shape itself: ``N``
+        rotations about one axis take angles ``(N,)``. Radians unless
+        ``degrees=True``.
     {degrees}
     {out}
 
@@ -120,6 +147,7 @@ def from_euler(
     >>> bool(np.allclose(from_euler("ZYX", [90, 0, 0], degrees=True), from_euler("z", np.pi / 2)))
     True
     """
+    degrees = degrees_flag(degrees)
     sequence = _sequence(seq)
     values = as_array("angles", angles)
     if len(seq) == 1:
@@ -135,6 +163,14 @@ def from_euler(
     )
 
 
+@overload
+def to_euler(q: ArrayLike, seq: str, *, degrees: bool = False, out: Out) -> Out: ...
+@overload
+def to_euler(q: UnknownFloat, seq: str, *, degrees: bool = False, out: None = None) -> Floats: ...
+@overload
+def to_euler(q: Float32In, seq: str, *, degrees: bool = False, out: None = None) -> Float32: ...
+@overload
+def to_euler(q: ArrayLike, seq: str, *, degrees: bool = False, out: None = None) -> Float64: ...
 @fill(_gufuncs.to_davenport_extrinsic)
 def to_euler(
     q: ArrayLike, seq: str, *, degrees: bool = False, out: FloatArray | None = None
@@ -178,12 +214,33 @@ def to_euler(
     >>> to_euler(q, "ZYX", degrees=True).round(9)
     array([30., 20., 10.])
     """
+    degrees = degrees_flag(degrees)
     sequence = _sequence(seq, three=True)
     axes = sequence.axes_like(q)
     result = call(_decomposition(sequence.extrinsic), out, ("q", q), ("axes", axes))
     return in_degrees(result) if degrees else result
 
 
+@overload
+def from_davenport(
+    axes: ArrayLike, order: str, angles: ArrayLike, *, degrees: bool = False, out: Out
+) -> Out: ...
+@overload
+def from_davenport(
+    axes: UnknownFloat, order: str, angles: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Floats: ...
+@overload
+def from_davenport(
+    axes: ArrayLike, order: str, angles: np.float64, *, degrees: bool = False, out: None = None
+) -> Float64: ...
+@overload
+def from_davenport(
+    axes: Float32In, order: str, angles: Float32Weak, *, degrees: bool = False, out: None = None
+) -> Float32: ...
+@overload
+def from_davenport(
+    axes: ArrayLike, order: str, angles: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.from_davenport_extrinsic)
 def from_davenport(
     axes: ArrayLike,
@@ -215,6 +272,8 @@ def from_davenport(
         Also ``"e"`` or ``"i"``.
     angles : array_like, shape (..., n)
         One angle per axis; shape ``(...)`` for a single axis of shape ``(3,)``.
+        The batch shape (``...``) broadcasts against that of ``axes``: ``N``
+        axis triples ``(N, 3, 3)`` take angles ``(N, 3)`` or ``(3,)``.
         Radians unless ``degrees=True``.
     {degrees}
     {out}
@@ -234,6 +293,7 @@ def from_davenport(
     >>> bool(np.allclose(q, from_euler("xyz", [0.1, 0.2, 0.3])))
     True
     """
+    degrees = degrees_flag(degrees)
     extrinsic = _parse_order(order)
     axis_values = as_array("axes", axes)
     angle_values = as_array("angles", angles)
@@ -257,6 +317,26 @@ def from_davenport(
     )
 
 
+@overload
+def to_davenport(
+    q: ArrayLike, axes: ArrayLike, order: str, *, degrees: bool = False, out: Out
+) -> Out: ...
+@overload
+def to_davenport(
+    q: UnknownFloat, axes: ArrayLike, order: str, *, degrees: bool = False, out: None = None
+) -> Floats: ...
+@overload
+def to_davenport(
+    q: ArrayLike, axes: UnknownFloat, order: str, *, degrees: bool = False, out: None = None
+) -> Floats: ...
+@overload
+def to_davenport(
+    q: Float32In, axes: Float32In, order: str, *, degrees: bool = False, out: None = None
+) -> Float32: ...
+@overload
+def to_davenport(
+    q: ArrayLike, axes: ArrayLike, order: str, *, degrees: bool = False, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.to_davenport_extrinsic)
 def to_davenport(
     q: ArrayLike,
@@ -303,6 +383,7 @@ def to_davenport(
     >>> to_davenport(q, axes, "intrinsic").round(12)
     array([ 0.5 ,  0.25, -1.  ])
     """
+    degrees = degrees_flag(degrees)
     extrinsic = _parse_order(order)
     result = call(_decomposition(extrinsic), out, ("q", q), ("axes", axes))
     return in_degrees(result) if degrees else result

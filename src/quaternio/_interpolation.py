@@ -1,3 +1,5 @@
+# mypy: disable-error-code="overload-overlap"
+# (Each float32 overload is narrower than the float64 one after it, by design: see _typing.)
 """The interpolation family beyond ``slerp`` (which is in the rotation family):
 normalized linear interpolation and Shoemake's spherical cubic, ``squad``, with
 its control points (kernels: ``_core/kernels/interpolation.hpp``; gufunc table:
@@ -6,17 +8,33 @@ its control points (kernels: ``_core/kernels/interpolation.hpp``; gufunc table:
 
 from __future__ import annotations
 
+from typing import overload
+
+import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _gufuncs
 from ._conversions import from_axis_angle  # noqa: F401  (the doctests use it)
 from ._docstrings import fill
 from ._rotation import angle_between, slerp  # noqa: F401  (the doctests use them)
+from ._typing import Float32, Float32In, Float32Weak, Float64, Floats, Out, UnknownFloat
 from ._validation import FloatArray, call
 
 __all__ = ["nlerp", "squad", "squad_control_points"]
 
 
+@overload
+def nlerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def nlerp(p: UnknownFloat, q: ArrayLike, t: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def nlerp(p: ArrayLike, q: UnknownFloat, t: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def nlerp(p: ArrayLike, q: ArrayLike, t: np.float64, *, out: None = None) -> Float64: ...
+@overload
+def nlerp(p: Float32In, q: Float32In, t: Float32Weak, *, out: None = None) -> Float32: ...
+@overload
+def nlerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.nlerp)
 def nlerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Normalized linear interpolation from rotation ``p`` (``t = 0``) to ``q`` (``t = 1``).
@@ -58,6 +76,38 @@ def nlerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: FloatArray | None = 
     return call(_gufuncs.nlerp, out, ("p", p), ("q", q), ("t", t))
 
 
+@overload
+def squad(
+    q0: ArrayLike, q1: ArrayLike, s0: ArrayLike, s1: ArrayLike, t: ArrayLike, *, out: Out
+) -> Out: ...
+@overload
+def squad(
+    q0: UnknownFloat, q1: ArrayLike, s0: ArrayLike, s1: ArrayLike, t: ArrayLike, *, out: None = None
+) -> Floats: ...
+@overload
+def squad(
+    q0: ArrayLike, q1: UnknownFloat, s0: ArrayLike, s1: ArrayLike, t: ArrayLike, *, out: None = None
+) -> Floats: ...
+@overload
+def squad(
+    q0: ArrayLike, q1: ArrayLike, s0: UnknownFloat, s1: ArrayLike, t: ArrayLike, *, out: None = None
+) -> Floats: ...
+@overload
+def squad(
+    q0: ArrayLike, q1: ArrayLike, s0: ArrayLike, s1: UnknownFloat, t: ArrayLike, *, out: None = None
+) -> Floats: ...
+@overload
+def squad(
+    q0: ArrayLike, q1: ArrayLike, s0: ArrayLike, s1: ArrayLike, t: np.float64, *, out: None = None
+) -> Float64: ...
+@overload
+def squad(
+    q0: Float32In, q1: Float32In, s0: Float32In, s1: Float32In, t: Float32Weak, *, out: None = None
+) -> Float32: ...
+@overload
+def squad(
+    q0: ArrayLike, q1: ArrayLike, s0: ArrayLike, s1: ArrayLike, t: ArrayLike, *, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.squad)
 def squad(
     q0: ArrayLike,
@@ -111,6 +161,14 @@ def squad(
     return call(_gufuncs.squad, out, ("q0", q0), ("q1", q1), ("s0", s0), ("s1", s1), ("t", t))
 
 
+@overload
+def squad_control_points(q: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def squad_control_points(q: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def squad_control_points(q: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def squad_control_points(q: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.squad_control_points)
 def squad_control_points(q: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The control points of a sequence of keyframes for :func:`squad`.

@@ -1,3 +1,5 @@
+# mypy: disable-error-code="overload-overlap"
+# (Each float32 overload is narrower than the float64 one after it, by design: see _typing.)
 """The kinematics family: a rotation moving at a constant angular velocity, one
 exact step forward (``integrate``) and its inverse (``angular_velocity``)
 (kernels: ``_core/kernels/kinematics.hpp``; gufunc table:
@@ -9,12 +11,15 @@ moving body, as a gyroscope on it measures) or ``"world"`` (the fixed axes).
 
 from __future__ import annotations
 
+from typing import overload
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _gufuncs
 from ._conversions import from_axis_angle  # noqa: F401  (the doctests use it)
 from ._docstrings import fill
+from ._typing import Float32, Float32In, Float32Weak, Float64, Floats, Out, UnknownFloat
 from ._validation import FloatArray, call
 
 __all__ = ["angular_velocity", "integrate"]
@@ -37,6 +42,30 @@ def _angular_velocity(body: bool) -> np.ufunc:
     return _gufuncs.angular_velocity_body if body else _gufuncs.angular_velocity_world
 
 
+@overload
+def integrate(
+    q: ArrayLike, omega: ArrayLike, dt: ArrayLike, frame: str = "body", *, out: Out
+) -> Out: ...
+@overload
+def integrate(
+    q: UnknownFloat, omega: ArrayLike, dt: ArrayLike, frame: str = "body", *, out: None = None
+) -> Floats: ...
+@overload
+def integrate(
+    q: ArrayLike, omega: UnknownFloat, dt: ArrayLike, frame: str = "body", *, out: None = None
+) -> Floats: ...
+@overload
+def integrate(
+    q: ArrayLike, omega: ArrayLike, dt: np.float64, frame: str = "body", *, out: None = None
+) -> Float64: ...
+@overload
+def integrate(
+    q: Float32In, omega: Float32In, dt: Float32Weak, frame: str = "body", *, out: None = None
+) -> Float32: ...
+@overload
+def integrate(
+    q: ArrayLike, omega: ArrayLike, dt: ArrayLike, frame: str = "body", *, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.integrate_body)
 def integrate(
     q: ArrayLike,
@@ -89,6 +118,30 @@ def integrate(
     return call(_integrate(_is_body(frame)), out, ("q", q), ("omega", omega), ("dt", dt))
 
 
+@overload
+def angular_velocity(
+    q0: ArrayLike, q1: ArrayLike, dt: ArrayLike, frame: str = "body", *, out: Out
+) -> Out: ...
+@overload
+def angular_velocity(
+    q0: UnknownFloat, q1: ArrayLike, dt: ArrayLike, frame: str = "body", *, out: None = None
+) -> Floats: ...
+@overload
+def angular_velocity(
+    q0: ArrayLike, q1: UnknownFloat, dt: ArrayLike, frame: str = "body", *, out: None = None
+) -> Floats: ...
+@overload
+def angular_velocity(
+    q0: ArrayLike, q1: ArrayLike, dt: np.float64, frame: str = "body", *, out: None = None
+) -> Float64: ...
+@overload
+def angular_velocity(
+    q0: Float32In, q1: Float32In, dt: Float32Weak, frame: str = "body", *, out: None = None
+) -> Float32: ...
+@overload
+def angular_velocity(
+    q0: ArrayLike, q1: ArrayLike, dt: ArrayLike, frame: str = "body", *, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.angular_velocity_body)
 def angular_velocity(
     q0: ArrayLike,

@@ -1,3 +1,5 @@
+# mypy: disable-error-code="overload-overlap"
+# (Each float32 overload is narrower than the float64 one after it, by design: see _typing.)
 """The rotation family: rotating vectors (the quaternion sandwich, Rodrigues'
 formula), interpolating rotations, rotations from vectors (the shortest arc, a
 camera's look-at), the angle of and between rotations, and the constructors
@@ -8,7 +10,7 @@ table: ``_core/rotation.cpp``; tests: ``tests/test_rotation.py``).
 from __future__ import annotations
 
 import operator
-from typing import Any, SupportsIndex
+from typing import Any, SupportsIndex, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -18,7 +20,28 @@ from . import _gufuncs
 from ._algebra import norm, normalize  # noqa: F401  (norm: the doctests use it)
 from ._conversions import from_axis_angle  # noqa: F401  (the doctests use it)
 from ._docstrings import fill
-from ._validation import FloatArray, call
+from ._typing import (
+    Batch,
+    Batch32,
+    BoolOut,
+    Bools,
+    Float32,
+    Float32Dtype,
+    Float32In,
+    Float32Weak,
+    Float64,
+    Float64Dtype,
+    Floats,
+    One,
+    One32,
+    Out,
+    Scalar,
+    Shape,
+    UnknownFloat,
+    UnknownShape,
+    UnknownShape32,
+)
+from ._validation import FloatArray, call, degrees_flag, in_degrees
 
 __all__ = [
     "angle",
@@ -34,6 +57,16 @@ __all__ = [
 ]
 
 
+@overload
+def rotate(q: ArrayLike, v: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def rotate(q: UnknownFloat, v: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def rotate(q: ArrayLike, v: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def rotate(q: Float32In, v: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def rotate(q: ArrayLike, v: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.rotate)
 def rotate(q: ArrayLike, v: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Rotate vectors: ``v' = q v q⁻¹``, with ``v`` as the pure quaternion (0, v).
@@ -66,6 +99,30 @@ def rotate(q: ArrayLike, v: ArrayLike, *, out: FloatArray | None = None) -> Floa
     return call(_gufuncs.rotate, out, ("q", q), ("v", v))
 
 
+@overload
+def rodrigues(
+    v: ArrayLike, axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False, out: Out
+) -> Out: ...
+@overload
+def rodrigues(
+    v: UnknownFloat, axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Floats: ...
+@overload
+def rodrigues(
+    v: ArrayLike, axis: UnknownFloat, angle: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Floats: ...
+@overload
+def rodrigues(
+    v: ArrayLike, axis: ArrayLike, angle: np.float64, *, degrees: bool = False, out: None = None
+) -> Float64: ...
+@overload
+def rodrigues(
+    v: Float32In, axis: Float32In, angle: Float32Weak, *, degrees: bool = False, out: None = None
+) -> Float32: ...
+@overload
+def rodrigues(
+    v: ArrayLike, axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.rodrigues)
 def rodrigues(
     v: ArrayLike,
@@ -90,7 +147,11 @@ def rodrigues(
     axis : array_like, shape (..., 3)
         Need not be unit length.
     angle : array_like, shape (...)
-        Right-handed about ``axis``; radians unless ``degrees=True``.
+        Right-handed about ``axis``; radians unless ``degrees=True``. Its shape
+        broadcasts against the batch shape of ``v`` and ``axis``: vectors
+        ``(N, 3)`` take angles ``(N,)`` or a scalar. Angles ``(N, 1)`` beside
+        vectors ``(N, 3)`` are refused with a ``ValueError``: write
+        ``angle[..., 0]``, or ``axis[None]`` for the deliberate outer product.
     {degrees}
     {out}
 
@@ -103,6 +164,7 @@ def rodrigues(
     >>> np.allclose(rodrigues([1, 0, 0], [0, 0, 1], 90, degrees=True), [0, 1, 0])
     True
     """
+    degrees = degrees_flag(degrees)
     return call(
         _gufuncs.rodrigues,
         out,
@@ -113,6 +175,18 @@ def rodrigues(
     )
 
 
+@overload
+def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def slerp(p: UnknownFloat, q: ArrayLike, t: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def slerp(p: ArrayLike, q: UnknownFloat, t: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def slerp(p: ArrayLike, q: ArrayLike, t: np.float64, *, out: None = None) -> Float64: ...
+@overload
+def slerp(p: Float32In, q: Float32In, t: Float32Weak, *, out: None = None) -> Float32: ...
+@overload
+def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.slerp)
 def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Spherical linear interpolation from rotation ``p`` (``t = 0``) to ``q`` (``t = 1``).
@@ -156,6 +230,16 @@ def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, out: FloatArray | None = 
 # ---------------------------------------------------------------- rotations from vectors
 
 
+@overload
+def from_two_vectors(a: ArrayLike, b: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def from_two_vectors(a: UnknownFloat, b: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def from_two_vectors(a: ArrayLike, b: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def from_two_vectors(a: Float32In, b: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def from_two_vectors(a: ArrayLike, b: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.from_two_vectors)
 def from_two_vectors(a: ArrayLike, b: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The shortest-arc rotation taking the direction of ``a`` to that of ``b``.
@@ -213,6 +297,51 @@ _OPENGL_FORWARD.flags.writeable = False
 _OPENGL_UP.flags.writeable = False
 
 
+@overload
+def look_at(
+    forward: ArrayLike,
+    up: ArrayLike,
+    forward_axis: ArrayLike | None = None,
+    up_axis: ArrayLike | None = None,
+    *,
+    out: Out,
+) -> Out: ...
+@overload
+def look_at(
+    forward: UnknownFloat,
+    up: ArrayLike,
+    forward_axis: ArrayLike | None = None,
+    up_axis: ArrayLike | None = None,
+    *,
+    out: None = None,
+) -> Floats: ...
+@overload
+def look_at(
+    forward: ArrayLike,
+    up: UnknownFloat,
+    forward_axis: ArrayLike | None = None,
+    up_axis: ArrayLike | None = None,
+    *,
+    out: None = None,
+) -> Floats: ...
+@overload
+def look_at(
+    forward: Float32In,
+    up: Float32In,
+    forward_axis: Float32In | None = None,
+    up_axis: Float32In | None = None,
+    *,
+    out: None = None,
+) -> Float32: ...
+@overload
+def look_at(
+    forward: ArrayLike,
+    up: ArrayLike,
+    forward_axis: ArrayLike | None = None,
+    up_axis: ArrayLike | None = None,
+    *,
+    out: None = None,
+) -> Float64: ...
 @fill(_gufuncs.look_at)
 def look_at(
     forward: ArrayLike,
@@ -290,8 +419,34 @@ def look_at(
 # ---------------------------------------------------------------- angles
 
 
+@overload
+def angle(q: ArrayLike, *, degrees: bool = False, out: Out) -> Out: ...
+@overload
+def angle(
+    q: UnknownFloat, *, degrees: bool = False, out: None = None
+) -> Floats | np.floating[Any]: ...
+@overload
+def angle(
+    q: UnknownShape32, *, degrees: bool = False, out: None = None
+) -> Float32 | np.float32: ...
+@overload
+def angle(q: One32, *, degrees: bool = False, out: None = None) -> np.float32: ...
+@overload
+def angle(q: Batch32, *, degrees: bool = False, out: None = None) -> Float32: ...
+@overload
+def angle(q: Float32In, *, degrees: bool = False, out: None = None) -> Float32 | np.float32: ...
+@overload
+def angle(q: UnknownShape, *, degrees: bool = False, out: None = None) -> Float64 | np.float64: ...
+@overload
+def angle(q: One, *, degrees: bool = False, out: None = None) -> np.float64: ...
+@overload
+def angle(q: Batch, *, degrees: bool = False, out: None = None) -> Float64: ...
+@overload
+def angle(q: ArrayLike, *, degrees: bool = False, out: None = None) -> Float64 | np.float64: ...
 @fill(_gufuncs.angle)
-def angle(q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None) -> FloatArray:
+def angle(
+    q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None
+) -> FloatArray | np.floating[Any]:
     """The rotation angle of ``q / ‖q‖``, in [0, π]: SciPy's ``Rotation.magnitude()``.
 
     ``θ = 2 atan2(‖u‖, |w|)`` for ``q = (w, u)``, the angle of
@@ -317,13 +472,69 @@ def angle(q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None)
     >>> float(angle(from_axis_angle([1, 1, 0], -90, degrees=True), degrees=True).round(12))
     90.0
     """
-    return _in_degrees(call(_gufuncs.angle, out, ("q", q)), degrees)
+    degrees = degrees_flag(degrees)
+    result = call(_gufuncs.angle, out, ("q", q))
+    return in_degrees(result) if degrees else result
 
 
+@overload
+def angle_between(p: ArrayLike, q: ArrayLike, *, degrees: bool = False, out: Out) -> Out: ...
+@overload
+def angle_between(
+    p: UnknownFloat, q: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Floats | np.floating[Any]: ...
+@overload
+def angle_between(
+    p: ArrayLike, q: UnknownFloat, *, degrees: bool = False, out: None = None
+) -> Floats | np.floating[Any]: ...
+@overload
+def angle_between(
+    p: UnknownShape32, q: Float32In, *, degrees: bool = False, out: None = None
+) -> Float32 | np.float32: ...
+@overload
+def angle_between(
+    p: Float32In, q: UnknownShape32, *, degrees: bool = False, out: None = None
+) -> Float32 | np.float32: ...
+@overload
+def angle_between(p: One32, q: One32, *, degrees: bool = False, out: None = None) -> np.float32: ...
+@overload
+def angle_between(
+    p: Batch32, q: Float32In, *, degrees: bool = False, out: None = None
+) -> Float32: ...
+@overload
+def angle_between(
+    p: Float32In, q: Batch32, *, degrees: bool = False, out: None = None
+) -> Float32: ...
+@overload
+def angle_between(
+    p: Float32In, q: Float32In, *, degrees: bool = False, out: None = None
+) -> Float32 | np.float32: ...
+@overload
+def angle_between(
+    p: UnknownShape, q: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Float64 | np.float64: ...
+@overload
+def angle_between(
+    p: ArrayLike, q: UnknownShape, *, degrees: bool = False, out: None = None
+) -> Float64 | np.float64: ...
+@overload
+def angle_between(p: One, q: One, *, degrees: bool = False, out: None = None) -> np.float64: ...
+@overload
+def angle_between(
+    p: Batch, q: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Float64: ...
+@overload
+def angle_between(
+    p: ArrayLike, q: Batch, *, degrees: bool = False, out: None = None
+) -> Float64: ...
+@overload
+def angle_between(
+    p: ArrayLike, q: ArrayLike, *, degrees: bool = False, out: None = None
+) -> Float64 | np.float64: ...
 @fill(_gufuncs.angle_between)
 def angle_between(
     p: ArrayLike, q: ArrayLike, *, degrees: bool = False, out: FloatArray | None = None
-) -> FloatArray:
+) -> FloatArray | np.floating[Any]:
     """The angle, in [0, π], of the rotation from ``p`` to ``q``: their geodesic distance.
 
     ``angle(conj(p) q)`` for the rotations ``p / ‖p‖`` and ``q / ‖q‖``: the
@@ -355,27 +566,81 @@ def angle_between(
     >>> float(angle_between(p, q, degrees=True).round(9))
     20.0
     """
-    return _in_degrees(call(_gufuncs.angle_between, out, ("p", p), ("q", q)), degrees)
-
-
-def _in_degrees(result: FloatArray, degrees: bool) -> FloatArray:
-    if not degrees:
-        return result
-    # In place on a fresh (or the caller's) array; a lazy Dask result has no place.
-    return np.rad2deg(result, out=result) if isinstance(result, np.ndarray) else np.rad2deg(result)
+    degrees = degrees_flag(degrees)
+    result = call(_gufuncs.angle_between, out, ("p", p), ("q", q))
+    return in_degrees(result) if degrees else result
 
 
 # SciPy's default tolerance for Rotation.approx_equal, in radians.
 _DEFAULT_ATOL = 1e-8
 
 
+@overload
 def approx_equal(
     p: ArrayLike,
     q: ArrayLike,
     atol: ArrayLike | None = None,
     *,
     degrees: bool = False,
-) -> npt.NDArray[np.bool_]:
+    out: BoolOut,
+) -> BoolOut: ...
+@overload
+def approx_equal(
+    p: UnknownShape,
+    q: ArrayLike,
+    atol: ArrayLike | None = None,
+    *,
+    degrees: bool = False,
+    out: None = None,
+) -> Bools | np.bool_: ...
+@overload
+def approx_equal(
+    p: ArrayLike,
+    q: UnknownShape,
+    atol: ArrayLike | None = None,
+    *,
+    degrees: bool = False,
+    out: None = None,
+) -> Bools | np.bool_: ...
+@overload
+def approx_equal(
+    p: One, q: One, atol: Scalar | None = None, *, degrees: bool = False, out: None = None
+) -> np.bool_: ...
+@overload
+def approx_equal(
+    p: Batch,
+    q: ArrayLike,
+    atol: ArrayLike | None = None,
+    *,
+    degrees: bool = False,
+    out: None = None,
+) -> Bools: ...
+@overload
+def approx_equal(
+    p: ArrayLike,
+    q: Batch,
+    atol: ArrayLike | None = None,
+    *,
+    degrees: bool = False,
+    out: None = None,
+) -> Bools: ...
+@overload
+def approx_equal(
+    p: ArrayLike,
+    q: ArrayLike,
+    atol: ArrayLike | None = None,
+    *,
+    degrees: bool = False,
+    out: None = None,
+) -> Bools | np.bool_: ...
+def approx_equal(
+    p: ArrayLike,
+    q: ArrayLike,
+    atol: ArrayLike | None = None,
+    *,
+    degrees: bool = False,
+    out: npt.NDArray[np.bool_] | None = None,
+) -> npt.NDArray[np.bool_] | np.bool_:
     """Whether ``p`` and ``q`` are the same rotation to within ``atol``.
 
     ``angle_between(p, q) < atol``, element-wise, as SciPy's
@@ -397,6 +662,9 @@ def approx_equal(
         The angular tolerance; 1e-8 radians by default.
     degrees : bool, optional
         ``atol`` is in degrees instead of radians (default ``False``).
+    out : ndarray of bool, shape (...), optional
+        Where to write the result: a writeable bool array of the inputs'
+        broadcast batch shape. Returned.
 
     Returns
     -------
@@ -413,11 +681,12 @@ def approx_equal(
     >>> approx_equal(q, [q, [1, 0, 0, 0]])
     array([ True, False])
     """
+    degrees = degrees_flag(degrees)
     if atol is None:  # the default is in radians, degrees=True or not (as SciPy's)
         atol, degrees = _DEFAULT_ATOL, False
     result: npt.NDArray[np.bool_] = call(  # type: ignore[assignment]
         _gufuncs.approx_equal,
-        None,
+        out,
         ("p", p),
         ("q", q),
         ("atol", atol),
@@ -459,6 +728,14 @@ def _float_dtype(dtype: object) -> np.dtype[Any]:
     raise ValueError(f"dtype must be float32 or float64; got {dtype!r}")
 
 
+@overload
+def identity(shape: Shape = (), dtype: Float64Dtype = np.float64) -> Float64: ...
+@overload
+def identity(shape: Shape, dtype: Float32Dtype) -> Float32: ...
+@overload
+def identity(shape: Shape = (), *, dtype: Float32Dtype) -> Float32: ...
+@overload
+def identity(shape: Shape = (), dtype: DTypeLike = np.float64) -> Float32 | Float64: ...
 def identity(
     shape: SupportsIndex | tuple[SupportsIndex, ...] = (), dtype: DTypeLike = np.float64
 ) -> FloatArray:
@@ -505,6 +782,24 @@ def _generator(rng: object) -> np.random.Generator:
     )
 
 
+@overload
+def random(
+    shape: Shape = (),
+    rng: int | np.random.Generator | None = None,
+    dtype: Float64Dtype = np.float64,
+) -> Float64: ...
+@overload
+def random(shape: Shape, rng: int | np.random.Generator | None, dtype: Float32Dtype) -> Float32: ...
+@overload
+def random(
+    shape: Shape = (), rng: int | np.random.Generator | None = None, *, dtype: Float32Dtype
+) -> Float32: ...
+@overload
+def random(
+    shape: Shape = (),
+    rng: int | np.random.Generator | None = None,
+    dtype: DTypeLike = np.float64,
+) -> Float32 | Float64: ...
 def random(
     shape: SupportsIndex | tuple[SupportsIndex, ...] = (),
     rng: int | np.random.Generator | None = None,

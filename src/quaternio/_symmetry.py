@@ -1,3 +1,5 @@
+# mypy: disable-error-code="overload-overlap"
+# (Each float32 overload is narrower than the float64 one after it, by design: see _typing.)
 """The symmetry family: the finite rotation groups and the reduction of rotations
 by them (kernels: ``_core/kernels/symmetry.hpp``; gufunc table:
 ``_core/symmetry.cpp``; tests: ``tests/test_symmetry.py``).
@@ -16,6 +18,16 @@ from ._algebra import canonical, mul
 from ._conversions import from_axis_angle
 from ._docstrings import fill
 from ._rotation import _float_dtype
+from ._typing import (
+    Float32,
+    Float32Dtype,
+    Float32In,
+    Float64,
+    Float64Dtype,
+    Floats,
+    Out,
+    UnknownFloat,
+)
 from ._validation import FloatArray, as_array, call, check_out, is_lazy
 
 __all__ = ["reduce", "rotation_group"]
@@ -57,6 +69,16 @@ def _polyhedral(name: str) -> FloatArray:
     return np.array([[_VALUES[c] for c in item] for item in items], dtype=np.float64)
 
 
+@overload
+def rotation_group(name: str, axis: str = "z", dtype: Float64Dtype = np.float64) -> Float64: ...
+@overload
+def rotation_group(name: str, axis: str, dtype: Float32Dtype) -> Float32: ...
+@overload
+def rotation_group(name: str, axis: str = "z", *, dtype: Float32Dtype) -> Float32: ...
+@overload
+def rotation_group(
+    name: str, axis: str = "z", dtype: DTypeLike = np.float64
+) -> Float32 | Float64: ...
 def rotation_group(name: str, axis: str = "z", dtype: DTypeLike = np.float64) -> FloatArray:
     """The unit quaternions of a finite rotation group, as SciPy's ``Rotation.create_group``.
 
@@ -154,8 +176,8 @@ def reduce(
     right: ArrayLike | None = ...,
     return_indices: Literal[False] = ...,
     *,
-    out: FloatArray | None = ...,
-) -> FloatArray: ...
+    out: Out,
+) -> Out: ...
 @overload
 def reduce(
     q: ArrayLike,
@@ -163,8 +185,8 @@ def reduce(
     right: ArrayLike | None,
     return_indices: Literal[True],
     *,
-    out: FloatArray | None = ...,
-) -> tuple[FloatArray, IntArray | None, IntArray | None]: ...
+    out: Out,
+) -> tuple[Out, IntArray | None, IntArray | None]: ...
 @overload
 def reduce(
     q: ArrayLike,
@@ -172,10 +194,89 @@ def reduce(
     right: ArrayLike | None = ...,
     *,
     return_indices: Literal[True],
-    out: FloatArray | None = ...,
-) -> tuple[FloatArray, IntArray | None, IntArray | None]: ...
-
-
+    out: Out,
+) -> tuple[Out, IntArray | None, IntArray | None]: ...
+@overload
+def reduce(
+    q: UnknownFloat,
+    left: ArrayLike | None = ...,
+    right: ArrayLike | None = ...,
+    return_indices: Literal[False] = ...,
+    *,
+    out: None = ...,
+) -> Floats: ...
+@overload
+def reduce(
+    q: UnknownFloat,
+    left: ArrayLike | None,
+    right: ArrayLike | None,
+    return_indices: Literal[True],
+    *,
+    out: None = ...,
+) -> tuple[Floats, IntArray | None, IntArray | None]: ...
+@overload
+def reduce(
+    q: UnknownFloat,
+    left: ArrayLike | None = ...,
+    right: ArrayLike | None = ...,
+    *,
+    return_indices: Literal[True],
+    out: None = ...,
+) -> tuple[Floats, IntArray | None, IntArray | None]: ...
+@overload
+def reduce(
+    q: Float32In,
+    left: Float32In | None = ...,
+    right: Float32In | None = ...,
+    return_indices: Literal[False] = ...,
+    *,
+    out: None = ...,
+) -> Float32: ...
+@overload
+def reduce(
+    q: Float32In,
+    left: Float32In | None,
+    right: Float32In | None,
+    return_indices: Literal[True],
+    *,
+    out: None = ...,
+) -> tuple[Float32, IntArray | None, IntArray | None]: ...
+@overload
+def reduce(
+    q: Float32In,
+    left: Float32In | None = ...,
+    right: Float32In | None = ...,
+    *,
+    return_indices: Literal[True],
+    out: None = ...,
+) -> tuple[Float32, IntArray | None, IntArray | None]: ...
+@overload
+def reduce(
+    q: ArrayLike,
+    left: ArrayLike | None = ...,
+    right: ArrayLike | None = ...,
+    return_indices: Literal[False] = ...,
+    *,
+    out: None = ...,
+) -> Float64: ...
+@overload
+def reduce(
+    q: ArrayLike,
+    left: ArrayLike | None,
+    right: ArrayLike | None,
+    return_indices: Literal[True],
+    *,
+    out: None = ...,
+) -> tuple[Float64, IntArray | None, IntArray | None]: ...
+@overload
+def reduce(
+    q: ArrayLike,
+    left: ArrayLike | None = ...,
+    right: ArrayLike | None = ...,
+    *,
+    return_indices: Literal[True],
+    out: None = ...,
+) -> tuple[Float64, IntArray | None, IntArray | None]: ...
 @fill(_gufuncs.reduce)
 def reduce(
     q: ArrayLike,

@@ -1,3 +1,5 @@
+# mypy: disable-error-code="overload-overlap"
+# (Each float32 overload is narrower than the float64 one after it, by design: see _typing.)
 """Rigid motions as unit dual quaternions: ``from quaternio import dual``.
 
 A rigid motion ``p ↦ R p + t`` (rotate, then translate: the lecture's
@@ -25,12 +27,33 @@ array([0., 2., 3.])
 
 from __future__ import annotations
 
+from typing import Any, overload
+
+import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _gufuncs
 from ._conversions import from_axis_angle  # noqa: F401  (the doctests use it)
 from ._docstrings import fill
 from ._estimation import gathered
+from ._typing import (
+    Batch,
+    Batch32,
+    Float32,
+    Float32In,
+    Float32Weak,
+    Float64,
+    Floats,
+    One,
+    One32,
+    Out,
+    Out1,
+    Out2,
+    Out3,
+    UnknownFloat,
+    UnknownShape,
+    UnknownShape32,
+)
 from ._validation import FloatArray, as_array, call, check_core
 
 __all__ = [
@@ -53,6 +76,16 @@ __all__ = [
 ]
 
 
+@overload
+def from_rotation_translation(q: ArrayLike, t: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def from_rotation_translation(q: UnknownFloat, t: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def from_rotation_translation(q: ArrayLike, t: np.float64, *, out: None = None) -> Float64: ...
+@overload
+def from_rotation_translation(q: Float32In, t: Float32Weak, *, out: None = None) -> Float32: ...
+@overload
+def from_rotation_translation(q: ArrayLike, t: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_from_rotation_translation)
 def from_rotation_translation(
     q: ArrayLike, t: ArrayLike, *, out: FloatArray | None = None
@@ -86,8 +119,18 @@ def from_rotation_translation(
     return call(_gufuncs.dual_from_rotation_translation, out, ("q", q), ("t", t))
 
 
+@overload
+def to_rotation_translation(dq: ArrayLike, *, out: tuple[Out, Out1]) -> tuple[Out, Out1]: ...
+@overload
+def to_rotation_translation(dq: UnknownFloat, *, out: None = None) -> tuple[Floats, Floats]: ...
+@overload
+def to_rotation_translation(dq: Float32In, *, out: None = None) -> tuple[Float32, Float32]: ...
+@overload
+def to_rotation_translation(dq: ArrayLike, *, out: None = None) -> tuple[Float64, Float64]: ...
 @fill(_gufuncs.dual_to_rotation_translation)
-def to_rotation_translation(dq: ArrayLike) -> tuple[FloatArray, FloatArray]:
+def to_rotation_translation(
+    dq: ArrayLike, *, out: tuple[FloatArray, FloatArray] | None = None
+) -> tuple[FloatArray, FloatArray]:
     """The rotation ``r / ‖r‖`` and the translation ``t = 2 vec(d r̄) / ‖r‖²`` of a motion.
 
     The inverse of :func:`from_rotation_translation`: the quaternion keeps the
@@ -101,6 +144,7 @@ def to_rotation_translation(dq: ArrayLike) -> tuple[FloatArray, FloatArray]:
     Parameters
     ----------
     {dq}
+    {out}
 
     Returns
     -------
@@ -114,10 +158,20 @@ def to_rotation_translation(dq: ArrayLike) -> tuple[FloatArray, FloatArray]:
     >>> q, t
     (array([0., 0., 0., 1.]), array([1., 2., 3.]))
     """
-    q, t = call(_gufuncs.dual_to_rotation_translation, None, ("dq", dq))
+    q, t = call(_gufuncs.dual_to_rotation_translation, out, ("dq", dq))
     return q, t
 
 
+@overload
+def mul(a: ArrayLike, b: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def mul(a: UnknownFloat, b: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def mul(a: ArrayLike, b: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def mul(a: Float32In, b: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def mul(a: ArrayLike, b: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_mul)
 def mul(a: ArrayLike, b: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The composition ``a b = a_r b_r + ε (a_r b_d + a_d b_r)``: the motion ``b``, then ``a``.
@@ -150,6 +204,14 @@ def mul(a: ArrayLike, b: ArrayLike, *, out: FloatArray | None = None) -> FloatAr
     return call(_gufuncs.dual_mul, out, ("a", a), ("b", b))
 
 
+@overload
+def conj(dq: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def conj(dq: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def conj(dq: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def conj(dq: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_conj)
 def conj(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The quaternion conjugate of each part, ``r̄ + ε d̄``: the inverse of a unit motion.
@@ -175,6 +237,14 @@ def conj(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.dual_conj, out, ("dq", dq))
 
 
+@overload
+def inv(dq: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def inv(dq: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def inv(dq: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def inv(dq: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_inv)
 def inv(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The inverse ``(r + ε d)⁻¹ = r⁻¹ − ε r⁻¹ d r⁻¹``: ``mul(dq, inv(dq))`` is the identity.
@@ -200,6 +270,14 @@ def inv(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.dual_inv, out, ("dq", dq))
 
 
+@overload
+def normalize(dq: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def normalize(dq: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def normalize(dq: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def normalize(dq: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_normalize)
 def normalize(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The unit dual quaternion of the motion ``dq`` stands for.
@@ -228,6 +306,16 @@ def normalize(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     return call(_gufuncs.dual_normalize, out, ("dq", dq))
 
 
+@overload
+def transform(dq: ArrayLike, points: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def transform(dq: UnknownFloat, points: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def transform(dq: ArrayLike, points: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def transform(dq: Float32In, points: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def transform(dq: ArrayLike, points: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_transform)
 def transform(dq: ArrayLike, points: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The points moved by the motion: ``R p + t``.
@@ -259,6 +347,14 @@ def transform(dq: ArrayLike, points: ArrayLike, *, out: FloatArray | None = None
     return call(_gufuncs.dual_transform, out, ("dq", dq), ("points", points))
 
 
+@overload
+def to_homogeneous(dq: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def to_homogeneous(dq: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def to_homogeneous(dq: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def to_homogeneous(dq: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_to_homogeneous)
 def to_homogeneous(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The 4x4 homogeneous transform ``H = [R t; 0 0 0 1]`` of a motion.
@@ -288,6 +384,14 @@ def to_homogeneous(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArra
     return call(_gufuncs.dual_to_homogeneous, out, ("dq", dq))
 
 
+@overload
+def from_homogeneous(h: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def from_homogeneous(h: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def from_homogeneous(h: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def from_homogeneous(h: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_from_homogeneous)
 def from_homogeneous(h: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The unit dual quaternion of a homogeneous transform ``H = [R t; 0 0 0 1]``.
@@ -321,6 +425,14 @@ def from_homogeneous(h: ArrayLike, *, out: FloatArray | None = None) -> FloatArr
 # ---------------------------------------------------------------- screws, exponential coordinates
 
 
+@overload
+def to_exp_coords(dq: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def to_exp_coords(dq: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def to_exp_coords(dq: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def to_exp_coords(dq: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_to_exp_coords)
 def to_exp_coords(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The exponential coordinates ``ξ = (φ, ρ)`` of a motion: SciPy's ``RigidTransform.as_exp_coords``.
@@ -356,6 +468,14 @@ def to_exp_coords(dq: ArrayLike, *, out: FloatArray | None = None) -> FloatArray
     return call(_gufuncs.dual_to_exp_coords, out, ("dq", dq))
 
 
+@overload
+def from_exp_coords(xi: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def from_exp_coords(xi: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def from_exp_coords(xi: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def from_exp_coords(xi: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_from_exp_coords)
 def from_exp_coords(xi: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """The motion of exponential coordinates ``ξ = (φ, ρ)``: SciPy's ``RigidTransform.from_exp_coords``.
@@ -390,8 +510,42 @@ def from_exp_coords(xi: ArrayLike, *, out: FloatArray | None = None) -> FloatArr
     return call(_gufuncs.dual_from_exp_coords, out, ("xi", xi))
 
 
+@overload
+def to_screw(
+    dq: ArrayLike, *, out: tuple[Out, Out1, Out2, Out3]
+) -> tuple[Out, Out1, Out2, Out3]: ...
+@overload
+def to_screw(dq: UnknownFloat, *, out: None = None) -> tuple[Floats, Floats, Floats, Floats]: ...
+@overload
+def to_screw(
+    dq: UnknownShape32, *, out: None = None
+) -> tuple[Float32, Float32 | np.float32, Float32 | np.float32, Float32]: ...
+@overload
+def to_screw(dq: One32, *, out: None = None) -> tuple[Float32, np.float32, np.float32, Float32]: ...
+@overload
+def to_screw(dq: Batch32, *, out: None = None) -> tuple[Float32, Float32, Float32, Float32]: ...
+@overload
+def to_screw(
+    dq: Float32In, *, out: None = None
+) -> tuple[Float32, Float32 | np.float32, Float32 | np.float32, Float32]: ...
+@overload
+def to_screw(
+    dq: UnknownShape, *, out: None = None
+) -> tuple[Float64, Float64 | np.float64, Float64 | np.float64, Float64]: ...
+@overload
+def to_screw(dq: One, *, out: None = None) -> tuple[Float64, np.float64, np.float64, Float64]: ...
+@overload
+def to_screw(dq: Batch, *, out: None = None) -> tuple[Float64, Float64, Float64, Float64]: ...
+@overload
+def to_screw(
+    dq: ArrayLike, *, out: None = None
+) -> tuple[Float64, Float64 | np.float64, Float64 | np.float64, Float64]: ...
 @fill(_gufuncs.dual_to_screw)
-def to_screw(dq: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+def to_screw(
+    dq: ArrayLike,
+    *,
+    out: tuple[FloatArray, FloatArray, FloatArray, FloatArray] | None = None,
+) -> tuple[FloatArray, FloatArray | np.floating[Any], FloatArray | np.floating[Any], FloatArray]:
     """The screw of a motion: a turn by ``angle`` about a line, and a shift by ``pitch`` along it.
 
     Chasles' theorem: every rigid motion is a rotation about a line (the screw
@@ -423,6 +577,7 @@ def to_screw(dq: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray, FloatAr
     Parameters
     ----------
     {dq}
+    {out}
 
     Returns
     -------
@@ -442,10 +597,38 @@ def to_screw(dq: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray, FloatAr
     >>> axis, angle.round(6), pitch, moment.round(12)  # about the line x = 0, y = 1, rising 2
     (array([0., 0., 1.]), np.float64(1.570796), np.float64(2.0), array([1., 0., 0.]))
     """
-    axis, angle, pitch, moment = call(_gufuncs.dual_to_screw, None, ("dq", dq))
+    axis, angle, pitch, moment = call(_gufuncs.dual_to_screw, out, ("dq", dq))
     return axis, angle, pitch, moment
 
 
+@overload
+def from_screw(
+    axis: ArrayLike, angle: ArrayLike, pitch: ArrayLike, moment: ArrayLike, *, out: Out
+) -> Out: ...
+@overload
+def from_screw(
+    axis: UnknownFloat, angle: ArrayLike, pitch: ArrayLike, moment: ArrayLike, *, out: None = None
+) -> Floats: ...
+@overload
+def from_screw(
+    axis: ArrayLike, angle: ArrayLike, pitch: ArrayLike, moment: UnknownFloat, *, out: None = None
+) -> Floats: ...
+@overload
+def from_screw(
+    axis: ArrayLike, angle: np.float64, pitch: ArrayLike, moment: ArrayLike, *, out: None = None
+) -> Float64: ...
+@overload
+def from_screw(
+    axis: ArrayLike, angle: ArrayLike, pitch: np.float64, moment: ArrayLike, *, out: None = None
+) -> Float64: ...
+@overload
+def from_screw(
+    axis: Float32In, angle: Float32Weak, pitch: Float32Weak, moment: Float32In, *, out: None = None
+) -> Float32: ...
+@overload
+def from_screw(
+    axis: ArrayLike, angle: ArrayLike, pitch: ArrayLike, moment: ArrayLike, *, out: None = None
+) -> Float64: ...
 @fill(_gufuncs.dual_from_screw)
 def from_screw(
     axis: ArrayLike,
@@ -474,7 +657,11 @@ def from_screw(
     axis : array_like, shape (..., 3)
         The direction of the screw axis; normalized here.
     angle : array_like, shape (...)
-        The rotation angle about it, radians.
+        The rotation angle about it, radians. ``angle`` and ``pitch`` broadcast
+        against the batch shape of ``axis`` and ``moment``: axes ``(N, 3)`` take
+        ``(N,)`` or scalars. Shapes ``(N, 1)`` beside axes ``(N, 3)`` are refused
+        with a ``ValueError``: write ``angle[..., 0]``, or ``axis[None]`` for the
+        deliberate outer product.
     pitch : array_like, shape (...)
         The translation along it.
     moment : array_like, shape (..., 3)
@@ -502,6 +689,18 @@ def from_screw(
     )
 
 
+@overload
+def sclerp(a: ArrayLike, b: ArrayLike, t: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def sclerp(a: UnknownFloat, b: ArrayLike, t: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def sclerp(a: ArrayLike, b: UnknownFloat, t: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def sclerp(a: ArrayLike, b: ArrayLike, t: np.float64, *, out: None = None) -> Float64: ...
+@overload
+def sclerp(a: Float32In, b: Float32In, t: Float32Weak, *, out: None = None) -> Float32: ...
+@overload
+def sclerp(a: ArrayLike, b: ArrayLike, t: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_sclerp)
 def sclerp(
     a: ArrayLike, b: ArrayLike, t: ArrayLike, *, out: FloatArray | None = None
@@ -549,6 +748,16 @@ def sclerp(
     return call(_gufuncs.dual_sclerp, out, ("a", a), ("b", b), ("t", t))
 
 
+@overload
+def blend(dqs: ArrayLike, weights: ArrayLike, *, out: Out) -> Out: ...
+@overload
+def blend(dqs: UnknownFloat, weights: ArrayLike, *, out: None = None) -> Floats: ...
+@overload
+def blend(dqs: ArrayLike, weights: UnknownFloat, *, out: None = None) -> Floats: ...
+@overload
+def blend(dqs: Float32In, weights: Float32In, *, out: None = None) -> Float32: ...
+@overload
+def blend(dqs: ArrayLike, weights: ArrayLike, *, out: None = None) -> Float64: ...
 @fill(_gufuncs.dual_blend)
 def blend(dqs: ArrayLike, weights: ArrayLike, *, out: FloatArray | None = None) -> FloatArray:
     """Dual-quaternion linear blending of ``k`` motions: the skinning of Kavan et al.
@@ -616,6 +825,38 @@ def blend(dqs: ArrayLike, weights: ArrayLike, *, out: FloatArray | None = None) 
     return call(_gufuncs.dual_blend, out, ("dqs", array), ("weights", weights))
 
 
+@overload
+def mean(
+    dq: ArrayLike,
+    weights: ArrayLike | None = None,
+    axis: int | tuple[int, ...] | None = None,
+    *,
+    out: Out,
+) -> Out: ...
+@overload
+def mean(
+    dq: UnknownFloat,
+    weights: ArrayLike | None = None,
+    axis: int | tuple[int, ...] | None = None,
+    *,
+    out: None = None,
+) -> Floats: ...
+@overload
+def mean(
+    dq: Float32In,
+    weights: Float32In | None = None,
+    axis: int | tuple[int, ...] | None = None,
+    *,
+    out: None = None,
+) -> Float32: ...
+@overload
+def mean(
+    dq: ArrayLike,
+    weights: ArrayLike | None = None,
+    axis: int | tuple[int, ...] | None = None,
+    *,
+    out: None = None,
+) -> Float64: ...
 @fill(_gufuncs.dual_mean)
 def mean(
     dq: ArrayLike,

@@ -20,6 +20,7 @@ py.install_sources(
   '_render.py',
   '_rotation.py',
   '_symmetry.py',
+  '_typing.py',
   '_validation.py',
   'dual.py',
   '_gufuncs.pyi',
