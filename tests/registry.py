@@ -374,7 +374,18 @@ class Row:
 
     @property
     def takes_out(self) -> bool:
+        """Whether ``out=`` is one float array: one float result (the generic tests' case)."""
+        return self.accepts_out and len(self.result_cores) == 1 and self.float_result
+
+    @property
+    def accepts_out(self) -> bool:
+        """Whether the function takes ``out=`` at all (every one does): one array, or a
+        tuple of one array per result for a function with several."""
         return "out" in self._parameters
+
+    @property
+    def float_result(self) -> bool:
+        return self.result_dtypes(np.float64)[0] == np.dtype(np.float64)
 
     @property
     def takes_degrees(self) -> bool:
@@ -1272,30 +1283,74 @@ def bad_operands(row: Row, operand: str, value: Array) -> Iterator[tuple[str, An
 
 
 def bad_outs(row: Row, batch: tuple[int, ...]) -> Iterator[tuple[str, Any, type, str]]:
-    """``(label, bad out=, exception type, message pattern)`` for a call of result batch ``batch``."""
-    if row.out_core is None:
+    """``(label, bad out=, exception type, message pattern)`` for a call of result batch ``batch``.
+
+    For a function with several results, ``out`` is a tuple of one array per
+    result: what is not such a tuple, and each bad array in each place (the others
+    good), named ``out[k]``.
+    """
+    if not row.accepts_out:
         pattern = rf"^{row.function.__name__}\(\) got an unexpected keyword argument 'out'$"
         yield "no out=", np.empty((*batch, 4)), TypeError, pattern
         return
-    shape = (*batch, *concrete(row.out_core, {n: SIZE for n in row.dimension_names}))
+    sizes = {n: SIZE for n in row.dimension_names}
+    shapes = [(*batch, *concrete(core, sizes)) for core in row.result_cores]
+    dtypes = row.result_dtypes(np.float64)
+    if len(shapes) == 1:
+        yield from _bad_out(shapes[0], len(batch), dtypes[0], "out")
+        return
+    count = len(shapes)
+    good = [np.empty(shape, dtype=dtype) for shape, dtype in zip(shapes, dtypes, strict=True)]
+    tuple_of = rf"^out must be a tuple of {count} arrays, one for each result; got"
+    yield "out one array", good[0], TypeError, rf"{tuple_of} ndarray$"
+    yield "out list", list(good), TypeError, rf"{tuple_of} list$"
+    yield "out too short", tuple(good[:-1]), ValueError, rf"{tuple_of} a tuple of {count - 1}$"
+    yield "out too long", (*good, good[0]), ValueError, rf"{tuple_of} a tuple of {count + 1}$"
+    for k, (shape, dtype) in enumerate(zip(shapes, dtypes, strict=True)):
+        for label, bad, error, pattern in _bad_out(shape, len(batch), dtype, f"out[{k}]"):
+            outs = [np.empty(s, dtype=d) for s, d in zip(shapes, dtypes, strict=True)]
+            outs[k] = bad
+            yield label, tuple(outs), error, pattern
+
+
+def _bad_out(
+    shape: tuple[int, ...], batch_ndim: int, dtype: np.dtype[Any], name: str
+) -> Iterator[tuple[str, Any, type, str]]:
+    """Bad arrays (and non-arrays) for one result of shape ``shape``, called ``name``."""
+    escaped = re.escape(name)
     for other in (np.zeros(shape).tolist(), 0.0, qn.Quaternion(np.zeros(4))):
-        name = type(other).__name__
-        yield f"out {name}", other, TypeError, rf"^out must be a numpy.ndarray; got {name}$"
-    for dtype in (np.int64, np.float16, np.complex128, np.bool_):
-        text = np.dtype(dtype).name
-        pattern = rf"^out must have dtype float32 or float64; got {text}$"
-        yield f"out {text}", np.empty(shape, dtype=dtype), TypeError, pattern
-    swapped = np.empty(shape, dtype=np.dtype(np.float64).newbyteorder())
-    pattern = r"^out must have dtype float32 or float64 in native byte order; got [<>]f8$"
-    yield "out byte-swapped", swapped, TypeError, pattern
-    wrong_shapes = [shape[len(batch) :], (*shape, 1)]
+        kind = type(other).__name__
+        yield (
+            f"{name} {kind}",
+            other,
+            TypeError,
+            rf"^{escaped} must be a numpy.ndarray; got {kind}$",
+        )
+    wanted = "float32 or float64" if dtype.kind == "f" else str(dtype)
+    wrong_dtypes = (
+        np.int64,
+        np.float16,
+        np.complex128,
+        np.bool_ if dtype.kind == "f" else np.float64,
+    )
+    for wrong in wrong_dtypes:
+        text = np.dtype(wrong).name
+        pattern = rf"^{escaped} must have dtype {wanted}; got {text}$"
+        yield f"{name} {text}", np.empty(shape, dtype=wrong), TypeError, pattern
+    if dtype.kind == "f":
+        swapped = np.empty(shape, dtype=np.dtype(np.float64).newbyteorder())
+        pattern = (
+            rf"^{escaped} must have dtype float32 or float64 in native byte order; got [<>]f8$"
+        )
+        yield f"{name} byte-swapped", swapped, TypeError, pattern
+    wrong_shapes = [shape[batch_ndim:], (*shape, 1)]
     if shape:
         wrong_shapes.append((*shape[:-1], shape[-1] + 1))
-    for wrong in wrong_shapes:
-        text = rf"^out must have shape {re.escape(str(shape))}; got shape {re.escape(str(wrong))}$"
-        yield f"out shape {wrong}", np.empty(wrong), ValueError, text
-    read_only = np.zeros(shape)
+    for wrong_shape in wrong_shapes:
+        text = rf"^{escaped} must have shape {re.escape(str(shape))}; got shape {re.escape(str(wrong_shape))}$"
+        yield f"{name} shape {wrong_shape}", np.empty(wrong_shape, dtype=dtype), ValueError, text
+    read_only = np.zeros(shape, dtype=dtype)
     read_only.flags.writeable = False
-    yield "out read-only", read_only, ValueError, r"^out is read-only$"
-    broadcast = np.broadcast_to(np.zeros(shape[len(batch) :]), shape)
-    yield "out broadcast", broadcast, ValueError, r"^out is read-only$"
+    yield f"{name} read-only", read_only, ValueError, rf"^{escaped} is read-only$"
+    broadcast = np.broadcast_to(np.zeros(shape[batch_ndim:], dtype=dtype), shape)
+    yield f"{name} broadcast", broadcast, ValueError, rf"^{escaped} is read-only$"

@@ -582,8 +582,10 @@ def test_bad_dtypes_and_out_name_the_argument():
         dual.transform(IDENTITY, ["a", "b", "c"])
     with pytest.raises(ValueError, match=r"^out must have shape \(8,\); got shape \(4,\)$"):
         dual.mul(IDENTITY, IDENTITY, out=np.empty(4))
-    with pytest.raises(TypeError, match=r"unexpected keyword argument 'out'"):
-        dual.to_rotation_translation(IDENTITY, out=np.empty(4))  # type: ignore[call-arg]
+    with pytest.raises(TypeError, match=r"^out must be a tuple of 2 arrays, one for each result"):
+        dual.to_rotation_translation(IDENTITY, out=np.empty(4))  # type: ignore[call-overload]
+    with pytest.raises(ValueError, match=r"^out\[1\] must have shape \(3,\); got shape \(4,\)$"):
+        dual.to_rotation_translation(IDENTITY, out=(np.empty(4), np.empty(4)))
 
 
 # ---------------------------------------------------------------- screws, exponential coordinates, sclerp

@@ -45,9 +45,8 @@ def test_every_public_function_has_a_row():
         assert row.function is public(name)
         assert row.gufunc.nin == len(row.input_names)
         assert row.gufunc.nout == len(row.result_cores)
-        # out= for a single float result (a bool one, approx_equal's, has none)
-        float_result = row.result_dtypes(np.float64) == (np.dtype(np.float64),)
-        assert row.takes_out == (row.gufunc.nout == 1 and float_result)
+        # out= on every function: one array, or a tuple of one per result
+        assert row.accepts_out
 
 
 def test_signatures_with_named_dimensions_are_parsed():
@@ -64,7 +63,9 @@ def test_rows_sample_named_dimensions():
     def mean(q, weights=None, *, out=None):
         raise NotImplementedError
 
-    stand_in: Any = types.SimpleNamespace(signature="(n,4),(n)->(4)", nin=2, nout=1)
+    stand_in: Any = types.SimpleNamespace(
+        signature="(n,4),(n)->(4)", nin=2, nout=1, types=["ff->f", "dd->d"]
+    )
     row = Row(mean, stand_in, twin=mean)
     assert row.operands == ("q", "weights")
     assert row.optional == {"weights"}

@@ -17,7 +17,7 @@ from decimal import Decimal
 
 import numpy as np
 import pytest
-from registry import NAMES, ROWS, bad_operands, bad_outs
+from registry import NAMES, ROWS, as_tuple, bad_operands, bad_outs
 
 import quaternio as qn
 from quaternio import Quaternion
@@ -178,7 +178,124 @@ BAD_INPUT = [
         ValueError,
         r"^w, x, y and z do not broadcast together: shapes \(2,\), \(3,\), \(\), \(\)$",
     ),
+    # degrees must be a bool: a truthy string or a number would otherwise mean degrees
+    (
+        lambda: qn.from_axis_angle(V, 90, degrees="no"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'no' of type str$",
+    ),
+    (
+        lambda: qn.from_axis_angle(V, 90, degrees=1),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 1 of type int$",
+    ),
+    (
+        lambda: qn.from_axis_angle(V, 90, degrees=None),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got None of type NoneType$",
+    ),
+    (
+        lambda: qn.from_axis_angle(V, 90, degrees=np.array(True)),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got array\(True\) of type ndarray$",
+    ),
+    (
+        lambda: qn.to_axis_angle(Q, degrees="yes"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'yes' of type str$",
+    ),
+    (
+        lambda: qn.from_rotvec(V, degrees=1.0),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 1.0 of type float$",
+    ),
+    (
+        lambda: qn.to_rotvec(Q, degrees=0),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 0 of type int$",
+    ),
+    (
+        lambda: qn.from_euler("x", 90, degrees="True"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'True' of type str$",
+    ),
+    (
+        lambda: qn.to_euler(Q, "xyz", degrees=[True]),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got \[True\] of type list$",
+    ),
+    (
+        lambda: qn.from_davenport(np.eye(3), "extrinsic", [1, 2, 3], degrees="no"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'no' of type str$",
+    ),
+    (
+        lambda: qn.to_davenport(Q, np.eye(3), "intrinsic", degrees=np.int64(1)),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got np\.int64\(1\) of type int64$",
+    ),
+    (
+        lambda: qn.rodrigues(V, V, 90, degrees="no"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'no' of type str$",
+    ),
+    (
+        lambda: qn.angle(Q, degrees="no"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'no' of type str$",
+    ),
+    (
+        lambda: qn.angle_between(Q, Q, degrees="no"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'no' of type str$",
+    ),
+    (
+        lambda: qn.approx_equal(Q, Q, 1, degrees="no"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'no' of type str$",
+    ),
+    (
+        lambda: qn.approx_equal(Q, Q, degrees="no"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'no' of type str$",
+    ),
+    (
+        lambda: qn.from_axis_angle(V, 90, degrees="x" * 100),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'x{36}\.\.\. of type str$",
+    ),
+    (
+        lambda: Quaternion.from_axis_angle(V, 90, degrees="no"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'no' of type str$",
+    ),
+    (
+        lambda: Quaternion(Q).angle(degrees="no"),
+        TypeError,
+        r"^degrees must be a bool \(True or False\); got 'no' of type str$",
+    ),
 ]
+
+
+def test_degrees_takes_numpy_bools():
+    axis = np.array([0.0, 0.0, 1.0])
+    q = qn.from_axis_angle(axis, 90, degrees=np.True_)
+    np.testing.assert_allclose(q, [math.cos(math.pi / 4), 0, 0, math.sin(math.pi / 4)], atol=1e-15)
+    assert qn.from_axis_angle(axis, 0.5, degrees=np.False_)[0] == math.cos(0.25)
+    assert float(qn.angle(q, degrees=np.True_)) == pytest.approx(90.0, abs=1e-12)
+    _, angle = qn.to_axis_angle(q, degrees=np.bool_(True))
+    assert float(angle) == pytest.approx(90.0, abs=1e-12)
+
+
+def test_bad_degrees_leaves_out_untouched():
+    out = np.full(4, 7.0)
+    with pytest.raises(TypeError, match="degrees must be a bool"):
+        qn.from_axis_angle(V, 90, degrees="no", out=out)
+    angle_out = np.full((), 7.0)
+    with pytest.raises(TypeError, match="degrees must be a bool"):
+        qn.angle(Q, degrees="no", out=angle_out)
+    assert (out == 7.0).all()
+    assert angle_out == 7.0
 
 
 def _ids() -> list[str]:
@@ -240,16 +357,72 @@ def test_bad_out_is_named_and_left_untouched(rng, name):
     row = ROWS[name]
     args = row.sample(rng, (2,))
     cases = list(bad_outs(row, (2,)))
-    arrays = [out for _, out, _, _ in cases if isinstance(out, np.ndarray)]
-    for out in arrays:
-        if out.flags.writeable:
-            out[...] = 7
-    before = [out.tobytes() for out in arrays]
+    # every array given, a tuple's too: none is written when any is refused
+    arrays = [
+        array
+        for _, out, _, _ in cases
+        for array in (out if isinstance(out, tuple | list) else (out,))
+        if isinstance(array, np.ndarray)
+    ]
+    for array in arrays:
+        if array.flags.writeable:
+            array[...] = 7
+    before = [array.tobytes() for array in arrays]
     check_all(
         (label, lambda out=out: row.call(*args, out=out), error, pattern)
         for label, out, error, pattern in cases
     )
-    assert [out.tobytes() for out in arrays] == before
+    assert [array.tobytes() for array in arrays] == before
+
+
+# Functions whose out= is not one float array: a tuple of one array per result
+# (to_axis_angle, dual.to_screw, ...), or one bool array (approx_equal).
+OTHER_OUTS = [n for n in NAMES if ROWS[n].accepts_out and not ROWS[n].takes_out]
+
+
+def test_every_function_with_several_results_takes_a_tuple_out():
+    several = {n for n in NAMES if len(ROWS[n].result_cores) > 1}
+    assert {"to_axis_angle", "dual.to_rotation_translation", "dual.to_screw"} <= several
+    assert several <= set(OTHER_OUTS)
+
+
+@pytest.mark.parametrize("name", OTHER_OUTS)
+@pytest.mark.parametrize("batch", [(), (3,)])
+def test_results_written_into_out_are_the_allocating_calls(rng, name, batch):
+    row = ROWS[name]
+    args = row.sample(rng, batch)
+    expected = as_tuple(row.call(*args))
+    outs = tuple(np.full(np.shape(e), 7, dtype=np.asarray(e).dtype) for e in expected)
+    given = outs if len(outs) > 1 else outs[0]
+    got = row.call(*args, out=given)
+    if len(outs) > 1:
+        assert type(got) is tuple
+        assert len(got) == len(outs)
+    assert all(g is o for g, o in zip(as_tuple(got), outs, strict=True))  # out itself
+    for g, e in zip(as_tuple(got), expected, strict=True):
+        np.testing.assert_array_equal(g, e)
+
+
+def test_out_in_degrees_is_converted_in_place():
+    q = qn.from_axis_angle([[0, 0, 1], [1, 0, 0]], [90, 30], degrees=True)
+    axis, angle = np.empty((2, 3)), np.empty(2)
+    got = qn.to_axis_angle(q, degrees=True, out=(axis, angle))
+    assert got[0] is axis
+    assert got[1] is angle
+    np.testing.assert_allclose(angle, [90, 30], rtol=1e-13)
+    np.testing.assert_allclose(axis, [[0, 0, 1], [1, 0, 0]], atol=1e-15)
+    out = np.empty(2, dtype=np.float32)  # float32 out of a float64 computation
+    assert qn.angle(q, degrees=True, out=out) is out
+    np.testing.assert_allclose(out, [90, 30], rtol=1e-6)
+
+
+def test_tuple_out_is_refused_with_dask():
+    da = pytest.importorskip("dask.array")
+    q = da.from_array(np.tile(Q, (4, 1)), chunks=2)
+    with pytest.raises(TypeError, match=r"^out= is not supported with Dask arrays"):
+        qn.to_axis_angle(q, out=(np.empty((4, 3)), np.empty(4)))
+    with pytest.raises(TypeError, match=r"^out= is not supported with Dask arrays"):
+        qn.approx_equal(q, q, out=np.empty(4, dtype=bool))
 
 
 @pytest.mark.parametrize("name", [n for n in NAMES if len(ROWS[n].operands) > 1])
