@@ -668,3 +668,48 @@ def test_identity():
         qn.identity(-2)
     with pytest.raises(TypeError, match=r"^shape must be an int or a tuple of ints"):
         qn.identity("2")
+
+
+# The constructors take out= too: the result is written there, in out's dtype.
+CONSTRUCTORS = [
+    (
+        "identity",
+        lambda out: qn.identity((2, 3), out=out),
+        lambda dtype: qn.identity((2, 3), dtype),
+    ),
+    (
+        "random",
+        lambda out: qn.random((2, 3), rng=5, out=out),
+        lambda dtype: qn.random((2, 3), 5, dtype),
+    ),
+]
+
+
+@pytest.mark.parametrize(("name", "into", "allocating"), CONSTRUCTORS)
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_constructors_write_into_out(name, into, allocating, dtype):
+    out = np.full((2, 3, 4), 7, dtype=dtype)
+    assert into(out) is out
+    assert_array_equal(out, allocating(dtype))
+    strided = np.full((2, 3, 8), 7, dtype=dtype)[..., ::2]  # not contiguous
+    assert into(strided) is strided
+    assert_array_equal(strided, allocating(dtype))
+
+
+@pytest.mark.parametrize(("name", "into", "allocating"), CONSTRUCTORS)
+def test_constructors_refuse_bad_out(name, into, allocating):
+    read_only = np.zeros((2, 3, 4))
+    read_only.flags.writeable = False
+    cases = [
+        (np.empty((3, 4)), ValueError, r"^out must have shape \(2, 3, 4\); got shape \(3, 4\)$"),
+        (
+            np.empty((2, 3, 4), dtype=np.int64),
+            TypeError,
+            r"^out must have dtype float32 or float64",
+        ),
+        ([[0.0] * 4] * 3, TypeError, r"^out must be a numpy.ndarray; got list$"),
+        (read_only, ValueError, r"^out is read-only$"),
+    ]
+    for out, error, pattern in cases:
+        with pytest.raises(error, match=pattern):
+            into(out)

@@ -387,3 +387,14 @@ def test_reduce_with_indices_stays_lazy_on_dask():
         np.testing.assert_array_equal(lazy.compute(), eager)
     with pytest.raises(TypeError, match=r"^out= is not supported with Dask arrays"):
         qn.reduce(da.from_array(q), g, return_indices=True, out=np.zeros((100, 4)))
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_rotation_group_writes_into_out(dtype):
+    out = np.full((24, 4), 7, dtype=dtype)
+    assert qn.rotation_group("O", "x", out=out) is out
+    np.testing.assert_array_equal(out, qn.rotation_group("O", "x", dtype))
+    with pytest.raises(ValueError, match=r"^out must have shape \(24, 4\); got shape \(12, 4\)$"):
+        qn.rotation_group("O", out=np.empty((12, 4)))
+    with pytest.raises(TypeError, match=r"^out must have dtype float32 or float64; got int64$"):
+        qn.rotation_group("O", out=np.empty((24, 4), dtype=np.int64))

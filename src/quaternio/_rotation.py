@@ -41,7 +41,7 @@ from ._typing import (
     UnknownShape,
     UnknownShape32,
 )
-from ._validation import FloatArray, call, degrees_flag, in_degrees
+from ._validation import FloatArray, call, check_out, degrees_flag, in_degrees
 
 __all__ = [
     "angle",
@@ -729,15 +729,24 @@ def _float_dtype(dtype: object) -> np.dtype[Any]:
 
 
 @overload
-def identity(shape: Shape = (), dtype: Float64Dtype = np.float64) -> Float64: ...
+def identity(shape: Shape = (), dtype: DTypeLike = np.float64, *, out: Out) -> Out: ...
 @overload
-def identity(shape: Shape, dtype: Float32Dtype) -> Float32: ...
-@overload
-def identity(shape: Shape = (), *, dtype: Float32Dtype) -> Float32: ...
-@overload
-def identity(shape: Shape = (), dtype: DTypeLike = np.float64) -> Float32 | Float64: ...
 def identity(
-    shape: SupportsIndex | tuple[SupportsIndex, ...] = (), dtype: DTypeLike = np.float64
+    shape: Shape = (), dtype: Float64Dtype = np.float64, *, out: None = None
+) -> Float64: ...
+@overload
+def identity(shape: Shape, dtype: Float32Dtype, *, out: None = None) -> Float32: ...
+@overload
+def identity(shape: Shape = (), *, dtype: Float32Dtype, out: None = None) -> Float32: ...
+@overload
+def identity(
+    shape: Shape = (), dtype: DTypeLike = np.float64, *, out: None = None
+) -> Float32 | Float64: ...
+def identity(
+    shape: SupportsIndex | tuple[SupportsIndex, ...] = (),
+    dtype: DTypeLike = np.float64,
+    *,
+    out: FloatArray | None = None,
 ) -> FloatArray:
     """The identity rotation ``(1, 0, 0, 0)``, or an array of them of batch shape ``shape``.
 
@@ -750,6 +759,9 @@ def identity(
         The batch shape; ``()`` (the default) for a single quaternion.
     dtype : {float64, float32}, optional
         The result's dtype (``ValueError`` for any other).
+    out : ndarray, shape (..., 4), optional
+        Where to write the result instead: a writeable float32 or float64 array
+        of shape ``shape + (4,)``, whose dtype is the result's. Returned.
 
     Returns
     -------
@@ -764,7 +776,11 @@ def identity(
            [1., 0., 0., 0.]], dtype=float32)
     """
     chosen, batch = _float_dtype(dtype), _batch_shape(shape)
-    result: FloatArray = np.zeros((*batch, 4), dtype=chosen)
+    if out is None:
+        result: FloatArray = np.zeros((*batch, 4), dtype=chosen)
+    else:
+        result = check_out(out, (*batch, 4))
+        result[...] = 0
     result[..., 0] = 1
     return result
 
@@ -786,24 +802,44 @@ def _generator(rng: object) -> np.random.Generator:
 def random(
     shape: Shape = (),
     rng: int | np.random.Generator | None = None,
-    dtype: Float64Dtype = np.float64,
-) -> Float64: ...
-@overload
-def random(shape: Shape, rng: int | np.random.Generator | None, dtype: Float32Dtype) -> Float32: ...
+    dtype: DTypeLike = np.float64,
+    *,
+    out: Out,
+) -> Out: ...
 @overload
 def random(
-    shape: Shape = (), rng: int | np.random.Generator | None = None, *, dtype: Float32Dtype
+    shape: Shape = (),
+    rng: int | np.random.Generator | None = None,
+    dtype: Float64Dtype = np.float64,
+    *,
+    out: None = None,
+) -> Float64: ...
+@overload
+def random(
+    shape: Shape, rng: int | np.random.Generator | None, dtype: Float32Dtype, *, out: None = None
+) -> Float32: ...
+@overload
+def random(
+    shape: Shape = (),
+    rng: int | np.random.Generator | None = None,
+    *,
+    dtype: Float32Dtype,
+    out: None = None,
 ) -> Float32: ...
 @overload
 def random(
     shape: Shape = (),
     rng: int | np.random.Generator | None = None,
     dtype: DTypeLike = np.float64,
+    *,
+    out: None = None,
 ) -> Float32 | Float64: ...
 def random(
     shape: SupportsIndex | tuple[SupportsIndex, ...] = (),
     rng: int | np.random.Generator | None = None,
     dtype: DTypeLike = np.float64,
+    *,
+    out: FloatArray | None = None,
 ) -> FloatArray:
     """Random rotations, uniform on SO(3) (its Haar measure), as unit quaternions.
 
@@ -826,6 +862,10 @@ def random(
         advanced) as it is; None draws fresh entropy from the operating system.
     dtype : {float64, float32}, optional
         The result's dtype (``ValueError`` for any other).
+    out : ndarray, shape (..., 4), optional
+        Where to draw the result instead: a writeable float32 or float64 array
+        of shape ``shape + (4,)``, whose dtype is the result's (the draws are
+        those of ``random(shape, rng, out.dtype)``). Returned.
 
     Returns
     -------
@@ -842,5 +882,12 @@ def random(
     True
     """
     generator, chosen, batch = _generator(rng), _float_dtype(dtype), _batch_shape(shape)
-    draws: npt.NDArray[Any] = generator.standard_normal((*batch, 4), dtype=chosen)
-    return normalize(draws, out=draws)
+    if out is None:
+        draws: npt.NDArray[Any] = generator.standard_normal((*batch, 4), dtype=chosen)
+        return normalize(draws, out=draws)
+    result = check_out(out, (*batch, 4))
+    if result.flags.c_contiguous:
+        generator.standard_normal(dtype=result.dtype, out=result)
+    else:  # the generator draws only into contiguous memory
+        result[...] = generator.standard_normal(result.shape, dtype=result.dtype)
+    return normalize(result, out=result)

@@ -70,16 +70,26 @@ def _polyhedral(name: str) -> FloatArray:
 
 
 @overload
-def rotation_group(name: str, axis: str = "z", dtype: Float64Dtype = np.float64) -> Float64: ...
-@overload
-def rotation_group(name: str, axis: str, dtype: Float32Dtype) -> Float32: ...
-@overload
-def rotation_group(name: str, axis: str = "z", *, dtype: Float32Dtype) -> Float32: ...
+def rotation_group(
+    name: str, axis: str = "z", dtype: DTypeLike = np.float64, *, out: Out
+) -> Out: ...
 @overload
 def rotation_group(
-    name: str, axis: str = "z", dtype: DTypeLike = np.float64
+    name: str, axis: str = "z", dtype: Float64Dtype = np.float64, *, out: None = None
+) -> Float64: ...
+@overload
+def rotation_group(name: str, axis: str, dtype: Float32Dtype, *, out: None = None) -> Float32: ...
+@overload
+def rotation_group(
+    name: str, axis: str = "z", *, dtype: Float32Dtype, out: None = None
+) -> Float32: ...
+@overload
+def rotation_group(
+    name: str, axis: str = "z", dtype: DTypeLike = np.float64, *, out: None = None
 ) -> Float32 | Float64: ...
-def rotation_group(name: str, axis: str = "z", dtype: DTypeLike = np.float64) -> FloatArray:
+def rotation_group(
+    name: str, axis: str = "z", dtype: DTypeLike = np.float64, *, out: FloatArray | None = None
+) -> FloatArray:
     """The unit quaternions of a finite rotation group, as SciPy's ``Rotation.create_group``.
 
     ``"C<n>"`` is the cyclic group of the ``n`` rotations by ``2πk/n`` about
@@ -105,6 +115,9 @@ def rotation_group(name: str, axis: str = "z", dtype: DTypeLike = np.float64) ->
         The main axis of the cyclic and dihedral groups (upper case too, as SciPy).
     dtype : {float64, float32}, optional
         The result's dtype (``ValueError`` for any other).
+    out : ndarray, shape (n, 4), optional
+        Where to write the result instead: a writeable float32 or float64 array
+        of the group's shape, whose dtype is the result's. Returned.
 
     Returns
     -------
@@ -144,6 +157,10 @@ def rotation_group(name: str, axis: str = "z", dtype: DTypeLike = np.float64) ->
             group = np.concatenate([canonical(cyclic), mul(cyclic, half_turn)])
     else:
         raise ValueError(f"name must be 'C<n>', 'D<n>' (n >= 1), 'T', 'O' or 'I'; got {name!r}")
+    if out is not None:
+        filled: FloatArray = check_out(out, group.shape)
+        np.copyto(filled, group)
+        return filled
     result: FloatArray = group.astype(chosen)
     return result
 
