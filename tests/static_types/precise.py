@@ -241,3 +241,28 @@ out_q: np.ndarray[tuple[int, int], np.dtype[np.float32]] = np.empty((3, 4), dtyp
 assert_type(qn.identity(3, out=out_q), np.ndarray[tuple[int, int], np.dtype[np.float32]])
 assert_type(qn.random(3, out=out_q), np.ndarray[tuple[int, int], np.dtype[np.float32]])
 assert_type(qn.rotation_group("C3", out=out_q), np.ndarray[tuple[int, int], np.dtype[np.float32]])
+
+# ---------------------------------------------------------------- symmetry, alignment
+I64 = npt.NDArray[np.int64]
+group32: F32 = np.zeros((3, 4), dtype=np.float32)
+assert_type(qn.reduce(q64), F64)
+assert_type(qn.reduce(q32, group32), F32)
+assert_type(qn.reduce(q32, [[1, 0, 0, 0]]), F64)
+assert_type(qn.reduce(q64, group32, return_indices=True), tuple[F64, I64 | None, I64 | None])
+assert_type(qn.reduce(q32, group32, None, True), tuple[F32, I64 | None, I64 | None])
+assert_type(qn.reduce(q64, out=out32), np.ndarray[tuple[int, int], np.dtype[np.float32]])
+pairs32: F32 = np.zeros((5, 3), dtype=np.float32)
+assert_type(qn.align_vectors(v64, v64), tuple[F64, F64 | np.float64])
+assert_type(qn.align_vectors(pairs32, pairs32), tuple[F32, F32 | np.float32])
+assert_type(
+    qn.align_vectors(pairs32, pairs32, return_sensitivity=True),
+    tuple[F32, F32 | np.float32, F32],
+)
+assert_type(qn.align_vectors([[1, 0, 0]], [[0, 1, 0]], [1.0]), tuple[F64, F64 | np.float64])
+q_out, rssd_out = np.empty(4), np.empty(())  # one problem of five pairs
+assert_type(
+    qn.align_vectors(v64, v64, out=(q_out, rssd_out)),
+    tuple[
+        np.ndarray[tuple[int], np.dtype[np.float64]], np.ndarray[tuple[()], np.dtype[np.float64]]
+    ],
+)
