@@ -30,7 +30,8 @@ def bits(array):
 
 
 def same_floats(a, b):
-    """Equal bit for bit, except that any NaN matches any NaN of the same sign."""
+    """Equal bit for bit, except that any NaN matches any NaN (the text of a NaN
+    has no sign: NaN's sign bit means nothing)."""
     a = np.asarray(a, dtype=np.float64)
     b = np.asarray(b, dtype=np.float64)
     if a.shape != b.shape:
@@ -38,7 +39,7 @@ def same_floats(a, b):
     nan_a, nan_b = np.isnan(a), np.isnan(b)
     if not np.array_equal(nan_a, nan_b):
         return False
-    if not np.array_equal(np.signbit(a), np.signbit(b)):
+    if not np.array_equal(np.signbit(a) & ~nan_a, np.signbit(b) & ~nan_b):
         return False
     return bits(np.where(nan_a, 0.0, a)) == bits(np.where(nan_b, 0.0, b))
 
@@ -68,11 +69,48 @@ def test_format(components, text):
     assert format_quaternion(np.array(components, dtype=np.float64)) == text
 
 
-def test_format_negative_nan():
-    negative_nan = -np.abs(np.float64(np.nan))
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_format_negative_nan_without_its_sign(dtype):
+    negative_nan = -np.abs(dtype(np.nan))
     assert np.signbit(negative_nan)
-    assert format_quaternion(np.array([negative_nan, 0.0, negative_nan, 0.0])) == (
-        "-nan + 0i - nan*j + 0k"
+    array = np.array([negative_nan, 0.0, negative_nan, -np.inf], dtype=dtype)
+    assert format_quaternion(array) == "nan + 0i + nan*j - inf*k"
+    assert format_quaternion(array, 6) == "nan + 0i + nan*j - inf*k"
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_nan_of_an_inverse_prints_with_one_sign(dtype):
+    # 0⁻¹ = 0̄ / ‖0‖² is 0/0 in every component; the division's NaNs carry the
+    # sign bit of the conjugate's -0, which the text must not show.
+    with np.errstate(all="ignore"):
+        q = Quaternion(0, dtype=dtype).inverse()
+    assert np.isnan(q.array).all()
+    assert str(q) == "nan + nan*i + nan*j + nan*k"
+    suffix = "" if dtype == np.float64 else ", dtype=float32"
+    assert repr(q) == f"Quaternion(nan + nan*i + nan*j + nan*k{suffix})"
+    batch = Quaternion(np.stack([q.array, -q.array]))
+    assert repr(batch) == (
+        f"Quaternion(shape=(2,), [nan + nan*i + nan*j + nan*k, nan + nan*i + nan*j + nan*k]{suffix})"
+    )
+    again = Quaternion(str(q), dtype=dtype)
+    assert again.array.dtype == dtype
+    assert np.isnan(again.array).all()
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_infinities_and_zeros_keep_their_signs(dtype):
+    q = Quaternion(np.array([-np.inf, np.inf, -np.inf, -0.0], dtype=dtype))
+    assert str(q) == "-inf + inf*i - inf*j - 0k"
+    again = Quaternion(str(q), dtype=dtype)
+    assert bits(again.array) == bits(q.array)
+
+
+def test_dual_quaternion_text_of_nan_has_one_sign():
+    nan = -np.abs(np.float64(np.nan))
+    dq = qn.DualQuaternion(np.array([nan, 0, 0, 0, 0, 0, 0, nan]))
+    assert str(dq) == "(nan + 0i + 0j + 0k) + ε(0 + 0i + 0j + nan*k)"
+    assert repr(dq) == (
+        "DualQuaternion([float('nan'), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, float('nan')])"
     )
 
 
@@ -199,50 +237,52 @@ def test_parse_longest_allowed_text():
 
 # ---------------------------------------------------------------- parse_quaternion: errors
 
+SIGN = r"expected '\+' or '-'"
+TERM = r"expected a number, 'i', 'j' or 'k'"
 BAD_TEXT = [
     ("", "the text is empty"),
     ("   ", "the text is empty"),
     ("\t\n ", "the text is empty"),
-    ("1 + 2i x", r"expected '\+' or '-' and a term at position 7"),
-    ("1i + 2i", "the i part is given twice"),
-    ("j - 3j", "the j part is given twice"),
-    ("2k + k", "the k part is given twice"),
-    ("1 + 2", "the real part is given twice"),
-    ("1 + 2i - 3", "the real part is given twice"),
-    ("1 2i", r"expected '\+' or '-' and a term at position 2"),
-    ("1 +", r"expected '\+' or '-' and a term at position 2"),
-    ("1 + 2i -", r"expected '\+' or '-' and a term at position 7"),
-    ("+", "expected a term at position 0"),
-    ("-", "expected a term at position 0"),
-    (f"1 {MINUS} 2i", "Unicode minus"),
-    (f"{MINUS}1", "Unicode minus"),
-    ("x", "expected a term at position 0"),
-    ("*i", "expected a term at position 0"),
-    ("I", "expected a term at position 0"),
-    ("2I", r"expected '\+' or '-' and a term at position 1"),
-    ("1 + -2i", r"expected '\+' or '-' and a term"),
-    ("1 ++ 2i", r"expected '\+' or '-' and a term"),
-    ("--1", "expected a term at position 0"),
-    ("2 i", r"expected '\+' or '-' and a term"),
-    ("i2", r"expected '\+' or '-' and a term"),
-    ("i*2", r"expected '\+' or '-' and a term"),
-    ("2 * 3", r"expected '\+' or '-' and a term"),
-    ("1..5", r"expected '\+' or '-' and a term"),
-    ("1e", r"expected '\+' or '-' and a term"),
-    ("1e+", r"expected '\+' or '-' and a term"),
-    (".", "expected a term at position 0"),
-    ("e5", "expected a term at position 0"),
-    ("0x10", r"expected '\+' or '-' and a term"),
-    ("1_000", r"expected '\+' or '-' and a term"),
-    ("1,5", r"expected '\+' or '-' and a term"),
-    ("(1 + 2i)", "expected a term at position 0"),
-    ("Quaternion(1 + 2i)", "expected a term at position 0"),
-    ("1 + 2i + 3j + 4k + 5", "the real part is given twice"),
-    ("in", r"expected '\+' or '-' and a term at position 1"),
-    ("nan nan", r"expected '\+' or '-' and a term"),
-    ("2l", r"expected '\+' or '-' and a term at position 1"),
-    ("1 \u2013 2i", r"expected '\+' or '-' and a term"),  # en dash
-    ("1 + 2i\x00", r"expected '\+' or '-' and a term"),
+    ("1 + 2i x", rf"{SIGN}, got 'x' at column 8"),
+    ("1i + 2i", r"the i part is given twice \(first at column 1\) at column 6"),
+    ("j - 3j", r"the j part is given twice \(first at column 1\) at column 5"),
+    ("2k + k", r"the k part is given twice \(first at column 1\) at column 6"),
+    ("1 + 2", r"the real part is given twice \(first at column 1\) at column 5"),
+    ("1 + 2i - 3", r"the real part is given twice \(first at column 1\) at column 10"),
+    ("1 2i", rf"{SIGN}, got '2' at column 3"),
+    ("1 +", rf"{TERM} after '\+', got the end of the text at column 4"),
+    ("1 + 2i -", rf"{TERM} after '-', got the end of the text at column 9"),
+    ("+", rf"{TERM} after '\+', got the end of the text at column 2"),
+    ("-", rf"{TERM} after '-', got the end of the text at column 2"),
+    (f"1 {MINUS} 2i", "Unicode minus sign .* at column 3"),
+    (f"{MINUS}1", "Unicode minus sign .* at column 1"),
+    ("x", rf"{TERM}, got 'x' at column 1"),
+    ("*i", rf"{TERM}, got '\*' at column 1"),
+    ("I", rf"{TERM}, got 'I' \(the units are lower case: i, j, k\) at column 1"),
+    ("2I", rf"{SIGN}, got 'I' \(the units are lower case: i, j, k\) at column 2"),
+    ("1 + -2i", rf"{TERM} after '\+', got '-': a second sign at column 5"),
+    ("1 ++ 2i", rf"{TERM} after '\+', got '\+': a second sign at column 4"),
+    ("--1", rf"{TERM} after '-', got '-': a second sign at column 2"),
+    ("i2", rf"{SIGN}, got '2' \(a number comes before its unit, as in 2i or 2\*i\) at column 2"),
+    ("i*2", rf"{SIGN}, got '\*' \(a number comes before its unit, as in 2i or 2\*i\) at column 2"),
+    ("2 * 3", r"expected 'i', 'j' or 'k' after '\*', got '3' at column 5"),
+    ("2 *", r"expected 'i', 'j' or 'k' after '\*', got the end of the text at column 4"),
+    ("1..5", rf"{SIGN}, got '\.' at column 3"),
+    ("1e", rf"{SIGN}, got 'e' \(an exponent needs digits, as in 1e3\) at column 2"),
+    ("1e+", rf"{SIGN}, got 'e' \(an exponent needs digits, as in 1e3\) at column 2"),
+    (".", rf"{TERM}, got '\.' at column 1"),
+    ("e5", rf"{TERM}, got 'e' at column 1"),
+    ("0x10", rf"{SIGN}, got 'x' at column 2"),
+    ("1_000", rf"{SIGN}, got '_' at column 2"),
+    ("1,5", rf"{SIGN}, got ',' at column 2"),
+    ("(1 + 2i)", rf"{TERM}, got '\(' at column 1"),
+    ("Quaternion(1 + 2i)", rf"{TERM}, got 'Q' at column 1"),
+    ("1 + 2i + 3j + 4k + 5", r"the real part is given twice \(first at column 1\) at column 20"),
+    ("in", rf"{SIGN}, got 'n' at column 2"),
+    ("nan nan", rf"{SIGN}, got 'n' at column 5"),
+    ("2l", rf"{SIGN}, got 'l' at column 2"),
+    ("1 \u2013 2i", rf"{SIGN}, got '\u2013' at column 3"),  # en dash
+    ("1 + 2i\x00", rf"{SIGN}, got '\\x00' at column 7"),
     ("1" * 10_001, "longer than 10000 characters"),
     ("1 + " * 3_000, "longer than 10000 characters"),
     (" " * 10_001, "longer than 10000 characters"),
@@ -284,12 +324,130 @@ def test_error_message_of_long_text_is_short():
     assert len(str(info.value)) < 200
     with pytest.raises(ValueError, match="twice") as info:
         parse_quaternion("1 + " * 2_000 + "1")
-    assert len(str(info.value)) < 200
+    lines = str(info.value).split("\n")
+    assert len(lines) == 3
+    assert all(len(line) < 200 for line in lines)
+
+
+# Whole messages, written out: the reason, the column (from 1), the text on one
+# line (unprintable characters as spaces) and a caret under the column.
+EXACT_ERRORS = [
+    (
+        "1 + 2q",
+        "cannot read a quaternion from '1 + 2q': expected '+' or '-', got 'q' at column 6\n"
+        "    1 + 2q\n"
+        "         ^",
+    ),
+    (
+        "1 + 2 i + 3i",
+        "cannot read a quaternion from '1 + 2 i + 3i': the i part is given twice "
+        "(first at column 5) at column 11\n"
+        "    1 + 2 i + 3i\n"
+        "              ^",
+    ),
+    (
+        "1 + 2",
+        "cannot read a quaternion from '1 + 2': the real part is given twice "
+        "(first at column 1) at column 5\n"
+        "    1 + 2\n"
+        "        ^",
+    ),
+    (
+        "\t1 +",
+        "cannot read a quaternion from '\\t1 +': expected a number, 'i', 'j' or 'k' after '+', "
+        "got the end of the text at column 5\n"
+        "     1 +\n"
+        "        ^",
+    ),
+    (
+        "2 * j * k",
+        "cannot read a quaternion from '2 * j * k': expected '+' or '-', got '*' at column 7\n"
+        "    2 * j * k\n"
+        "          ^",
+    ),
+    (
+        "3 ** i",
+        "cannot read a quaternion from '3 ** i': expected 'i', 'j' or 'k' after '*', "
+        "got '*' at column 4\n"
+        "    3 ** i\n"
+        "       ^",
+    ),
+    (
+        "1 - 2J",
+        "cannot read a quaternion from '1 - 2J': expected '+' or '-', got 'J' "
+        "(the units are lower case: i, j, k) at column 6\n"
+        "    1 - 2J\n"
+        "         ^",
+    ),
+    (
+        f"1 {MINUS} i",
+        f"cannot read a quaternion from '1 {MINUS} i': use the ASCII '-' instead of the "
+        f"Unicode minus sign '{MINUS}' at column 3\n"
+        f"    1 {MINUS} i\n"
+        "      ^",
+    ),
+    (
+        "1 + 2i + ",
+        "cannot read a quaternion from '1 + 2i + ': expected a number, 'i', 'j' or 'k' "
+        "after '+', got the end of the text at column 10\n"
+        "    1 + 2i + \n"
+        "             ^",
+    ),
+    (
+        "+ " * 30 + "x",
+        "cannot read a quaternion from '" + ("+ " * 30)[:57] + "...': expected a number, "
+        "'i', 'j' or 'k' after '+', got '+': a second sign at column 3\n"
+        "    " + ("+ " * 30)[:60] + "...\n"
+        "      ^",
+    ),
+    (
+        "1" + " + 1" * 30,
+        "cannot read a quaternion from '" + ("1" + " + 1" * 30)[:57] + "...': the real part "
+        "is given twice (first at column 1) at column 5\n"
+        "    " + ("1" + " + 1" * 30)[:60] + "...\n"
+        "        ^",
+    ),
+    (
+        "0.5" + " " * 70 + "x",
+        "cannot read a quaternion from '" + ("0.5" + " " * 70)[:57] + "...': expected '+' "
+        "or '-', got 'x' at column 74\n"
+        "    ..." + " " * 59 + "x\n"
+        "       " + " " * 59 + "^",
+    ),
+]
+
+
+@pytest.mark.parametrize(("text", "message"), EXACT_ERRORS, ids=lambda v: repr(v)[:30])
+def test_exact_error_messages(text, message):
+    with pytest.raises(ValueError, match=r"^cannot read a quaternion from") as info:
+        parse_quaternion(text)
+    assert str(info.value) == message
+    with pytest.raises(ValueError, match=r"^cannot read a quaternion from") as info:
+        Quaternion(text)
+    assert str(info.value) == message
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("1 + 2 i", (1.0, 2.0, 0.0, 0.0)),
+        ("2 i", (0.0, 2.0, 0.0, 0.0)),
+        ("1 - 2 j + 0.5 k", (1.0, 0.0, -2.0, 0.5)),
+        ("3\ti - 1", (-1.0, 3.0, 0.0, 0.0)),
+        ("1e3 k", (0.0, 0.0, 0.0, 1000.0)),
+        ("inf i", (0.0, math.inf, 0.0, 0.0)),
+        ("2 * i + 3 j", (0.0, 2.0, 3.0, 0.0)),
+    ],
+)
+def test_space_between_a_number_and_its_unit(text, expected):
+    # Hand-written text often has it; it reads as the unit's coefficient.
+    assert parse_quaternion(text) == expected
+    assert Quaternion(text) == Quaternion(*expected)
 
 
 def test_repr_text_of_the_object_is_not_notation():
     # repr adds "Quaternion(...)", which is not part of the notation
-    with pytest.raises(ValueError, match="expected a term"):
+    with pytest.raises(ValueError, match=rf"{TERM}, got 'Q' at column 1"):
         Quaternion(repr(Quaternion(1, 2, 3, 4)))
     with pytest.raises(ValueError, match="cannot read a quaternion"):
         Quaternion(str(Quaternion(np.zeros((2, 4)))))
