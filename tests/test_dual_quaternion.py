@@ -896,3 +896,76 @@ def test_exp_coords(rng, rigid_transform):
     assert type(again) is DualQuaternion
     assert_array_equal(again.array, qn.dual.from_exp_coords(xi))
     assert again.isclose(dq, atol=1e-10, motion=True).all()
+
+
+# ---------------------------------------------------------------- refusals that teach
+
+PRODUCT_REFUSED = [
+    # (operand, what the message must say besides what `*` takes)
+    (Quaternion(1, 0, 0, 0), r"DualQuaternion\.from_rotation_translation\(q, \[0, 0, 0\]\)"),
+    (np.ones(8), r"DualQuaternion\(arr\).*quaternio\.dual\.mul.*dq\.transform\(points\)"),
+    ([1.0] * 8, r"DualQuaternion\(arr\)"),
+    (2, r"no rigid motion; scale the array: dq\.array \* s"),
+    (2.0, r"dq\.array \* s"),
+    (np.float64(2), r"dq\.array \* s"),
+    (None, None),  # nothing more to say
+    ("x", None),
+]
+
+
+@pytest.mark.parametrize(("other", "hint"), PRODUCT_REFUSED, ids=lambda v: repr(v)[:20])
+@pytest.mark.parametrize("dq", [SHIFT, DualQuaternion.identity(2)], ids=["single", "batch"])
+def test_product_refusals_say_what_to_write(other, hint, dq):
+    name = type(other).__name__
+    supported = (
+        "DualQuaternion's \\* composes two rigid motions and takes only another DualQuaternion"
+    )
+    hint = "$" if hint is None else f"; .*{hint}"
+    with pytest.raises(
+        TypeError,
+        match=rf"^unsupported operand types for \*: 'DualQuaternion' and '{name}'\. {supported}{hint}",
+    ):
+        dq * other
+    if isinstance(other, Quaternion):
+        return  # Quaternion's own refusal answers `q * dq` (tests/test_quaternion.py)
+    with pytest.raises(
+        TypeError,
+        match=rf"^unsupported operand types for \*: '{name}' and 'DualQuaternion'\. {supported}{hint}",
+    ):
+        other * dq
+    moved = dq
+    with pytest.raises(TypeError, match=supported):
+        moved *= other
+    assert moved is dq
+
+
+def test_an_array_cannot_hold_motions_in_place():
+    arr = np.ones(8)
+    with pytest.raises(
+        TypeError,
+        match=r"^a NumPy ndarray cannot hold DualQuaternion results in place \(\*= or out=\); "
+        r"for an array of motions arr, shape \(\.\.\., 8\), quaternio\.dual\.mul\(arr, dq\.array, out=arr\)",
+    ):
+        arr *= SHIFT
+    assert arr.tolist() == [1.0] * 8
+    with pytest.raises(TypeError, match="does not apply to a DualQuaternion"):
+        np.sqrt(SHIFT)
+    assert (np.ones(8) == SHIFT) is False
+
+
+def test_dask_arrays_are_refused():
+    da = pytest.importorskip("dask.array")
+    message = (
+        r"^DualQuaternion holds its numbers in memory and would compute a Dask array at once; "
+        r"call the module functions on the Dask arrays instead, which stay lazy "
+        r"\(quaternio\.dual\.mul\(a, b\), quaternio\.dual\.transform\(dq, points\), \.\.\.\), "
+        r"or compute it first \(DualQuaternion\(x\.compute\(\)\)\)$"
+    )
+    x = da.from_array(np.array([[1.0, 0, 0, 0, 0, 0, 0, 0]] * 4), chunks=2)
+    with pytest.raises(TypeError, match=message):
+        DualQuaternion(x)
+    with pytest.raises(TypeError, match=message):
+        DualQuaternion.from_homogeneous(da.from_array(np.eye(4)))
+    with pytest.raises(TypeError, match=message):
+        SHIFT.sclerp(x, 0.5)
+    assert hasattr(dual.mul(x, x), "__dask_graph__")

@@ -13,6 +13,7 @@ import copy
 import math
 import operator
 import pickle
+import re
 from decimal import Decimal
 from fractions import Fraction
 
@@ -22,7 +23,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from numpy.testing import assert_allclose, assert_array_equal
-from reference import hamilton, homogeneous, inverse, norm, sandwich
+from reference import BASIS_TABLE, hamilton, homogeneous, inverse, norm, sandwich
 
 import quaternio as qn
 from quaternio import Quaternion
@@ -1352,7 +1353,9 @@ def test_exp_log_and_power_are_the_module_functions(c):
         np.testing.assert_array_equal(q.log().array, qn.log(q.array))
         np.testing.assert_array_equal(q.power(0.3).array, qn.power(q.array, 0.3))
         np.testing.assert_array_equal((q**0.3).array, qn.power(q.array, 0.3))
-        np.testing.assert_array_equal((q**-2).array, qn.power(q.array, -2))
+        # An integer power is the product of its factors (then the inverse).
+        np.testing.assert_array_equal((q**3).array, qn.mul(q.array, qn.mul(q.array, q.array)))
+        np.testing.assert_array_equal((q**-2).array, qn.inv(qn.mul(q.array, q.array)))
 
 
 def test_exp_and_log_closed_forms():
@@ -1519,3 +1522,350 @@ def test_canonical_rotvec_methods_call_the_module_functions(rng):
     quarter = Quaternion.from_rotvec([0, 0, 90], degrees=True)
     assert_allclose(quarter.rotate([1, 0, 0]), [0, 1, 0], atol=1e-15)
     assert_allclose(quarter.to_rotvec(), [0, 0, np.pi / 2], rtol=1e-15)
+
+
+# ---------------------------------------------------------------- integer and real powers
+
+BASIS = {0: (1, 0, 0, 0), 1: (0, 1, 0, 0), 2: (0, 0, 1, 0), 3: (0, 0, 0, 1)}
+
+
+def exact_product(p, q):
+    """The Hamilton product in Python integers, from the lecture's basis table."""
+    r = [0, 0, 0, 0]
+    for (m, n), (sign, index) in BASIS_TABLE.items():
+        r[index] += sign * p[m] * q[n]
+    return tuple(r)
+
+
+def exact_power(q, n):
+    """q ** n (n >= 0) in Python integers or Fractions: n factors q."""
+    r = (1, 0, 0, 0)
+    for _ in range(n):
+        r = exact_product(r, q)
+    return r
+
+
+def test_squares_of_the_units_are_minus_one():
+    # The lecture: i² = j² = k² = −1, and i³ = −i, i⁴ = 1, i⁻¹ = −i.
+    for unit in (qn.i, qn.j, qn.k):
+        assert (unit**2).array.tolist() == [-1.0, 0.0, 0.0, 0.0]
+        assert unit**2 == -1
+        assert unit**3 == -unit
+        assert unit**4 == 1
+        assert unit**-1 == -unit
+        assert unit**-2 == -1
+        assert unit**0 == 1
+
+
+@pytest.mark.parametrize(("m", "n"), list(BASIS_TABLE))
+def test_powers_follow_the_basis_table(m, n):
+    # (e_m e_n)^k for the sixteen products of the table: ±e_index to the k.
+    sign, index = BASIS_TABLE[(m, n)]
+    product = Quaternion(*BASIS[m]) * Quaternion(*BASIS[n])
+    expected = Quaternion(*(sign * c for c in BASIS[index]))
+    for k in range(-3, 6):
+        expected_power = Quaternion(*(float(c) for c in exact_power(expected.array.astype(int), k)))
+        if k < 0:  # a unit's inverse is its conjugate: exact
+            expected_power = Quaternion(
+                *(float(c) for c in exact_power((expected.conj().array).astype(int), -k))
+            )
+        assert (product**k).array.tolist() == expected_power.array.tolist(), (m, n, k)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_integer_powers_of_integer_quaternions_are_exact(seed):
+    rng = np.random.default_rng(seed)
+    for _ in range(40):
+        c = tuple(int(v) for v in rng.integers(-9, 10, size=4))
+        q = Quaternion(*c)
+        for n in range(13):  # |q|^12 <= 18^12 < 2^53: every product is exact
+            expected = exact_power(c, n)
+            assert (q**n).array.tolist() == [float(v) for v in expected], (c, n)
+            assert (q ** float(n)) == q**n  # an integral float is the same power
+            assert (q ** np.int64(n)) == q**n
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_negative_integer_powers_are_the_inverse_of_the_product(seed):
+    rng = np.random.default_rng(seed)
+    for _ in range(40):
+        c = tuple(int(v) for v in rng.integers(-9, 10, size=4))
+        if c == (0, 0, 0, 0):
+            continue
+        for n in range(1, 8):
+            power = exact_power(c, n)
+            norm2 = sum(v * v for v in power)
+            expected = [
+                float(Fraction(v * s, norm2)) for v, s in zip(power, (1, -1, -1, -1), strict=True)
+            ]
+            np.testing.assert_allclose((Quaternion(*c) ** -n).array, expected, rtol=4e-16, atol=0)
+
+
+def test_integer_power_of_a_batch_and_of_float32():
+    c = np.array([[1, 2, 3, 4], [0, 0, 0, 1], [-2, 1, 0, 5]], dtype=np.float32)
+    q = Quaternion(c)
+    cubed = q**3
+    assert cubed.shape == (3,)
+    assert cubed.array.dtype == np.float32
+    expected = [exact_power(tuple(int(v) for v in row), 3) for row in c]
+    assert cubed.array.tolist() == [[float(v) for v in row] for row in expected]
+    assert (q**0).array.tolist() == [[1, 0, 0, 0]] * 3
+
+
+def test_real_powers_are_the_power_function():
+    q = Quaternion.from_axis_angle([0, 0, 1], 1.0)
+    np.testing.assert_array_equal((q**0.5).array, qn.power(q.array, 0.5))
+    np.testing.assert_array_equal((q**-0.25).array, qn.power(q.array, -0.25))
+    assert (q**0.5).isclose(Quaternion.from_axis_angle([0, 0, 1], 0.5), rtol=0, atol=1e-15)
+
+
+def test_a_real_base_to_a_quaternion():
+    # b ** q = exp(q ln b) = b^w (cos(|u| ln b) + sin(|u| ln b) u/|u|), ln b real.
+    q = Quaternion(0.5, 1.0, -2.0, 0.25)
+    u = np.array([1.0, -2.0, 0.25])
+    theta = np.linalg.norm(u) * math.log(2)
+    expected = 2**0.5 * np.concatenate([[math.cos(theta)], math.sin(theta) * u / np.linalg.norm(u)])
+    np.testing.assert_allclose((2**q).array, expected, rtol=1e-14)
+    assert (2 ** Quaternion(3.0)).isclose(Quaternion(8.0), rtol=1e-15)
+    assert (1**q) == 1
+    assert (2 ** Quaternion(3, 0, 0, 0, dtype=np.float32)).array.dtype == np.float32
+
+
+@pytest.mark.parametrize("base", [0, -2, -0.5, 0.0, float("nan")])
+def test_a_base_that_is_not_positive_is_refused(base):
+    with pytest.raises(ValueError, match=r"b \*\* q takes a real base b > 0"):
+        base ** Quaternion(1, 2, 3, 4)
+
+
+@pytest.mark.parametrize(
+    ("exponent", "hint"),
+    [
+        (Quaternion(1, 2, 3, 4), r"\(p\.log\(\) \* q\)\.exp\(\)"),
+        (np.array([1.0, 2.0]), r"q\.power\(t\)"),
+        (1j, r"Quaternion\(a, b, 0, 0\)"),
+        ("2", r"Quaternion\(text\)"),
+    ],
+    ids=repr,
+)
+def test_power_refusals_say_what_to_write(exponent, hint):
+    with pytest.raises(TypeError, match=r"q \*\* t takes a real exponent t.*" + hint):
+        Quaternion(1, 2, 3, 4) ** exponent
+
+
+# ---------------------------------------------------------------- operands refused, and what to write
+
+QUATERNION = Quaternion(1, 2, 3, 4)
+REFUSED = [
+    # (operand, a pattern of what the message must say besides what is supported)
+    (np.ones(4), r"make it a Quaternion \(.*Quaternion\(arr\).*\) or call the module functions"),
+    (np.ones((3, 4)), r"for an array of quaternions, shape \(\.\.\., 4\)"),
+    (np.float64([2.0]), r"call the module functions on arrays"),
+    (np.array(2.0), r"a 0-d array .*float\(x\)"),
+    ([1, 2, 3, 4], r"Quaternion\(values\)"),
+    ((1, 2, 3, 4), r"Quaternion\(values\)"),
+    ("1 + 2i", r"the constructor reads text: .*Quaternion\(text\)"),
+    (1j, r"the complex number a \+ bi is the quaternion Quaternion\(a, b, 0, 0\)"),
+    (np.complex128(1 + 1j), r"Quaternion\(a, b, 0, 0\)"),
+    (Decimal("1.5"), r"float\(value\)"),
+    (np.timedelta64(1, "s"), r"float\(value\)"),
+    (None, r"\(int, float, a NumPy integer or float scalar\)$"),
+    (object(), r"\(int, float, a NumPy integer or float scalar\)$"),
+]
+SYMBOLS = {operator.add: "+", operator.sub: "-", operator.mul: "*", operator.truediv: "/"}
+IN_PLACE = {operator.add: operator.iadd, operator.sub: operator.isub,
+            operator.mul: operator.imul, operator.truediv: operator.itruediv}  # fmt: skip
+
+
+def refusal(symbol, left, right):
+    return (
+        rf"^unsupported operand types for {re.escape(symbol)}: '{left}' and '{right}'\. "
+        rf"Quaternion's {re.escape(symbol)} takes another Quaternion or a real scalar"
+    )
+
+
+@pytest.mark.parametrize("op", BINARY, ids=lambda op: op.__name__)
+@pytest.mark.parametrize(("other", "hint"), REFUSED, ids=lambda v: repr(v)[:20])
+@pytest.mark.parametrize("q", [QUATERNION, Quaternion(np.ones((2, 4)))], ids=["single", "batch"])
+def test_refusals_say_what_is_supported_and_what_to_write(op, other, hint, q):
+    symbol, name = SYMBOLS[op], type(other).__name__
+    with pytest.raises(TypeError, match=refusal(symbol, "Quaternion", name) + ".*" + hint):
+        op(q, other)
+    with pytest.raises(TypeError, match=refusal(symbol, name, "Quaternion") + ".*" + hint):
+        op(other, q)
+    before = q
+    with pytest.raises(TypeError, match=refusal(symbol, "Quaternion", name) + ".*" + hint):
+        IN_PLACE[op](before, other)
+    assert before is q
+
+
+def test_refused_arrays_name_the_module_function_in_order():
+    arr = np.ones(4)
+    with pytest.raises(
+        TypeError, match=r"\(q \* Quaternion\(arr\)\).*\(qn\.mul\(q\.array, arr\)\)"
+    ):
+        QUATERNION * arr
+    with pytest.raises(
+        TypeError, match=r"\(Quaternion\(arr\) \* q\).*\(qn\.mul\(arr, q\.array\)\)"
+    ):
+        arr * QUATERNION
+    with pytest.raises(TypeError, match=r"qn\.mul\(arr, qn\.inv\(q\.array\)\)"):
+        arr / QUATERNION
+    with pytest.raises(TypeError, match=r"\(q\.array - arr\)"):
+        QUATERNION - arr
+    with pytest.raises(TypeError, match=r"Quaternion\(q\.array \* r\[\.\.\., None\]\)"):
+        QUATERNION * np.ones(3)
+
+
+@pytest.mark.parametrize("op", BINARY, ids=lambda op: op.__name__)
+def test_an_array_cannot_hold_quaternions_in_place(op):
+    arr = np.ones((2, 4))
+    symbol = SYMBOLS[op]
+    with pytest.raises(
+        TypeError,
+        match=rf"^a NumPy ndarray cannot hold Quaternion results in place \({re.escape(symbol)}= "
+        rf"or out=\); for an array arr of quaternions.*Quaternion\(arr\) {re.escape(symbol)} q",
+    ):
+        IN_PLACE[op](arr, QUATERNION)
+    assert arr.tolist() == [[1.0] * 4] * 2
+    with pytest.raises(TypeError, match="cannot hold Quaternion results in place"):
+        np.multiply(arr, QUATERNION, out=arr)
+
+
+def test_ufuncs_on_a_quaternion_say_what_to_use():
+    with pytest.raises(
+        TypeError, match=r"NumPy's ufunc 'sqrt' .*does not apply to a Quaternion.*q\.array"
+    ):
+        np.sqrt(QUATERNION)
+    with pytest.raises(TypeError, match="does not apply to a Quaternion"):
+        np.add.reduce(Quaternion(np.ones((3, 4))))
+
+
+def test_numpy_scalars_and_comparisons_still_work_from_the_left():
+    q = Quaternion(1, 2, 3, 4)
+    assert np.float64(2) * q == Quaternion(2, 4, 6, 8)
+    assert np.int64(1) + q == Quaternion(2, 2, 3, 4)
+    assert np.float64(1) - q == Quaternion(0, -2, -3, -4)
+    assert (np.float32(2) * Quaternion(q, dtype=np.float32)).array.dtype == np.float32
+    assert (np.ones(4) == q) is False
+    assert (np.ones(4) != q) is True
+
+
+def test_a_rotation_and_a_motion_are_refused_with_the_way_to_combine_them():
+    dq = qn.DualQuaternion.identity()
+    hint = r"DualQuaternion\.from_rotation_translation\(q, \[0, 0, 0\]\)"
+    for op in BINARY:
+        with pytest.raises(
+            TypeError, match=refusal(SYMBOLS[op], "Quaternion", "DualQuaternion") + ".*" + hint
+        ):
+            op(QUATERNION, dq)
+    for op in (operator.add, operator.sub, operator.truediv):  # dq has none of these
+        with pytest.raises(
+            TypeError, match=refusal(SYMBOLS[op], "DualQuaternion", "Quaternion") + ".*" + hint
+        ):
+            op(dq, QUATERNION)
+    with pytest.raises(TypeError, match=r"DualQuaternion's \* composes two rigid motions.*" + hint):
+        dq * QUATERNION
+
+
+def test_a_type_of_its_own_still_gets_its_reflected_operator():
+    class Scale:
+        def __rmul__(self, other):
+            return "Scale.__rmul__"
+
+        def __radd__(self, other):
+            return "Scale.__radd__"
+
+    assert QUATERNION * Scale() == "Scale.__rmul__"
+    assert QUATERNION + Scale() == "Scale.__radd__"
+    with pytest.raises(
+        TypeError,
+        match=refusal("/", "Quaternion", "Scale")
+        + r" \(int, float, a NumPy integer or float scalar\)$",
+    ):
+        QUATERNION / Scale()
+
+
+# ---------------------------------------------------------------- the units keep float32
+
+UNITS = [qn.i, qn.j, qn.k]
+
+
+@pytest.mark.parametrize("op", BINARY, ids=lambda op: op.__name__)
+@pytest.mark.parametrize("unit", UNITS, ids=["i", "j", "k"])
+@pytest.mark.parametrize("shape", [(), (3,)])
+def test_units_keep_float32(op, unit, shape):
+    c = np.broadcast_to(np.array([1.5, -2.25, 3.0, 0.5]), (*shape, 4))
+    q32 = Quaternion(c, dtype=np.float32)
+    unit_ref = unit.array.astype(int)
+    for result, left, right in ((op(q32, unit), c, unit_ref), (op(unit, q32), unit_ref, c)):
+        assert result.array.dtype == np.float32
+        # The same numbers as in float64 (exact in float32 here, but for 1/q).
+        if op is operator.mul:
+            expected = hamilton(left, right)
+        elif op is operator.truediv:
+            expected = hamilton(left, inverse(right))
+        else:
+            expected = op(np.asarray(left, dtype=float), np.asarray(right, dtype=float))
+        expected = np.broadcast_to(expected, (*shape, 4))
+        if op is operator.truediv:  # 1/q32 rounds in float32
+            np.testing.assert_allclose(result.array, expected, rtol=2e-7)
+        else:
+            assert result.array.tolist() == expected.tolist()
+    assert (q32 == unit) is False if not shape else not (q32 == unit).any()
+
+
+def test_real_one_keeps_float32_and_other_float64_quaternions_promote():
+    q32 = Quaternion(1.5, -2.25, 3.0, 0.5, dtype=np.float32)
+    for result in (
+        q32 * 1,
+        1 * q32,
+        q32 / 1,
+        1 / q32,
+        q32 + 1,
+        1 + q32,
+        q32 - 1,
+        1 - q32,
+        q32 * 1.0,
+    ):
+        assert result.array.dtype == np.float32
+    assert (q32 * qn.i * qn.j * qn.k).array.dtype == np.float32
+    assert q32 * qn.i * qn.j * qn.k == -q32  # ijk = −1
+    assert Quaternion(0, 0, 1, 0, dtype=np.float32) == qn.j
+    # A float64 quaternion equal to i, not the constant, follows NumPy's promotion.
+    assert (q32 * Quaternion(0.0, 1.0, 0.0, 0.0)).array.dtype == np.float64
+
+
+# ---------------------------------------------------------------- Dask arrays are refused
+
+
+def test_dask_arrays_are_refused_without_computing_them():
+    da = pytest.importorskip("dask.array")
+    computed = []
+
+    def block(x):
+        computed.append(x.shape)
+        return x
+
+    x = da.map_blocks(block, da.ones((6, 4), chunks=(3, 4)), meta=np.empty((0, 0)))
+    message = (
+        r"^Quaternion holds its numbers in memory and would compute a Dask array at once; "
+        r"call the module functions on the Dask arrays instead, which stay lazy "
+        r"\(qn\.mul\(p, q\), qn\.rotate\(q, v\), qn\.slerp\(p, q, t\), \.\.\.\), "
+        r"or compute it first \(Quaternion\(x\.compute\(\)\)\)$"
+    )
+    for make in (
+        lambda: Quaternion(x),
+        lambda: Quaternion(x[:, 0], x[:, 1], x[:, 2], x[:, 3]),
+        lambda: Quaternion(x[:, 0], 0, 0, 0),
+        lambda: Quaternion(x, dtype=np.float32),
+        lambda: Quaternion.from_rotvec(x[:, :3]),
+        lambda: Quaternion.identity().slerp(x, 0.5),
+        lambda: Quaternion(np.ones((6, 4))) * Quaternion(x),
+    ):
+        with pytest.raises(TypeError, match=message):
+            make()
+    assert computed == []
+    # The module functions take the Dask array and stay lazy.
+    product = qn.mul(x, x)
+    assert hasattr(product, "__dask_graph__")
+    assert computed == []

@@ -16,22 +16,26 @@ to the methods here.
 
 from __future__ import annotations
 
-from typing import Any, SupportsIndex
+from typing import TYPE_CHECKING, Any, SupportsIndex, cast
 
 import numpy as np
+import numpy.typing as npt
 from numpy.typing import ArrayLike, DTypeLike
 
 from . import _rotation
 from . import dual as _dual
 from ._batch import Batch
-from ._gufuncs import DualQuaternionBase
+from ._gufuncs import DualQuaternionBase, QuaternionBase
 from ._notation import format_quaternion
 from ._quaternion import (
+    BoolResult,
     Quaternion,
+    _array_ufunc,
     _float_dtype,
     _frozen,
+    _lazy_error,
 )
-from ._validation import FloatArray, as_array, check_core, computation_dtype
+from ._validation import FloatArray, as_array, check_core, computation_dtype, is_lazy
 
 DUAL_QUATERNION = (8,)
 
@@ -90,7 +94,6 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
     # inline and runs `*` and transform() on single ones without NumPy; it calls
     # the methods _mul, _rmul and _transform below otherwise.
     __slots__ = ()
-    __array_ufunc__ = None  # NumPy operators defer to ours instead of unpacking us
     __hash__ = None  # type: ignore[assignment]  # compares element-wise, like arrays
 
     # Batch (the shape, len, indexing, iteration, np.asarray, != and a batch's repr).
@@ -108,13 +111,15 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
     def __init__(
         self, dq: DualQuaternion | ArrayLike, /, *, dtype: DTypeLike | None = None
     ) -> None:
+        if is_lazy(dq):
+            raise _lazy_error("DualQuaternion")
         if isinstance(dq, DualQuaternion):
             source: Any = dq._dq
         else:
             source = as_array("dq", dq)
             check_core("dq", source, DUAL_QUATERNION)
         chosen = _float_dtype(dtype, computation_dtype([source], [source]))
-        self._dq = _frozen(np.array(source, dtype=chosen))
+        self._dq = _frozen(np.array(source, dtype=chosen), "DualQuaternion")
 
     def __reduce__(self) -> tuple[type[DualQuaternion], tuple[FloatArray]]:
         # Pickle and copy through the constructor, which copies and freezes the array.
@@ -124,7 +129,7 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
     def _wrap(cls, array: FloatArray) -> DualQuaternion:
         """A DualQuaternion over a fresh result array, without copying it."""
         dq = cls.__new__(cls)
-        dq._dq = _frozen(array)
+        dq._dq = _frozen(array, "DualQuaternion")
         return dq
 
     # ---------------------------------------------------------------- constructors
@@ -316,22 +321,39 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
 
     # ---------------------------------------------------------------- algebra
 
-    # The general cases of DualQuaternionBase's `*`: a DualQuaternion, or
-    # NotImplemented for any other operand (then a TypeError).
+    # The general cases of DualQuaternionBase's `*`: a DualQuaternion, or the
+    # refusal of any other operand.
 
-    def _mul(self, other: object) -> Any:
+    if TYPE_CHECKING:
+        # The C base implements `*`; these are its types.
+        def __mul__(self, other: DualQuaternion, /) -> DualQuaternion: ...
+        def __ne__(self, other: object, /) -> BoolResult:  # type: ignore[override]
+            ...
+
+    def _mul(self, other: object) -> DualQuaternion:
         if isinstance(other, DualQuaternion):
             return DualQuaternion._wrap(_dual.mul(self._dq, other._dq))
-        return NotImplemented
+        if _user_type_answers(other):
+            return cast("DualQuaternion", NotImplemented)
+        raise TypeError(_product_message(other, first=True))
 
-    def _rmul(self, other: object) -> Any:
+    def _rmul(self, other: object) -> DualQuaternion:
         # Only reached for a left operand that is no DualQuaternion.
-        return NotImplemented
+        raise TypeError(_product_message(other, first=False))
 
-    def __eq__(self, other: object) -> Any:
+    def __array_ufunc__(
+        self, ufunc: np.ufunc, method: str, *inputs: object, **kwargs: object
+    ) -> object:
+        """NumPy's operators and ufuncs with a DualQuaternion operand: TypeErrors that
+        say what to use (``*`` takes only another DualQuaternion)."""
+        return _array_ufunc(self, ufunc, method, inputs, kwargs, _in_place_hint)
+
+    def __eq__(self, other: object, /) -> BoolResult:  # type: ignore[override]
         if not isinstance(other, DualQuaternion):
             return NotImplemented
-        equal = np.all(self._broadcast(np.equal, self._dq, other._dq), axis=-1)
+        equal: npt.NDArray[np.bool_] = np.all(
+            self._broadcast(np.equal, self._dq, other._dq), axis=-1
+        )
         return bool(equal) if equal.ndim == 0 else equal
 
     def isclose(
@@ -341,7 +363,7 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
         atol: float = 1e-08,
         *,
         motion: bool = False,
-    ) -> Any:
+    ) -> BoolResult:
         """Component-wise closeness as ``numpy.isclose``, for all eight components.
 
         With ``motion=True``, ``dq`` and ``−dq`` count as the same (they are the
@@ -362,7 +384,8 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
             A bool for single ones, a bool array for batches.
         """
         array = DualQuaternion(other)._dq
-        return self._close(array, rtol, atol, either_sign=motion)
+        close: BoolResult = self._close(array, rtol, atol, either_sign=motion)
+        return close
 
     def conj(self) -> DualQuaternion:
         """The conjugate of each part, ``r̄ + ε d̄``; see :func:`quaternio.dual.conj`.
@@ -480,6 +503,48 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
         """
         xi: FloatArray = _dual.to_exp_coords(self._dq)
         return xi
+
+
+def _user_type_answers(other: object) -> bool:
+    """Whether ``other`` is of a user's type with its own ``__rmul__`` to try."""
+    known = (np.ndarray, np.generic, str, bytes, list, tuple, int, float, complex, QuaternionBase)
+    if other is None or isinstance(other, known):
+        return False
+    return getattr(type(other), "__rmul__", None) is not None
+
+
+def _in_place_hint(symbol: str, array: object) -> str:
+    """What to write instead of ``arr <symbol>= dq``."""
+    return (
+        "for an array of motions arr, shape (..., 8), quaternio.dual.mul(arr, dq.array, "
+        "out=arr) composes them in place, and DualQuaternion(arr) * dq makes a new object"
+    )
+
+
+def _product_message(other: object, *, first: bool) -> str:
+    """Why ``dq * other`` (or ``other * dq``) is refused, and what to write."""
+    name = type(other).__name__
+    left, right = ("DualQuaternion", name) if first else (name, "DualQuaternion")
+    head = (
+        f"unsupported operand types for *: {left!r} and {right!r}. DualQuaternion's * "
+        "composes two rigid motions and takes only another DualQuaternion"
+    )
+    if isinstance(other, QuaternionBase):
+        hint = (
+            "make the rotation a motion first, DualQuaternion.from_rotation_translation(q, "
+            "[0, 0, 0]), or compose the rotations, dq.rotation * q"
+        )
+    elif isinstance(other, (np.ndarray, list, tuple)):
+        hint = (
+            "for an array of motions, shape (..., 8), make it a DualQuaternion "
+            "(DualQuaternion(arr)) or call quaternio.dual.mul on arrays; to move points, "
+            "dq.transform(points)"
+        )
+    elif isinstance(other, (int, float, np.number)):
+        hint = "a scaled dual quaternion is no rigid motion; scale the array: dq.array * s"
+    else:
+        hint = ""
+    return head + (f"; {hint}" if hint else "")
 
 
 def _dual_text(dq: FloatArray, digits: int | None) -> str:

@@ -14,10 +14,13 @@ the cost of a C call; every other case comes back to the methods here.
 
 from __future__ import annotations
 
+import math
 import numbers
-from typing import Any, Literal, SupportsIndex, overload
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, Literal, SupportsIndex, TypeAlias, cast, overload
 
 import numpy as np
+import numpy.typing as npt
 from numpy.typing import ArrayLike, DTypeLike
 
 from . import (
@@ -31,7 +34,7 @@ from . import (
     _symmetry,
 )
 from ._batch import Batch
-from ._gufuncs import QuaternionBase
+from ._gufuncs import DualQuaternionBase, QuaternionBase
 from ._notation import format_quaternion, parse_quaternion
 from ._validation import (
     QUATERNION,
@@ -40,7 +43,14 @@ from ._validation import (
     check_core,
     computation_dtype,
     huge_int_as_float,
+    is_lazy,
 )
+
+# What the operators take beside a Quaternion: another one, or a real scalar
+# (bool and int are float's subtypes to a type checker).
+RealScalar: TypeAlias = "float | np.integer[Any] | np.floating[Any] | np.bool_"
+BoolResult: TypeAlias = "bool | npt.NDArray[np.bool_]"
+IntArray: TypeAlias = "npt.NDArray[np.int64]"
 
 
 def _real(value: object) -> Any:
@@ -67,7 +77,7 @@ def _float_dtype(dtype: DTypeLike | None, default: np.dtype[Any]) -> np.dtype[An
     return chosen
 
 
-def _frozen(array: FloatArray) -> FloatArray:
+def _frozen(array: FloatArray, name: str = "Quaternion") -> FloatArray:
     """``array``'s values, read-only for good.
 
     A single quaternion is copied into an immutable bytes object: the C base keeps
@@ -75,6 +85,8 @@ def _frozen(array: FloatArray) -> FloatArray:
     read-only view of itself made read-only (a view of a read-only array cannot be
     made writeable again; only its owner, ``.base``, could be).
     """
+    if is_lazy(array):  # a classmethod or method given a Dask operand
+        raise _lazy_error(name)
     if array.ndim == 1:
         single: FloatArray = np.frombuffer(array.tobytes(), dtype=array.dtype)
         return single
@@ -82,6 +94,20 @@ def _frozen(array: FloatArray) -> FloatArray:
     view: FloatArray = array.view()
     view.flags.writeable = False
     return view
+
+
+def _lazy_error(name: str) -> TypeError:
+    """The refusal of a Dask operand by the object layer, which holds its numbers in memory."""
+    functions = (
+        "quaternio.dual.mul(a, b), quaternio.dual.transform(dq, points), ..."
+        if name == "DualQuaternion"
+        else "qn.mul(p, q), qn.rotate(q, v), qn.slerp(p, q, t), ..."
+    )
+    return TypeError(
+        f"{name} holds its numbers in memory and would compute a Dask array at once; "
+        f"call the module functions on the Dask arrays instead, which stay lazy "
+        f"({functions}), or compute it first ({name}(x.compute()))"
+    )
 
 
 def _scalar_or_array(array: FloatArray) -> float | FloatArray:
@@ -115,7 +141,18 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
     float32 quaternion reads back with ``Quaternion(str(q), dtype=np.float32)``.
     Products with ``*`` and ``/`` (``p / q`` is ``p * q⁻¹``), sums, differences and
     negation work between quaternions and with real scalars; ``abs(q)`` is the
-    norm; ``==`` is exact and element-wise.
+    norm; ``==`` is exact and element-wise. ``q ** n`` for an integer ``n`` is
+    the product of ``|n|`` factors (then its inverse for ``n < 0``), exact where
+    the products are (``i ** 2 == -1``); ``q ** t`` for another real ``t`` is
+    :meth:`power`; ``b ** q`` for a real ``b > 0`` is ``exp(q ln b)``. The
+    constants ``i``, ``j`` and ``k`` take the dtype of the quaternion beside
+    them (0 and 1 are exact in float32), so ``q32 * i`` stays float32. Any
+    other operand (an array, a list, text, a complex number, a
+    ``DualQuaternion``) raises a ``TypeError`` that says what to write instead,
+    such as ``Quaternion(arr) * q`` or the module functions on arrays
+    (``qn.mul(arr, q.array)``). A Dask array is refused with a ``TypeError``:
+    the object holds its numbers in memory; the module functions keep Dask
+    arrays lazy.
 
     Examples
     --------
@@ -129,7 +166,6 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
     # inline and runs `*`, `/` and rotate() on single ones without NumPy; it calls
     # the methods _mul, _rmul, _truediv, _rtruediv and _rotate below otherwise.
     __slots__ = ()
-    __array_ufunc__ = None  # NumPy operators defer to ours instead of unpacking us
     __hash__ = None  # type: ignore[assignment]  # compares element-wise, like arrays
 
     # Batch (the shape, len, indexing, iteration, np.asarray, != and a batch's repr).
@@ -160,6 +196,8 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         dtype: DTypeLike | None = None,
     ) -> None: ...
     def __init__(self, *components: Any, dtype: DTypeLike | None = None) -> None:
+        if any(is_lazy(c) for c in components):
+            raise _lazy_error("Quaternion")
         if len(components) == 4:
             given = [as_array(name, c) for name, c in zip("wxyz", components, strict=True)]
             try:
@@ -283,6 +321,35 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         """
         return cls._wrap(_rotation.from_two_vectors(a, b))
 
+    @overload
+    @classmethod
+    def align_vectors(
+        cls,
+        a: ArrayLike,
+        b: ArrayLike,
+        weights: ArrayLike | None = None,
+        return_sensitivity: Literal[False] = False,
+    ) -> tuple[Quaternion, FloatArray]: ...
+    @overload
+    @classmethod
+    def align_vectors(
+        cls,
+        a: ArrayLike,
+        b: ArrayLike,
+        weights: ArrayLike | None = None,
+        *,
+        return_sensitivity: Literal[True],
+    ) -> tuple[Quaternion, FloatArray, FloatArray]: ...
+    @overload
+    @classmethod
+    def align_vectors(
+        cls,
+        a: ArrayLike,
+        b: ArrayLike,
+        weights: ArrayLike | None,
+        return_sensitivity: Literal[True],
+    ) -> tuple[Quaternion, FloatArray, FloatArray]: ...
+    @overload
     @classmethod
     def align_vectors(
         cls,
@@ -290,7 +357,15 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         b: ArrayLike,
         weights: ArrayLike | None = None,
         return_sensitivity: bool = False,
-    ) -> tuple[Any, ...]:
+    ) -> tuple[Quaternion, FloatArray] | tuple[Quaternion, FloatArray, FloatArray]: ...
+    @classmethod
+    def align_vectors(
+        cls,
+        a: ArrayLike,
+        b: ArrayLike,
+        weights: ArrayLike | None = None,
+        return_sensitivity: bool = False,
+    ) -> tuple[Quaternion, FloatArray] | tuple[Quaternion, FloatArray, FloatArray]:
         """The rotation that best maps ``b`` onto ``a``, with its rssd (and sensitivity).
 
         ``(Quaternion, rssd)`` or ``(Quaternion, rssd, sensitivity)``, as SciPy's
@@ -316,8 +391,11 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         >>> bool(np.allclose(q.rotate([1, 0, 0]), [0, 1, 0]))
         True
         """
-        q, *rest = _estimation.align_vectors(a, b, weights, return_sensitivity)
-        return (cls._wrap(q), *rest)
+        if return_sensitivity:
+            q, rssd, sensitivity = _estimation.align_vectors(a, b, weights, True)
+            return cls._wrap(q), rssd, sensitivity
+        q, rssd = _estimation.align_vectors(a, b, weights, False)
+        return cls._wrap(q), rssd
 
     @classmethod
     def look_at(
@@ -529,9 +607,26 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
 
     # ---------------------------------------------------------------- algebra
 
-    def _other(self, other: object) -> FloatArray | None:
-        """The array of a Quaternion operand, or None for what is not one."""
-        return other._q if isinstance(other, Quaternion) else None
+    def _is_unit(self) -> bool:
+        """Whether this is one of the constants i, j, k, exact in every float type."""
+        return self is i or self is j or self is k
+
+    def _pair(self, other: object) -> tuple[FloatArray, FloatArray] | None:
+        """The arrays of this and a Quaternion operand, or None for what is not one.
+
+        The constants i, j and k take the other operand's dtype, so that
+        ``q32 * qn.i`` stays float32: their components (0 and 1) are exact in
+        both. Any other pair follows NumPy's promotion.
+        """
+        if not isinstance(other, Quaternion):
+            return None
+        a, b = self._q, other._q
+        if a.dtype != b.dtype:
+            if other._is_unit():
+                b = b.astype(a.dtype)
+            elif self._is_unit():
+                a = a.astype(b.dtype)
+        return a, b
 
     def _with_real_part(self, op: np.ufunc, value: Any) -> Quaternion:
         """``op(q, value)`` for a real scalar value, which acts on w alone."""
@@ -539,29 +634,49 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         op(result[..., 0], value, out=result[..., 0])
         return Quaternion._wrap(result)
 
-    def __add__(self, other: object) -> Quaternion:
-        array = self._other(other)
-        if array is not None:
-            return Quaternion._wrap(self._broadcast(np.add, self._q, array))
+    def _refuse(self, symbol: str, other: object, *, first: bool) -> Quaternion:
+        """The answer to an operand the operator does not take: NotImplemented where
+        ``other``'s own reflected operator may still answer, else a TypeError that
+        says what is supported and what to write instead."""
+        if first and _may_answer(other, _REFLECTED[symbol]):
+            return cast("Quaternion", NotImplemented)
+        raise TypeError(_operand_message(symbol, other, quaternion_first=first))
+
+    if TYPE_CHECKING:
+        # The C base implements `*` and `/` (its general cases are _mul, _rmul,
+        # _truediv and _rtruediv below); these are their types.
+        def __mul__(self, other: Quaternion | RealScalar, /) -> Quaternion: ...
+        def __rmul__(self, other: RealScalar, /) -> Quaternion: ...
+        def __truediv__(self, other: Quaternion | RealScalar, /) -> Quaternion: ...
+        def __rtruediv__(self, other: RealScalar, /) -> Quaternion: ...
+        def __ne__(self, other: object, /) -> BoolResult:  # type: ignore[override]  # pyright: ignore[reportIncompatibleMethodOverride]
+            ...
+
+    def __add__(self, other: Quaternion | RealScalar, /) -> Quaternion:
+        pair = self._pair(other)
+        if pair is not None:
+            return Quaternion._wrap(self._broadcast(np.add, *pair))
         if (real := _real(other)) is not None:
             return self._with_real_part(np.add, real)
-        return NotImplemented
+        return self._refuse("+", other, first=True)
 
-    def __radd__(self, other: object) -> Quaternion:
-        return self.__add__(other)
+    def __radd__(self, other: RealScalar, /) -> Quaternion:
+        if (real := _real(other)) is not None:
+            return self._with_real_part(np.add, real)
+        return self._refuse("+", other, first=False)
 
-    def __sub__(self, other: object) -> Quaternion:
-        array = self._other(other)
-        if array is not None:
-            return Quaternion._wrap(self._broadcast(np.subtract, self._q, array))
+    def __sub__(self, other: Quaternion | RealScalar, /) -> Quaternion:
+        pair = self._pair(other)
+        if pair is not None:
+            return Quaternion._wrap(self._broadcast(np.subtract, *pair))
         if (real := _real(other)) is not None:
             return self._with_real_part(np.subtract, real)
-        return NotImplemented
+        return self._refuse("-", other, first=True)
 
-    def __rsub__(self, other: object) -> Quaternion:
+    def __rsub__(self, other: RealScalar, /) -> Quaternion:
         if (real := _real(other)) is not None:
             return (-self)._with_real_part(np.add, real)
-        return NotImplemented
+        return self._refuse("-", other, first=False)
 
     def __neg__(self) -> Quaternion:
         return Quaternion._wrap(-self._q)
@@ -569,42 +684,55 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
     def __pos__(self) -> Quaternion:
         return self
 
-    # The general cases of QuaternionBase's `*` and `/`: a Quaternion, or
-    # NotImplemented for an operand that is not a quaternion or a real number.
+    # The general cases of QuaternionBase's `*` and `/`: a Quaternion, or the
+    # refusal of an operand that is not a quaternion or a real number.
 
-    def _mul(self, other: object) -> Any:
-        array = self._other(other)
-        if array is not None:
-            return Quaternion._wrap(_algebra.mul(self._q, array))
+    def _mul(self, other: object) -> Quaternion:
+        pair = self._pair(other)
+        if pair is not None:
+            return Quaternion._wrap(_algebra.mul(*pair))
         if (real := _real(other)) is not None:
             return Quaternion._wrap(self._q * real)
-        return NotImplemented
+        return self._refuse("*", other, first=True)
 
-    def _rmul(self, other: object) -> Any:
+    def _rmul(self, other: object) -> Quaternion:
         if (real := _real(other)) is not None:  # a real scalar commutes with every quaternion
             return Quaternion._wrap(self._q * real)
-        return NotImplemented
+        return self._refuse("*", other, first=False)
 
-    def _truediv(self, other: object) -> Any:
-        array = self._other(other)
-        if array is not None:
-            return Quaternion._wrap(_algebra.mul(self._q, _algebra.inv(array)))
+    def _truediv(self, other: object) -> Quaternion:
+        pair = self._pair(other)
+        if pair is not None:
+            a, b = pair
+            return Quaternion._wrap(_algebra.mul(a, _algebra.inv(b)))
         if (real := _real(other)) is not None:
             return Quaternion._wrap(self._q / real)
-        return NotImplemented
+        return self._refuse("/", other, first=True)
 
-    def _rtruediv(self, other: object) -> Any:
+    def _rtruediv(self, other: object) -> Quaternion:
         if (real := _real(other)) is not None:
             return Quaternion._wrap(_algebra.inv(self._q) * real)
-        return NotImplemented
+        return self._refuse("/", other, first=False)
+
+    def __array_ufunc__(
+        self, ufunc: np.ufunc, method: str, *inputs: object, **kwargs: object
+    ) -> object:
+        """NumPy's operators and ufuncs with a Quaternion operand.
+
+        An ndarray or NumPy scalar on the left of ``+ - * / ** == !=`` gets the
+        Quaternion's operator (``np.float64(2) * q`` is ``q`` scaled); anything
+        else (``arr *= q``, which would store quaternions in a real array, or a
+        ufunc such as ``np.sqrt(q)``) is a TypeError that says what to use.
+        """
+        return _array_ufunc(self, ufunc, method, inputs, kwargs, _in_place_hint)
 
     def __abs__(self) -> float | FloatArray:
         return self.norm()
 
-    def __eq__(self, other: object) -> Any:
-        array = self._other(other)
-        if array is not None:
-            equal = np.all(self._broadcast(np.equal, self._q, array), axis=-1)
+    def __eq__(self, other: object, /) -> BoolResult:  # type: ignore[override]  # pyright: ignore[reportIncompatibleMethodOverride]
+        pair = self._pair(other)
+        if pair is not None:
+            equal: npt.NDArray[np.bool_] = np.all(self._broadcast(np.equal, *pair), axis=-1)
         elif (real := _real(other)) is not None:
             # w == real under NumPy's promotion (no rounding of real to our dtype)
             equal = np.equal(self._q[..., 0], real) & np.all(self._q[..., 1:] == 0, axis=-1)
@@ -672,7 +800,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         atol: float = 1e-08,
         *,
         rotation: bool = False,
-    ) -> Any:
+    ) -> BoolResult:
         """Component-wise closeness as ``numpy.isclose``, for all four components.
 
         With ``rotation=True``, ``q`` and ``−q`` count as the same (they are the
@@ -699,7 +827,8 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         (False, True)
         """
         array = Quaternion(other)._q if not isinstance(other, Quaternion) else other._q
-        return self._close(array, rtol, atol, either_sign=rotation)
+        close: BoolResult = self._close(array, rtol, atol, either_sign=rotation)
+        return close
 
     # ---------------------------------------------------------------- rotation
 
@@ -767,7 +896,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
 
     def approx_equal(
         self, other: Quaternion | ArrayLike, atol: float | None = None, degrees: bool = False
-    ) -> Any:
+    ) -> BoolResult:
         """Whether ``other`` is the same rotation to within ``atol``, as SciPy's.
 
         ``angle_between(other) < atol`` (1e-8 radians by default); see
@@ -1036,11 +1165,53 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         """
         return Quaternion._wrap(_algebra.power(self._q, t))
 
-    def __pow__(self, t: object) -> Quaternion:
-        """``q ** t``: :meth:`power` for a real scalar ``t`` (``q ** 2 == q * q`` exactly)."""
-        if (real := _real(t)) is not None:
+    def __pow__(self, t: RealScalar, /) -> Quaternion:
+        """``q ** t`` for a real scalar ``t``.
+
+        An integer ``t`` (an int, a NumPy integer, or a float with an integral
+        value) is the product of ``|t|`` factors ``q`` (by repeated squaring),
+        then its inverse for ``t < 0``, and ``1`` for ``t = 0``: exact wherever
+        the products are (``i ** 2 == -1``; integer-valued quaternions stay
+        integers while they fit in the float's mantissa). Any other real ``t``
+        is :meth:`power`, ``exp(t log q)``.
+
+        Examples
+        --------
+        >>> from quaternio import i, j, k
+        >>> i ** 2 == j ** 2 == k ** 2 == -1
+        True
+        >>> Quaternion(1, 1, 0, 0) ** 4
+        Quaternion(-4 + 0i + 0j + 0k)
+        >>> (Quaternion.from_axis_angle([0, 0, 1], 1.0) ** 0.5).isclose(
+        ...     Quaternion.from_axis_angle([0, 0, 1], 0.5))
+        True
+        """
+        real = _real(t)
+        if real is None:
+            return self._refuse("**", t, first=True)
+        n = _integer_exponent(real)
+        if n is None:
             return self.power(real)
-        return NotImplemented
+        return Quaternion._wrap(_integer_power(self._q, n))
+
+    def __rpow__(self, b: RealScalar, /) -> Quaternion:
+        """``b ** q`` for a real base ``b > 0``: ``exp(q ln b)`` (``ln b`` is real, so
+        it commutes with ``q``); see :meth:`exp`.
+
+        Examples
+        --------
+        >>> (2 ** Quaternion(3, 0, 0, 0)).isclose(Quaternion(8, 0, 0, 0))
+        True
+        """
+        real = _real(b)
+        if real is None:
+            return self._refuse("**", b, first=False)
+        if not real > 0:
+            raise ValueError(
+                f"b ** q takes a real base b > 0, as exp(q ln b); got b = {real!r}: the "
+                "logarithm of a real b <= 0 is no single quaternion (any unit axis would do)"
+            )
+        return Quaternion._wrap(_algebra.exp(self._q * math.log(real)))
 
     @classmethod
     def from_mrp(cls, p: ArrayLike) -> Quaternion:
@@ -1112,7 +1283,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         left: Quaternion | ArrayLike | None,
         right: Quaternion | ArrayLike | None,
         return_indices: Literal[True],
-    ) -> tuple[Quaternion, Any, Any]: ...
+    ) -> tuple[Quaternion, IntArray | None, IntArray | None]: ...
     @overload
     def reduce(
         self,
@@ -1120,13 +1291,13 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         right: Quaternion | ArrayLike | None = ...,
         *,
         return_indices: Literal[True],
-    ) -> tuple[Quaternion, Any, Any]: ...
+    ) -> tuple[Quaternion, IntArray | None, IntArray | None]: ...
     def reduce(
         self,
         left: Quaternion | ArrayLike | None = None,
         right: Quaternion | ArrayLike | None = None,
         return_indices: bool = False,
-    ) -> Quaternion | tuple[Quaternion, Any, Any]:
+    ) -> Quaternion | tuple[Quaternion, IntArray | None, IntArray | None]:
         """The equivalent rotation of smallest angle under the groups; see :func:`quaternio.reduce`.
 
         Parameters
@@ -1152,6 +1323,206 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
             return self._wrap(_symmetry.reduce(self._q, a, b))
         p, i, j = _symmetry.reduce(self._q, a, b, return_indices=True)
         return self._wrap(p), i, j
+
+
+# ---------------------------------------------------------------- operands refused
+
+_REFLECTED = {
+    "+": "__radd__",
+    "-": "__rsub__",
+    "*": "__rmul__",
+    "/": "__rtruediv__",
+    "**": "__rpow__",
+}
+
+# What NumPy's operators on an ndarray or NumPy scalar beside one of our objects
+# stand for: the ufunc, then our operator's names with the object on the right,
+# on the left.
+_UFUNC_OPERATORS: dict[np.ufunc, tuple[str, str, str]] = {
+    np.add: ("+", "__radd__", "__add__"),
+    np.subtract: ("-", "__rsub__", "__sub__"),
+    np.multiply: ("*", "__rmul__", "__mul__"),
+    np.true_divide: ("/", "__rtruediv__", "__truediv__"),
+    np.power: ("**", "__rpow__", "__pow__"),
+    np.equal: ("==", "__eq__", "__eq__"),
+    np.not_equal: ("!=", "__ne__", "__ne__"),
+}
+
+
+def _may_answer(other: object, reflected: str) -> bool:
+    """Whether ``other``'s type has a reflected operator of its own that Python
+    should still try (a user's type); not for the types we know refuse us."""
+    known = (np.ndarray, np.generic, str, bytes, list, tuple, numbers.Number)
+    if other is None or isinstance(other, (*known, QuaternionBase, DualQuaternionBase)):
+        return False
+    return getattr(type(other), reflected, None) is not None
+
+
+def _written(symbol: str, left: str, right: str) -> str:
+    return f"{left} {symbol} {right}"
+
+
+def _operand_message(symbol: str, other: object, *, quaternion_first: bool) -> str:
+    """Why ``q <symbol> other`` (or ``other <symbol> q``) is refused, and what to write."""
+    name = type(other).__name__
+    left, right = ("Quaternion", name) if quaternion_first else (name, "Quaternion")
+    head = f"unsupported operand types for {symbol}: {left!r} and {right!r}"
+    if symbol == "**":
+        supported = (
+            "q ** t takes a real exponent t (an integer power is exact, by repeated products)"
+            if quaternion_first
+            else "b ** q takes a real base b > 0 (it is exp(q ln b))"
+        )
+    else:
+        supported = (
+            f"Quaternion's {symbol} takes another Quaternion or a real scalar "
+            "(int, float, a NumPy integer or float scalar)"
+        )
+
+    def order(mine: str, theirs: str) -> str:
+        return (
+            _written(symbol, mine, theirs) if quaternion_first else _written(symbol, theirs, mine)
+        )
+
+    if isinstance(other, DualQuaternionBase):
+        hint = (
+            "a rotation and a rigid motion do not combine with this operator; make the "
+            "rotation a motion first, DualQuaternion.from_rotation_translation(q, [0, 0, 0]), "
+            "then compose the two DualQuaternions with *"
+        )
+    elif isinstance(other, QuaternionBase):  # only ** with a quaternion exponent or base
+        hint = (
+            "a quaternion exponent is ambiguous, as products do not commute: write "
+            "(p.log() * q).exp() or (q * p.log()).exp() for the one meant"
+        )
+    elif isinstance(other, (complex, np.complexfloating)):
+        hint = (
+            "a complex number is not taken as a real scalar; the complex number a + bi is "
+            "the quaternion Quaternion(a, b, 0, 0)"
+        )
+    elif isinstance(other, str):
+        hint = f"the constructor reads text: {order('q', 'Quaternion(text)')}"
+    elif isinstance(other, (list, tuple)):
+        hint = (
+            "make the components a Quaternion first: "
+            f"{order('q', 'Quaternion(values)')} (values of shape (..., 4))"
+        )
+    elif isinstance(other, (np.ndarray, np.generic)) and not isinstance(other, np.timedelta64):
+        hint = _array_hint(symbol, other, quaternion_first)
+    elif isinstance(other, (numbers.Number, np.timedelta64)):
+        hint = "convert it to a float first: float(value)"
+    else:
+        hint = ""
+    return f"{head}. {supported}" + (f"; {hint}" if hint else "")
+
+
+def _in_place_hint(symbol: str, array: object) -> str:
+    """What to write instead of ``arr <symbol>= q`` for an ndarray ``arr``."""
+    if symbol == "**" or not isinstance(array, np.ndarray):
+        return "the result is a new Quaternion: bind it to a name"
+    hint = _array_hint(symbol, array, False).split("; for one real")[0]
+    return hint.replace("for an array", "for an array arr", 1)
+
+
+def _array_hint(symbol: str, array: np.ndarray[Any, Any] | np.generic, first: bool) -> str:
+    """What to write for an operator between a Quaternion and an array."""
+    if symbol == "**":
+        return "for an array of exponents, q.power(t) (or qn.power(q.array, t)) broadcasts them"
+    if np.ndim(array) == 0:
+        return "a 0-d array or a non-real scalar is not taken; write a real scalar: float(x)"
+    module = {
+        "*": ("qn.mul(q.array, arr)", "qn.mul(arr, q.array)"),
+        "/": ("qn.mul(q.array, qn.inv(arr))", "qn.mul(arr, qn.inv(q.array))"),
+        "+": ("q.array + arr", "arr + q.array"),
+        "-": ("q.array - arr", "arr - q.array"),
+    }[symbol][0 if first else 1]
+    wrapped = f"q {symbol} Quaternion(arr)" if first else f"Quaternion(arr) {symbol} q"
+    hint = (
+        f"for an array of quaternions, shape (..., 4), make it a Quaternion ({wrapped}) "
+        f"or call the module functions on arrays ({module})"
+    )
+    if symbol in "*/":
+        hint += f"; for one real number per quaternion, Quaternion(q.array {symbol} r[..., None])"
+    return hint
+
+
+def _array_ufunc(
+    obj: object,
+    ufunc: np.ufunc,
+    method: str,
+    inputs: tuple[object, ...],
+    kwargs: dict[str, object],
+    in_place: Callable[[str, object], str],
+) -> object:
+    """``__array_ufunc__`` of Quaternion and DualQuaternion (``obj``).
+
+    NumPy calls it instead of deferring, for ``arr * q``, ``np.float64(2) * q``,
+    ``arr *= q`` and ``np.sqrt(q)``. Operators between ``obj`` and the other
+    operand go to ``obj``'s own (so what they take and refuse is theirs, the
+    refusals teaching); ``==`` and ``!=`` fall back to identity as Python's do.
+    ``in_place(symbol, array)`` says what to write instead of ``array <symbol>= obj``.
+    """
+    name = type(obj).__name__
+    entry = _UFUNC_OPERATORS.get(ufunc)
+    if entry is not None and method == "__call__" and len(inputs) == 2:
+        symbol, on_right, on_left = entry
+        if kwargs:
+            other = inputs[0] if inputs[1] is obj else inputs[1]
+            raise TypeError(
+                f"a NumPy {type(other).__name__} cannot hold {name} results in place "
+                f"({symbol}= or out=); {in_place(symbol, other)}"
+            )
+        a, b = inputs
+        operator = getattr(obj, on_right if b is obj else on_left, None)
+        result = NotImplemented if operator is None else operator(a if b is obj else b)
+        if result is NotImplemented:
+            if symbol in ("==", "!="):
+                return (a is b) == (symbol == "==")
+            raise TypeError(
+                f"unsupported operand types for {symbol}: {type(a).__name__!r} and "
+                f"{type(b).__name__!r}"
+            )
+        return result
+    raise TypeError(
+        f"NumPy's ufunc {ufunc.__name__!r} ({method}) does not apply to a {name}; use its "
+        f"operators and methods, or the module functions on its read-only array "
+        f"({name.lower()[0]}.array)"
+    )
+
+
+def _integer_exponent(t: Any) -> int | None:
+    """``t`` as an int where it is an integer (int, NumPy integer, integral float)."""
+    if isinstance(t, (bool, np.bool_)):
+        return int(t)
+    if isinstance(t, (int, np.integer)):
+        return int(t)
+    if isinstance(t, (float, np.floating)) and math.isfinite(t) and float(t).is_integer():
+        # Beyond 2^64 a float exponent is no exact count of products; exp(t log q)
+        # is as good (and overflows or vanishes just the same).
+        return int(t) if abs(t) <= 2.0**64 else None
+    return None
+
+
+def _integer_power(q: FloatArray, n: int) -> FloatArray:
+    """``q ** n`` by repeated squaring with the module's products: exact where
+    each product is."""
+    if n == 0:
+        one = np.zeros_like(q)
+        one[..., 0] = 1
+        return one
+    result: FloatArray | None = None
+    base, count = q, abs(n)
+    while True:
+        if count & 1:
+            result = base if result is None else _algebra.mul(result, base)
+        count >>= 1
+        if not count:
+            break
+        base = _algebra.mul(base, base)
+    assert result is not None
+    if n < 0:
+        return _algebra.inv(result)
+    return result.copy() if result is q else result
 
 
 def _array_of(other: Quaternion | ArrayLike) -> Any:
