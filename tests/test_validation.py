@@ -106,26 +106,40 @@ BAD_INPUT = [
         ValueError,
         r"out must have shape \(4,\); got shape \(4, 4\)",
     ),
-    # text that is not a quaternion: the message quotes it (shortened) and says what is wrong
+    # text that is not a quaternion: the message quotes it (shortened), says what is
+    # wrong and the column (from 1), and shows the text with a caret under the column
     (lambda: Quaternion(""), ValueError, rf"^{TEXT}'': the text is empty$"),
     (lambda: Quaternion(" \t\n"), ValueError, rf"^{TEXT}' \\t\\n': the text is empty$"),
     (
         lambda: Quaternion("1 + 2i x"),
         ValueError,
-        rf"^{TEXT}'1 \+ 2i x': expected '\+' or '-' and a term at position 7$",
+        rf"^{TEXT}'1 \+ 2i x': expected '\+' or '-', got 'x' at column 8\n    1 \+ 2i x\n {' ' * 10}\^$",
     ),
     (
         lambda: Quaternion("1 + 2i 3j"),
         ValueError,
-        r"expected '\+' or '-' and a term at position 7$",
+        r"expected '\+' or '-', got '3' at column 8\n    1 \+ 2i 3j\n           \^$",
     ),
-    (lambda: Quaternion("1i + 2i"), ValueError, rf"^{TEXT}'1i \+ 2i': the i part is given twice$"),
-    (lambda: Quaternion("2 + 3 * k - k"), ValueError, r": the k part is given twice$"),
-    (lambda: Quaternion("1 + 2i - 1"), ValueError, r": the real part is given twice$"),
+    (
+        lambda: Quaternion("1i + 2i"),
+        ValueError,
+        rf"^{TEXT}'1i \+ 2i': the i part is given twice \(first at column 1\) at column 6\n",
+    ),
+    (
+        lambda: Quaternion("2 + 3 * k - k"),
+        ValueError,
+        r": the k part is given twice \(first at column 5\) at column 13\n",
+    ),
+    (
+        lambda: Quaternion("1 + 2i - 1"),
+        ValueError,
+        r": the real part is given twice \(first at column 1\) at column 10\n",
+    ),
     (
         lambda: Quaternion("\u22121"),
         ValueError,
-        rf"^{TEXT}'\u22121': use the ASCII '-' instead of the Unicode minus sign '\u2212'$",
+        rf"^{TEXT}'\u22121': use the ASCII '-' instead of the Unicode minus sign '\u2212' "
+        r"at column 1\n",
     ),
     (lambda: Quaternion("1 \u2212 2i"), ValueError, r"instead of the Unicode minus sign"),
     (
@@ -134,13 +148,40 @@ BAD_INPUT = [
         rf"^{TEXT}'{'1' * 57}\.\.\.': longer than 10000 characters$",
     ),
     (lambda: Quaternion("1 + " * 2_501 + "1"), ValueError, r"longer than 10000 characters$"),
-    (lambda: Quaternion("\u0661"), ValueError, rf"^{TEXT}'\u0661': expected a term at position 0$"),
+    (
+        lambda: Quaternion("\u0661"),
+        ValueError,
+        rf"^{TEXT}'\u0661': expected a number, 'i', 'j' or 'k', got '\u0661' at column 1\n",
+    ),
     (
         lambda: Quaternion("1 + \uff12j"),
         ValueError,
-        r"'1 \+ \uff12j': expected '\+' or '-' and a term at position 2$",
+        r"'1 \+ \uff12j': expected a number, 'i', 'j' or 'k' after '\+', got '\uff12' at column 5\n",
     ),
-    (lambda: Quaternion("\u00b9i"), ValueError, r"expected a term at position 0$"),  # superscript 1
+    (lambda: Quaternion("\u00b9i"), ValueError, r"got '\u00b9' at column 1\n"),  # superscript 1
+    # operands Quaternion's operators refuse: the message says what they take, and
+    # what to write instead
+    (
+        lambda: Quaternion(1, 2, 3, 4) * np.ones(4),
+        TypeError,
+        r"^unsupported operand types for \*: 'Quaternion' and 'ndarray'\. Quaternion's \* takes "
+        r"another Quaternion or a real scalar .*\(q \* Quaternion\(arr\)\)",
+    ),
+    (
+        lambda: np.ones(4) / Quaternion(1, 2, 3, 4),
+        TypeError,
+        r"^unsupported operand types for /: 'ndarray' and 'Quaternion'\. .*qn\.inv\(q\.array\)",
+    ),
+    (
+        lambda: Quaternion(1, 2, 3, 4) ** Quaternion(1, 2, 3, 4),
+        TypeError,
+        r"^unsupported operand types for \*\*: .*a quaternion exponent is ambiguous",
+    ),
+    (
+        lambda: (-2) ** Quaternion(1, 2, 3, 4),
+        ValueError,
+        r"^b \*\* q takes a real base b > 0, as exp\(q ln b\); got b = -2:",
+    ),
     # bad Quaternion(...) arguments
     (
         lambda: Quaternion(),
