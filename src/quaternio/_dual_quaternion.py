@@ -28,9 +28,9 @@ from ._batch import Batch
 from ._gufuncs import DualQuaternionBase, QuaternionBase
 from ._notation import format_quaternion
 from ._quaternion import (
-    BoolResult,
     Quaternion,
     _array_ufunc,
+    _BoolResult,
     _float_dtype,
     _frozen,
     _lazy_error,
@@ -327,7 +327,7 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
     if TYPE_CHECKING:
         # The C base implements `*`; these are its types.
         def __mul__(self, other: DualQuaternion, /) -> DualQuaternion: ...
-        def __ne__(self, other: object, /) -> BoolResult:  # type: ignore[override]
+        def __ne__(self, other: object, /) -> _BoolResult:  # type: ignore[override]
             ...
 
     def _mul(self, other: object) -> DualQuaternion:
@@ -348,7 +348,7 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
         say what to use (``*`` takes only another DualQuaternion)."""
         return _array_ufunc(self, ufunc, method, inputs, kwargs, _in_place_hint)
 
-    def __eq__(self, other: object, /) -> BoolResult:  # type: ignore[override]
+    def __eq__(self, other: object, /) -> _BoolResult:  # type: ignore[override]
         if not isinstance(other, DualQuaternion):
             return NotImplemented
         equal: npt.NDArray[np.bool_] = np.all(
@@ -363,7 +363,7 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
         atol: float = 1e-08,
         *,
         motion: bool = False,
-    ) -> BoolResult:
+    ) -> _BoolResult:
         """Component-wise closeness as ``numpy.isclose``, for all eight components.
 
         With ``motion=True``, ``dq`` and ``−dq`` count as the same (they are the
@@ -384,7 +384,7 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
             A bool for single ones, a bool array for batches.
         """
         array = DualQuaternion(other)._dq
-        close: BoolResult = self._close(array, rtol, atol, either_sign=motion)
+        close: _BoolResult = self._close(array, rtol, atol, either_sign=motion)
         return close
 
     def conj(self) -> DualQuaternion:

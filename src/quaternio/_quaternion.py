@@ -48,9 +48,9 @@ from ._validation import (
 
 # What the operators take beside a Quaternion: another one, or a real scalar
 # (bool and int are float's subtypes to a type checker).
-RealScalar: TypeAlias = "float | np.integer[Any] | np.floating[Any] | np.bool_"
-BoolResult: TypeAlias = "bool | npt.NDArray[np.bool_]"
-IntArray: TypeAlias = "npt.NDArray[np.int64]"
+_RealScalar: TypeAlias = float | np.integer[Any] | np.floating[Any] | np.bool_
+_BoolResult: TypeAlias = bool | npt.NDArray[np.bool_]
+_IntArray: TypeAlias = npt.NDArray[np.int64]
 
 
 def _real(value: object) -> Any:
@@ -645,14 +645,14 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
     if TYPE_CHECKING:
         # The C base implements `*` and `/` (its general cases are _mul, _rmul,
         # _truediv and _rtruediv below); these are their types.
-        def __mul__(self, other: Quaternion | RealScalar, /) -> Quaternion: ...
-        def __rmul__(self, other: RealScalar, /) -> Quaternion: ...
-        def __truediv__(self, other: Quaternion | RealScalar, /) -> Quaternion: ...
-        def __rtruediv__(self, other: RealScalar, /) -> Quaternion: ...
-        def __ne__(self, other: object, /) -> BoolResult:  # type: ignore[override]  # pyright: ignore[reportIncompatibleMethodOverride]
+        def __mul__(self, other: Quaternion | _RealScalar, /) -> Quaternion: ...
+        def __rmul__(self, other: _RealScalar, /) -> Quaternion: ...
+        def __truediv__(self, other: Quaternion | _RealScalar, /) -> Quaternion: ...
+        def __rtruediv__(self, other: _RealScalar, /) -> Quaternion: ...
+        def __ne__(self, other: object, /) -> _BoolResult:  # type: ignore[override]  # pyright: ignore[reportIncompatibleMethodOverride]
             ...
 
-    def __add__(self, other: Quaternion | RealScalar, /) -> Quaternion:
+    def __add__(self, other: Quaternion | _RealScalar, /) -> Quaternion:
         pair = self._pair(other)
         if pair is not None:
             return Quaternion._wrap(self._broadcast(np.add, *pair))
@@ -660,12 +660,12 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
             return self._with_real_part(np.add, real)
         return self._refuse("+", other, first=True)
 
-    def __radd__(self, other: RealScalar, /) -> Quaternion:
+    def __radd__(self, other: _RealScalar, /) -> Quaternion:
         if (real := _real(other)) is not None:
             return self._with_real_part(np.add, real)
         return self._refuse("+", other, first=False)
 
-    def __sub__(self, other: Quaternion | RealScalar, /) -> Quaternion:
+    def __sub__(self, other: Quaternion | _RealScalar, /) -> Quaternion:
         pair = self._pair(other)
         if pair is not None:
             return Quaternion._wrap(self._broadcast(np.subtract, *pair))
@@ -673,7 +673,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
             return self._with_real_part(np.subtract, real)
         return self._refuse("-", other, first=True)
 
-    def __rsub__(self, other: RealScalar, /) -> Quaternion:
+    def __rsub__(self, other: _RealScalar, /) -> Quaternion:
         if (real := _real(other)) is not None:
             return (-self)._with_real_part(np.add, real)
         return self._refuse("-", other, first=False)
@@ -729,7 +729,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
     def __abs__(self) -> float | FloatArray:
         return self.norm()
 
-    def __eq__(self, other: object, /) -> BoolResult:  # type: ignore[override]  # pyright: ignore[reportIncompatibleMethodOverride]
+    def __eq__(self, other: object, /) -> _BoolResult:  # type: ignore[override]  # pyright: ignore[reportIncompatibleMethodOverride]
         pair = self._pair(other)
         if pair is not None:
             equal: npt.NDArray[np.bool_] = np.all(self._broadcast(np.equal, *pair), axis=-1)
@@ -800,7 +800,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         atol: float = 1e-08,
         *,
         rotation: bool = False,
-    ) -> BoolResult:
+    ) -> _BoolResult:
         """Component-wise closeness as ``numpy.isclose``, for all four components.
 
         With ``rotation=True``, ``q`` and ``−q`` count as the same (they are the
@@ -827,7 +827,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         (False, True)
         """
         array = Quaternion(other)._q if not isinstance(other, Quaternion) else other._q
-        close: BoolResult = self._close(array, rtol, atol, either_sign=rotation)
+        close: _BoolResult = self._close(array, rtol, atol, either_sign=rotation)
         return close
 
     # ---------------------------------------------------------------- rotation
@@ -896,7 +896,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
 
     def approx_equal(
         self, other: Quaternion | ArrayLike, atol: float | None = None, degrees: bool = False
-    ) -> BoolResult:
+    ) -> _BoolResult:
         """Whether ``other`` is the same rotation to within ``atol``, as SciPy's.
 
         ``angle_between(other) < atol`` (1e-8 radians by default); see
@@ -1165,7 +1165,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         """
         return Quaternion._wrap(_algebra.power(self._q, t))
 
-    def __pow__(self, t: RealScalar, /) -> Quaternion:
+    def __pow__(self, t: _RealScalar, /) -> Quaternion:
         """``q ** t`` for a real scalar ``t``.
 
         An integer ``t`` (an int, a NumPy integer, or a float with an integral
@@ -1194,7 +1194,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
             return self.power(real)
         return Quaternion._wrap(_integer_power(self._q, n))
 
-    def __rpow__(self, b: RealScalar, /) -> Quaternion:
+    def __rpow__(self, b: _RealScalar, /) -> Quaternion:
         """``b ** q`` for a real base ``b > 0``: ``exp(q ln b)`` (``ln b`` is real, so
         it commutes with ``q``); see :meth:`exp`.
 
@@ -1283,7 +1283,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         left: Quaternion | ArrayLike | None,
         right: Quaternion | ArrayLike | None,
         return_indices: Literal[True],
-    ) -> tuple[Quaternion, IntArray | None, IntArray | None]: ...
+    ) -> tuple[Quaternion, _IntArray | None, _IntArray | None]: ...
     @overload
     def reduce(
         self,
@@ -1291,13 +1291,13 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         right: Quaternion | ArrayLike | None = ...,
         *,
         return_indices: Literal[True],
-    ) -> tuple[Quaternion, IntArray | None, IntArray | None]: ...
+    ) -> tuple[Quaternion, _IntArray | None, _IntArray | None]: ...
     def reduce(
         self,
         left: Quaternion | ArrayLike | None = None,
         right: Quaternion | ArrayLike | None = None,
         return_indices: bool = False,
-    ) -> Quaternion | tuple[Quaternion, IntArray | None, IntArray | None]:
+    ) -> Quaternion | tuple[Quaternion, _IntArray | None, _IntArray | None]:
         """The equivalent rotation of smallest angle under the groups; see :func:`quaternio.reduce`.
 
         Parameters
@@ -1496,10 +1496,12 @@ def _integer_exponent(t: Any) -> int | None:
         return int(t)
     if isinstance(t, (int, np.integer)):
         return int(t)
-    if isinstance(t, (float, np.floating)) and math.isfinite(t) and float(t).is_integer():
+    if isinstance(t, (float, np.floating)):
+        value = float(t)
         # Beyond 2^64 a float exponent is no exact count of products; exp(t log q)
         # is as good (and overflows or vanishes just the same).
-        return int(t) if abs(t) <= 2.0**64 else None
+        if math.isfinite(value) and value.is_integer() and abs(value) <= 2.0**64:
+            return int(value)
     return None
 
 
