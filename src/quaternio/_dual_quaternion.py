@@ -327,6 +327,9 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
     if TYPE_CHECKING:
         # The C base implements `*`; these are its types.
         def __mul__(self, other: DualQuaternion, /) -> DualQuaternion: ...
+        # Never answers (a left DualQuaternion's __mul__ does): every other left
+        # operand is refused, and so is it statically.
+        def __rmul__(self, other: DualQuaternion, /) -> DualQuaternion: ...
         def __ne__(self, other: object, /) -> _BoolResult:  # type: ignore[override]
             ...
 

@@ -128,3 +128,5 @@ def refused() -> None:
     p**q  # type: ignore[operator]
     m * p  # type: ignore[operator]
     m * 2  # type: ignore[operator]
+    2 * m  # type: ignore[operator]
+    p * m  # type: ignore[operator]
