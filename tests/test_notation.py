@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import string
+import sys
 
 import numpy as np
 import pytest
@@ -324,13 +325,15 @@ def test_error_message_of_long_text_is_short():
     assert len(str(info.value)) < 200
     with pytest.raises(ValueError, match="twice") as info:
         parse_quaternion("1 + " * 2_000 + "1")
-    lines = str(info.value).split("\n")
-    assert len(lines) == 3
-    assert all(len(line) < 200 for line in lines)
+    assert "\n" not in str(info.value)
+    assert len(str(info.value)) < 200
+    for line in getattr(info.value, "__notes__", [""])[0].split("\n"):
+        assert len(line) < 100
 
 
-# Whole messages, written out: the reason, the column (from 1), the text on one
-# line (unprintable characters as spaces) and a caret under the column.
+# Whole messages, written out: the reason and the column (from 1) on one line, then
+# the note of Python 3.11 and later: the text on one line (unprintable characters
+# as spaces) and a caret under the column.
 EXACT_ERRORS = [
     (
         "1 + 2q",
@@ -419,12 +422,13 @@ EXACT_ERRORS = [
 
 @pytest.mark.parametrize(("text", "message"), EXACT_ERRORS, ids=lambda v: repr(v)[:30])
 def test_exact_error_messages(text, message):
-    with pytest.raises(ValueError, match=r"^cannot read a quaternion from") as info:
-        parse_quaternion(text)
-    assert str(info.value) == message
-    with pytest.raises(ValueError, match=r"^cannot read a quaternion from") as info:
-        Quaternion(text)
-    assert str(info.value) == message
+    first, _, note = message.partition("\n")
+    for read in (parse_quaternion, Quaternion):
+        with pytest.raises(ValueError, match=r"^cannot read a quaternion from") as info:
+            read(text)
+        assert str(info.value) == first
+        if sys.version_info >= (3, 11):
+            assert info.value.__notes__ == [note]
 
 
 @pytest.mark.parametrize(

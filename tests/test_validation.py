@@ -107,39 +107,40 @@ BAD_INPUT = [
         r"out must have shape \(4,\); got shape \(4, 4\)",
     ),
     # text that is not a quaternion: the message quotes it (shortened), says what is
-    # wrong and the column (from 1), and shows the text with a caret under the column
+    # wrong and the column (from 1), on one line; a note (Python 3.11 and later, which
+    # pytest's match= reads after a newline) shows the text with a caret under the column
     (lambda: Quaternion(""), ValueError, rf"^{TEXT}'': the text is empty$"),
     (lambda: Quaternion(" \t\n"), ValueError, rf"^{TEXT}' \\t\\n': the text is empty$"),
     (
         lambda: Quaternion("1 + 2i x"),
         ValueError,
-        rf"^{TEXT}'1 \+ 2i x': expected '\+' or '-', got 'x' at column 8\n    1 \+ 2i x\n {' ' * 10}\^$",
+        rf"^{TEXT}'1 \+ 2i x': expected '\+' or '-', got 'x' at column 8(?:\n|$)",
     ),
     (
         lambda: Quaternion("1 + 2i 3j"),
         ValueError,
-        r"expected '\+' or '-', got '3' at column 8\n    1 \+ 2i 3j\n           \^$",
+        r"expected '\+' or '-', got '3' at column 8(?:\n|$)",
     ),
     (
         lambda: Quaternion("1i + 2i"),
         ValueError,
-        rf"^{TEXT}'1i \+ 2i': the i part is given twice \(first at column 1\) at column 6\n",
+        rf"^{TEXT}'1i \+ 2i': the i part is given twice \(first at column 1\) at column 6(?:\n|$)",
     ),
     (
         lambda: Quaternion("2 + 3 * k - k"),
         ValueError,
-        r": the k part is given twice \(first at column 5\) at column 13\n",
+        r": the k part is given twice \(first at column 5\) at column 13(?:\n|$)",
     ),
     (
         lambda: Quaternion("1 + 2i - 1"),
         ValueError,
-        r": the real part is given twice \(first at column 1\) at column 10\n",
+        r": the real part is given twice \(first at column 1\) at column 10(?:\n|$)",
     ),
     (
         lambda: Quaternion("\u22121"),
         ValueError,
         rf"^{TEXT}'\u22121': use the ASCII '-' instead of the Unicode minus sign '\u2212' "
-        r"at column 1\n",
+        r"at column 1(?:\n|$)",
     ),
     (lambda: Quaternion("1 \u2212 2i"), ValueError, r"instead of the Unicode minus sign"),
     (
@@ -151,14 +152,18 @@ BAD_INPUT = [
     (
         lambda: Quaternion("\u0661"),
         ValueError,
-        rf"^{TEXT}'\u0661': expected a number, 'i', 'j' or 'k', got '\u0661' at column 1\n",
+        rf"^{TEXT}'\u0661': expected a number, 'i', 'j' or 'k', got '\u0661' at column 1(?:\n|$)",
     ),
     (
         lambda: Quaternion("1 + \uff12j"),
         ValueError,
-        r"'1 \+ \uff12j': expected a number, 'i', 'j' or 'k' after '\+', got '\uff12' at column 5\n",
+        r"'1 \+ \uff12j': expected a number, 'i', 'j' or 'k' after '\+', got '\uff12' at column 5(?:\n|$)",
     ),
-    (lambda: Quaternion("\u00b9i"), ValueError, r"got '\u00b9' at column 1\n"),  # superscript 1
+    (
+        lambda: Quaternion("\u00b9i"),
+        ValueError,
+        r"got '\u00b9' at column 1(?:\n|$)",
+    ),  # superscript 1
     # operands Quaternion's operators refuse: the message says what they take, and
     # what to write instead
     (

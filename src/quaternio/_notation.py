@@ -15,8 +15,9 @@ that parsing its output gives the same four numbers back, signed zeros included;
 a NaN is written ``nan`` whatever its sign bit (NaN has no meaningful sign).
 
 A text that does not follow the grammar raises ``ValueError`` naming the column
-(counted from 1) and what was expected there, with the text and a caret under
-the column.
+(counted from 1) and what was expected there, on one line (a command line prints
+it as one); the text with a caret under the column is the exception's note
+(``add_note``, Python 3.11 and later), which a traceback shows below it.
 """
 
 from __future__ import annotations
@@ -60,9 +61,12 @@ def _pointer(text: str, position: int) -> str:
 
 def _error(text: str, reason: str, position: int | None = None) -> ValueError:
     message = f"cannot read a quaternion from {_shown(text)!r}: {reason}"
-    if position is not None:
-        message += f" at column {position + 1}\n{_pointer(text, position)}"
-    return ValueError(message)
+    if position is None:
+        return ValueError(message)
+    error = ValueError(f"{message} at column {position + 1}")
+    if hasattr(error, "add_note"):  # Python 3.11 and later
+        error.add_note(_pointer(text, position))
+    return error
 
 
 def _got(text: str, position: int, after_unit: bool = False) -> str:
