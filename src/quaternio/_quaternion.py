@@ -51,6 +51,8 @@ from ._validation import (
 _RealScalar: TypeAlias = float | np.integer[Any] | np.floating[Any] | np.bool_
 _BoolResult: TypeAlias = bool | npt.NDArray[np.bool_]
 _IntArray: TypeAlias = npt.NDArray[np.int64]
+# The rssd of align_vectors: a NumPy scalar for one problem, an array for a batch.
+_Rssd: TypeAlias = FloatArray | np.floating[Any]
 
 
 def _real(value: object) -> Any:
@@ -329,7 +331,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         b: ArrayLike,
         weights: ArrayLike | None = None,
         return_sensitivity: Literal[False] = False,
-    ) -> tuple[Quaternion, FloatArray]: ...
+    ) -> tuple[Quaternion, _Rssd]: ...
     @overload
     @classmethod
     def align_vectors(
@@ -339,7 +341,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         weights: ArrayLike | None = None,
         *,
         return_sensitivity: Literal[True],
-    ) -> tuple[Quaternion, FloatArray, FloatArray]: ...
+    ) -> tuple[Quaternion, _Rssd, FloatArray]: ...
     @overload
     @classmethod
     def align_vectors(
@@ -348,7 +350,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         b: ArrayLike,
         weights: ArrayLike | None,
         return_sensitivity: Literal[True],
-    ) -> tuple[Quaternion, FloatArray, FloatArray]: ...
+    ) -> tuple[Quaternion, _Rssd, FloatArray]: ...
     @overload
     @classmethod
     def align_vectors(
@@ -357,7 +359,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         b: ArrayLike,
         weights: ArrayLike | None = None,
         return_sensitivity: bool = False,
-    ) -> tuple[Quaternion, FloatArray] | tuple[Quaternion, FloatArray, FloatArray]: ...
+    ) -> tuple[Quaternion, _Rssd] | tuple[Quaternion, _Rssd, FloatArray]: ...
     @classmethod
     def align_vectors(
         cls,
@@ -365,7 +367,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         b: ArrayLike,
         weights: ArrayLike | None = None,
         return_sensitivity: bool = False,
-    ) -> tuple[Quaternion, FloatArray] | tuple[Quaternion, FloatArray, FloatArray]:
+    ) -> tuple[Quaternion, _Rssd] | tuple[Quaternion, _Rssd, FloatArray]:
         """The rotation that best maps ``b`` onto ``a``, with its rssd (and sensitivity).
 
         ``(Quaternion, rssd)`` or ``(Quaternion, rssd, sensitivity)``, as SciPy's

@@ -90,10 +90,13 @@ assert_type(Quaternion.identity((2, 3))[0], Quaternion)
 assert_type(Quaternion.from_euler("x", 0.5), Quaternion)
 assert_type(Quaternion.from_rotvec([0.0, 0.0, 0.5]).canonical(), Quaternion)
 assert_type(Quaternion.random(3, rng=1), Quaternion)
-assert_type(Quaternion.align_vectors([[0, 1, 0]], [[1, 0, 0]]), tuple[Quaternion, FloatArray])
+assert_type(
+    Quaternion.align_vectors([[0, 1, 0]], [[1, 0, 0]]),
+    tuple[Quaternion, FloatArray | np.floating[Any]],
+)
 assert_type(
     Quaternion.align_vectors([[0, 1, 0]], [[1, 0, 0]], return_sensitivity=True),
-    tuple[Quaternion, FloatArray, FloatArray],
+    tuple[Quaternion, FloatArray | np.floating[Any], FloatArray],
 )
 assert_type(p.reduce(Quaternion.rotation_group("C2")), Quaternion)
 assert_type(
