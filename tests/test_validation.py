@@ -14,6 +14,7 @@ import math
 import re
 import warnings
 from decimal import Decimal
+from typing import Any
 
 import numpy as np
 import pytest
@@ -26,12 +27,132 @@ Q = np.array([1.0, 0.0, 0.0, 0.0])
 V = np.array([1.0, 0.0, 0.0])
 
 
+def _rotation(angles: object = 0.3) -> Any:
+    """A SciPy Rotation about z (a stack of them for a list of angles)."""
+    from scipy.spatial.transform import Rotation
+
+    return Rotation.from_euler("z", angles)
+
+
 TEXT = "cannot read a quaternion from "  # how every message about bad text starts
 
 # (call, exception type, message pattern); the messages are read off the library's code.
 # The bad operands, out= and batches of every function are generated from the registry
 # (below); these are the cases it cannot derive.
 BAD_INPUT = [
+    # a scalar operand shaped like the batch beside it plus an axis of length 1: an
+    # outer product nobody asked for, refused on every path (lists, float arrays that
+    # go straight to the gufunc, degrees=, Dask)
+    (
+        lambda: qn.from_axis_angle(np.ones((5, 3)), np.ones((5, 1))),
+        ValueError,
+        r"^angle has shape \(5, 1\), the batch shape \(5,\) of axis plus an axis of length 1: "
+        r"it would broadcast as an outer product, every angle with every item of axis; pass "
+        r"angle\[\.\.\., 0\] for one angle per item, or axis\[None\] for a deliberate "
+        r"outer product$",
+    ),
+    (
+        lambda: qn.from_axis_angle(np.ones((5, 3)).tolist(), np.ones((5, 1)).tolist()),
+        ValueError,
+        r"^angle has shape \(5, 1\), the batch shape \(5,\) of axis plus an axis of length 1",
+    ),
+    (
+        lambda: qn.from_axis_angle(np.ones((5, 3)), np.ones((5, 1)), degrees=True),
+        ValueError,
+        r"^angle has shape \(5, 1\), the batch shape \(5,\) of axis plus an axis of length 1",
+    ),
+    (
+        lambda: qn.from_axis_angle(np.ones((5, 3), np.float32), np.ones((5, 1), np.float32)),
+        ValueError,
+        r"^angle has shape \(5, 1\), the batch shape \(5,\) of axis",
+    ),
+    (
+        lambda: qn.from_axis_angle(np.ones((2, 5, 3)), np.ones((2, 5, 1))),
+        ValueError,
+        r"^angle has shape \(2, 5, 1\), the batch shape \(2, 5\) of axis plus an axis",
+    ),
+    (
+        lambda: qn.slerp(np.ones((5, 4)), np.ones((5, 4)), np.ones((5, 1))),
+        ValueError,
+        r"^t has shape \(5, 1\), the batch shape \(5,\) of p and q plus an axis of length 1: "
+        r"it would broadcast as an outer product, every t with every item; pass t\[\.\.\., 0\] "
+        r"for one t per item, or p\[None\] and q\[None\] for a deliberate outer product$",
+    ),
+    (
+        lambda: qn.slerp(Q, np.ones((5, 4)), np.ones((5, 1))),
+        ValueError,
+        r"^t has shape \(5, 1\), the batch shape \(5,\) of q plus an axis of length 1: .* "
+        r"or q\[None\] for a deliberate outer product$",
+    ),
+    (
+        lambda: qn.rodrigues(np.ones((4, 3)), V, np.ones((4, 1))),
+        ValueError,
+        r"^angle has shape \(4, 1\), the batch shape \(4,\) of v plus an axis of length 1",
+    ),
+    (
+        lambda: qn.power(np.ones((3, 4)), np.ones((3, 1))),
+        ValueError,
+        r"^t has shape \(3, 1\), the batch shape \(3,\) of q plus an axis of length 1",
+    ),
+    (
+        lambda: Quaternion.from_axis_angle(np.ones((5, 3)), np.ones((5, 1))),
+        ValueError,
+        r"^angle has shape \(5, 1\), the batch shape \(5,\) of axis",
+    ),
+    # a SciPy Rotation, lists of them, quaternio objects and other objects in an object
+    # array, where numbers are expected
+    (
+        lambda: qn.rotate(_rotation(), V),
+        TypeError,
+        r"^q must hold real numbers \(bool, int or float\); got a "
+        r"scipy\.spatial\.transform\.Rotation; SciPy's quaternions are scalar-last "
+        r"\(x, y, z, w\) and quaternio's scalar-first: pass qn\.from_xyzw\(r\.as_quat\(\)\)$",
+    ),
+    (
+        lambda: qn.mul(Q, _rotation([[0.1], [0.2]])),
+        TypeError,
+        r"^q must hold real numbers .*; got a scipy\.spatial\.transform\.Rotation; "
+        r".*qn\.from_xyzw\(r\.as_quat\(\)\)$",
+    ),
+    (
+        lambda: qn.conj([_rotation(), _rotation()]),
+        TypeError,
+        r"^q must hold real numbers \(bool, int or float\); got a list of "
+        r"scipy\.spatial\.transform\.Rotation objects; SciPy's quaternions are scalar-last "
+        r"\(x, y, z, w\) and quaternio's scalar-first: pass qn\.from_xyzw\(r\.as_quat\(\)\) "
+        r"for each r, or of Rotation\.concatenate\(rotations\) for them all$",
+    ),
+    (
+        lambda: qn.conj(np.array([_rotation(), _rotation()], dtype=object)),
+        TypeError,
+        r"^q must hold real numbers .*; got dtype object, holding scipy Rotation objects; "
+        r".*qn\.from_xyzw\(r\.as_quat\(\)\) for each r$",
+    ),
+    (
+        lambda: qn.conj(np.array([Quaternion(1), Quaternion(2), None], dtype=object)[:2]),
+        TypeError,
+        r"^q must hold real numbers .*; got dtype object, holding Quaternion objects; pass "
+        r"one Quaternion of the batch, or np\.stack\(\[p\.array for p in quaternions\]\)$",
+    ),
+    (
+        lambda: qn.conj([Decimal(1)] * 4),
+        TypeError,
+        r"^q must hold real numbers \(bool, int or float\); got dtype object, holding "
+        r"decimal\.Decimal where a real number was expected \(an array_like of shape "
+        r"\(\.\.\., 4\)\)$",
+    ),
+    (
+        lambda: qn.mul(Q, [1, None, 0, 0]),
+        TypeError,
+        r"^q must hold real numbers .*; got dtype object, holding None where a real number "
+        r"was expected \(an array_like of shape \(\.\.\., 4\)\)$",
+    ),
+    (
+        lambda: qn.from_axis_angle(V, np.array(["a"], dtype=object)),
+        TypeError,
+        r"^angle must hold real numbers .*; got dtype object, holding str where a real "
+        r"number was expected \(an array_like of shape \(\.\.\.\)\)$",
+    ),
     # shapes that only some functions refuse, or only some inputs produce
     (
         lambda: qn.from_matrix(np.eye(2)),
@@ -165,7 +286,14 @@ BAD_INPUT = [
     (lambda: Quaternion(None), TypeError, r"^value must be array_like of real numbers; got None$"),
     (lambda: Quaternion(1j), TypeError, r"^value must hold real numbers .*got complex numbers$"),
     (lambda: Quaternion(b"1 + 2i"), TypeError, r"^value must hold real numbers .*got dtype \|S6$"),
-    (lambda: Quaternion(Decimal("1.5")), TypeError, r"^value must hold .*got dtype object$"),
+    (
+        lambda: Quaternion(Decimal("1.5")),
+        TypeError,
+        (
+            r"^value must hold .*got dtype object, holding decimal\.Decimal where a real number "
+            r"was expected$"
+        ),
+    ),
     (lambda: Quaternion(np.timedelta64(5, "s")), TypeError, r"got dtype timedelta64\[s\]$"),
     (lambda: Quaternion(1, 2, 3, "4"), TypeError, r"^z must hold real numbers .*got dtype <U1$"),
     (

@@ -13,7 +13,11 @@ from __future__ import annotations
 
 import functools
 import itertools
+import numbers
+import os
 import re
+import sys
+import threading
 import warnings
 from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple, TypeAlias
@@ -35,9 +39,66 @@ _FLOAT64 = np.dtype(np.float64)
 _SINGLE = _gufuncs.single
 
 
+Core = tuple[int | str, ...]  # a core shape: fixed sizes, or names of variable-length dimensions
+
+
 def is_lazy(value: object) -> bool:
     """True for Dask arrays (and other Dask collections), without importing Dask."""
     return hasattr(value, "__dask_graph__")
+
+
+def _is_rotation(value: object) -> bool:
+    """True for a SciPy ``Rotation``, without importing SciPy."""
+    kind = type(value)
+    return kind.__name__ == "Rotation" and kind.__module__.startswith("scipy.spatial")
+
+
+def _first_item(value: object) -> object:
+    """The first item of nested lists and tuples (``value`` itself if it is neither)."""
+    while isinstance(value, (list, tuple)) and value:
+        value = value[0]
+    return value
+
+
+_FROM_SCIPY = (
+    "SciPy's quaternions are scalar-last (x, y, z, w) and quaternio's scalar-first: "
+    "pass qn.from_xyzw(r.as_quat())"
+)
+
+
+def object_hint(value: object, core: Core | None = None) -> str | None:
+    """What a value that is not an array of numbers is, and what to pass instead.
+
+    ``value`` is what the caller passed, or the object array NumPy made of it.
+    None where there is nothing better to say than the dtype (an object array
+    of numbers).
+    """
+    if _is_rotation(value):
+        return f"a scipy.spatial.transform.Rotation; {_FROM_SCIPY}"
+    if isinstance(value, (list, tuple)) and _is_rotation(_first_item(value)):
+        return (
+            f"a {type(value).__name__} of scipy.spatial.transform.Rotation objects; "
+            f"{_FROM_SCIPY} for each r, or of Rotation.concatenate(rotations) for them all"
+        )
+    if not (isinstance(value, np.ndarray) and value.dtype.kind == "O"):
+        return None
+    for item in value.flat:
+        if isinstance(item, numbers.Real):
+            continue  # bool, int, float, NumPy's: not what is wrong
+        kind = type(item)
+        if _is_rotation(item):
+            return f"dtype object, holding scipy Rotation objects; {_FROM_SCIPY} for each r"
+        if kind.__module__.startswith("quaternio"):
+            return (
+                f"dtype object, holding {kind.__name__} objects; pass one {kind.__name__} "
+                f"of the batch, or np.stack([p.array for p in {kind.__name__.lower()}s])"
+            )
+        held = "None" if item is None else kind.__qualname__
+        if kind.__module__ != "builtins":
+            held = f"{kind.__module__}.{held}"
+        expected = "" if core is None else f" (an array_like of shape {core_text(core)})"
+        return f"dtype object, holding {held} where a real number was expected{expected}"
+    return None
 
 
 def huge_int_as_float(name: str, value: int) -> float:
@@ -50,8 +111,12 @@ def huge_int_as_float(name: str, value: int) -> float:
         ) from None
 
 
-def as_array(name: str, value: object) -> Any:
-    """``value`` as an array of real numbers: ndarrays and Dask arrays as they are."""
+def as_array(name: str, value: object, core: Core | None = None) -> Any:
+    """``value`` as an array of real numbers: ndarrays and Dask arrays as they are.
+
+    ``core``, where known, is the operand's core shape, named in the hint a
+    TypeError for an object array gives.
+    """
     if type(value) is np.ndarray or is_lazy(value):
         array: Any = value
     elif isinstance(value, np.ndarray):
@@ -63,6 +128,10 @@ def as_array(name: str, value: object) -> Any:
             raise TypeError(f"{name} must be array_like of real numbers; got None")
         if type(value) is int and not -(2**63) <= value < 2**63:
             value = huge_int_as_float(name, value)  # NumPy would make an object array
+        if (hint := object_hint(value, core)) is not None:
+            # Before np.asarray: a SciPy Rotation's __getitem__ and __len__ would
+            # make NumPy build an object array of single rotations, or raise.
+            raise TypeError(f"{name} must hold real numbers (bool, int or float); got {hint}")
         try:
             array = np.asarray(value)
         except (ValueError, TypeError) as error:
@@ -72,6 +141,8 @@ def as_array(name: str, value: object) -> Any:
     dtype = array.dtype
     if dtype.kind not in "biuf":
         what = "complex numbers" if dtype.kind == "c" else f"dtype {dtype}"
+        if dtype.kind == "O":
+            what = object_hint(array, core) or what
         raise TypeError(f"{name} must hold real numbers (bool, int or float); got {what}")
     if dtype.kind == "f" and dtype.itemsize > 8:
         raise TypeError(
@@ -79,9 +150,6 @@ def as_array(name: str, value: object) -> Any:
             "convert it explicitly"
         )
     return array
-
-
-Core = tuple[int | str, ...]  # a core shape: fixed sizes, or names of variable-length dimensions
 
 
 def core_text(core: Core) -> str:
@@ -183,14 +251,73 @@ def _check_lengths(
     return {dim: length for dim, (_, length) in seen.items()}
 
 
+def refuse_outer_products(
+    names: Sequence[str], values: Sequence[Any], cores: Sequence[Core]
+) -> None:
+    """ValueError for a scalar operand shaped like a batch beside it plus an axis of 1.
+
+    An angle of shape ``(N, 1)`` beside axes of shape ``(N, 3)`` would broadcast
+    to ``(N, N)`` items, an outer product, where one angle per axis was almost
+    surely meant. The rule needs a batch of at least one axis: an angle of shape
+    ``(1,)`` beside one axis ``(3,)`` is the ordinary broadcast to one item.
+    Only shapes are read (of ndarrays, of Dask arrays where they are known);
+    values without a shape (Python floats) pass.
+    """
+    for k, core in enumerate(cores):
+        shape = tuple(getattr(values[k], "shape", ()))
+        if core or len(shape) < 2 or shape[-1] != 1:
+            continue
+        batch = shape[:-1]
+        beside = []
+        for name, value, other in zip(names, values, cores, strict=True):
+            other_shape = tuple(getattr(value, "shape", ()))
+            if other and other_shape[: len(other_shape) - len(other)] == batch:
+                beside.append(name)
+        if beside:
+            items = f"item of {beside[0]}" if len(beside) == 1 else "item"
+            raise ValueError(
+                f"{names[k]} has shape {shape}, the batch shape {batch} of {_names(beside)} "
+                f"plus an axis of length 1: it would broadcast as an outer product, every "
+                f"{names[k]} with every {items}; pass {names[k]}[..., 0] for one {names[k]} "
+                f"per item, or {' and '.join(n + '[None]' for n in beside)} for a deliberate "
+                "outer product"
+            )
+
+
+# For each gufunc with a scalar operand beside one with a core shape, the indices
+# of its scalar operands; () for the others.
+_SCALAR_BESIDE: dict[np.ufunc, tuple[int, ...]] = {}
+
+
+def refuse_outer_operands(ufunc: np.ufunc, operands: Sequence[tuple[str, object]]) -> None:
+    """:func:`refuse_outer_products` for ``call``'s ``(name, value)`` operands.
+
+    Cheap where it passes: a look-up, and a glance at each scalar operand's shape.
+    """
+    scalars = _SCALAR_BESIDE.get(ufunc)
+    if scalars is None:
+        cores = core_shapes(signature_of(ufunc))[0]
+        scalars = tuple(k for k, core in enumerate(cores) if not core) if any(cores) else ()
+        _SCALAR_BESIDE[ufunc] = scalars
+    for k in scalars:
+        shape: tuple[int, ...] = getattr(operands[k][1], "shape", ())
+        if len(shape) >= 2 and shape[-1] == 1:
+            refuse_outer_products(
+                [n for n, _ in operands],
+                [v for _, v in operands],
+                core_shapes(signature_of(ufunc))[0],
+            )
+
+
 def prepare(*operands: tuple[str, object, Core]) -> Prepared:
     """Validate ``(name, value, core_shape)`` triples for one gufunc call."""
     arrays = []
     for name, value, core in operands:
-        array = as_array(name, value)
+        array = as_array(name, value, core)
         check_core(name, array, core)
         arrays.append(array)
     lengths = _check_lengths(operands, arrays)
+    refuse_outer_products([name for name, _, _ in operands], arrays, [c for _, _, c in operands])
     dtype = computation_dtype([value for _, value, _ in operands], arrays)
     batches = [
         tuple(array.shape[: array.ndim - len(core)])
@@ -416,6 +543,8 @@ def call(
             (type(value) is np.ndarray and value.dtype in _DIRECT) or type(value) in _SCALARS
             for value in values
         ) and (out is None or _out_fits(out, ufunc, values)):
+            if _SCALAR_BESIDE.get(ufunc, True):  # () for a gufunc without scalar operands
+                refuse_outer_operands(ufunc, operands)
             try:
                 direct: FloatArray = reported(3, ufunc, *values, out=out)
             except (ValueError, TypeError):
@@ -458,25 +587,151 @@ def in_degrees(result: FloatArray) -> FloatArray:
     return converted
 
 
-def reported(stacklevel: int, run: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
-    """``run(*args, **kwargs)``, then the conditions its kernels reported, as UserWarnings.
+# ---------------------------------------------------------------- warnings at the user's line
 
-    What this thread reported before (a direct use of a gufunc) is cleared first:
-    it is not this call's. ``stacklevel`` as for :func:`warn_conditions`, counted
-    from the caller of this function; 3 from ``call`` names the line that called
-    the typed function.
+_PACKAGE = os.path.dirname(__file__) + os.sep  # as the package's code objects name their files
+
+
+def warn_at_user(message: str, category: type[Warning], stacklevel: int) -> None:
+    """``warnings.warn`` at the first line outside quaternio, from ``stacklevel`` out.
+
+    ``stacklevel`` counts from the caller of this function, as ``warnings.warn``
+    does from its own caller (1 names the caller's line); the frames of the
+    package from there on are skipped, so a module function called by a
+    ``Quaternion`` method or operator warns at the line that used the object.
+    """
+    level = stacklevel
+    try:
+        frame = sys._getframe(level)
+        while frame.f_code.co_filename.startswith(_PACKAGE) and frame.f_back is not None:
+            frame, level = frame.f_back, level + 1
+    except ValueError:  # fewer frames than stacklevel: warnings.warn copes
+        pass
+    warnings.warn(message, category, stacklevel=level + 1)
+
+
+# How np.errstate is kept: a context variable holding NumPy's error state, and
+# the function that makes one (NumPy 2's, not public). Without them, NumPy warns
+# in the library's frames as it always has.
+_ERRSTATE: Any  # contextvars.ContextVar, or None
+_MAKE_ERRSTATE: Any
+try:
+    from numpy._core import umath as _umath
+
+    _ERRSTATE, _MAKE_ERRSTATE = _umath._extobj_contextvar, _umath._make_extobj
+except (ImportError, AttributeError):  # pragma: no cover - a NumPy that keeps it elsewhere
+    _ERRSTATE = _MAKE_ERRSTATE = None
+
+# NumPy's texts for the four IEEE flags ("call" mode receives them, "warn" adds
+# " encountered in <ufunc>"), and the np.errstate keyword of each.
+_FLAG_MODES = {
+    "divide by zero": "divide",
+    "overflow": "over",
+    "underflow": "under",
+    "invalid value": "invalid",
+}
+# The "warn" flags of the calls running now, by thread (NumPy calls the callback
+# in the thread that ran the gufunc): empty but while a flag waits to be warned.
+_PENDING: dict[int, list[str]] = {}
+
+
+class _Deferred:
+    """NumPy's error callback while a gufunc runs: ``warn`` flags kept for later.
+
+    The user's ``warn`` modes become ``call`` with this object: a warning NumPy
+    issued would point into quaternio, so the flags are kept (in ``_PENDING``)
+    and warned afterwards at the user's line. The user's own ``call`` and
+    ``log`` modes still reach the user's callback, and the ``write`` method of
+    the user's log object.
+    """
+
+    __slots__ = ("modes", "user")
+
+    def __init__(self, modes: dict[str, str], user: Any) -> None:
+        self.modes = modes
+        self.user = user
+
+    def __call__(self, flag: str, status: int) -> None:
+        if self.modes.get(_FLAG_MODES.get(flag, ""), "warn") == "warn":
+            _PENDING.setdefault(threading.get_ident(), []).append(flag)
+        else:
+            self.user(flag, status)
+
+    def write(self, text: str) -> None:
+        self.user.write(text)
+
+
+# The user's NumPy error state -> the one that defers its warnings (None when no
+# mode warns). Error states are immutable objects; a user's `with np.errstate`
+# makes a new one each time, hence the bound.
+_DEFERRING: dict[object, object] = {}
+
+
+def _deferring(state: object) -> object:
+    """The error state that defers ``state``'s warnings; ``state`` is the current one."""
+    deferring = None
+    modes = {k: str(mode) for k, mode in np.geterr().items()}
+    if state is not None and "warn" in modes.values():
+        ours = {k: "call" if mode == "warn" else mode for k, mode in modes.items()}
+        deferring = _MAKE_ERRSTATE(call=_Deferred(modes, np.geterrcall()), **ours)
+    if len(_DEFERRING) >= 64:
+        _DEFERRING.clear()
+    _DEFERRING[state] = deferring
+    return deferring
+
+
+def reported(stacklevel: int, run: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
+    """``run(*args, **kwargs)``, with its IEEE warnings and kernel conditions at the user's line.
+
+    ``run`` is a gufunc, or a function whose first argument is one. NumPy's
+    floating-point warnings for it (``np.errstate``'s ``warn`` modes) and then
+    the conditions its kernels reported (``UserWarning``) are issued after the
+    call by :func:`warn_at_user` from ``stacklevel`` (counted from the caller of
+    this function; 3 from ``call`` names the line that called the typed
+    function, or the first one outside quaternio above it), with NumPy's text.
+    The user's other modes act during the call as NumPy defines them. What this
+    thread's kernels reported before (a direct use of a gufunc) is cleared
+    first: it is not this call's.
     """
     _gufuncs.take_conditions()
-    result = run(*args, **kwargs)
-    warn_conditions(stacklevel + 1)
+    state = None if _ERRSTATE is None else _ERRSTATE.get()
+    deferring = _DEFERRING.get(state, _DEFERRING)
+    if deferring is _DEFERRING:
+        deferring = _deferring(state)
+    if deferring is None:
+        result = run(*args, **kwargs)
+    else:
+        token = _ERRSTATE.set(deferring)
+        try:
+            result = run(*args, **kwargs)
+        except BaseException as error:
+            if _PENDING:  # a "raise" mode: NumPy warns of the earlier flags first
+                _warn_pending(run, args, stacklevel + 1, isinstance(error, FloatingPointError))
+            raise
+        finally:
+            _ERRSTATE.reset(token)
+        if _PENDING:
+            _warn_pending(run, args, stacklevel + 1)
+    if messages := _gufuncs.take_conditions():
+        for message in messages:
+            warn_at_user(message, UserWarning, stacklevel + 1)
     return result
+
+
+def _warn_pending(run: Callable[..., Any], args: Any, stacklevel: int, warn: bool = True) -> None:
+    """NumPy's RuntimeWarnings for this thread's pending flags, raised in ``run``."""
+    flags = _PENDING.pop(threading.get_ident(), [])
+    ufunc = run if isinstance(run, np.ufunc) else args[0]
+    for flag in flags if warn else ():
+        warn_at_user(f"{flag} encountered in {ufunc.__name__}", RuntimeWarning, stacklevel + 1)
 
 
 def warn_conditions(stacklevel: int) -> None:
     """Turn the conditions the kernels reported in this thread into UserWarnings.
 
     ``stacklevel`` counts from the caller of this function, as ``warnings.warn``
-    does from its own caller: 1 names the caller's line.
+    does from its own caller: 1 names the caller's line, or the first line
+    outside quaternio above it (see :func:`warn_at_user`).
     """
     for message in _gufuncs.take_conditions() or ():
-        warnings.warn(message, UserWarning, stacklevel=stacklevel + 1)
+        warn_at_user(message, UserWarning, stacklevel + 1)
