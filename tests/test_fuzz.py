@@ -30,7 +30,7 @@ import numpy as np
 import pytest
 import reference
 import twins
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 from numpy.testing import assert_array_equal
@@ -265,6 +265,19 @@ def _text(core: Core) -> str:
     return "(" + ",".join(map(str, core)) + ")"
 
 
+def refused_as_outer_product(shapes: list[tuple[int, ...]], cores: list[tuple[int, ...]]) -> bool:
+    """A scalar operand of a vector operand's batch shape plus an axis of length 1.
+
+    Angles ``(N, 1)`` beside axes ``(N, 3)`` are refused as an outer product
+    nobody asked for: bad input, in the catalogue of tests/test_validation.py.
+    """
+    batches = [s[: len(s) - len(c)] for s, c in zip(shapes, cores, strict=True) if c]
+    return any(
+        not c and len(s) >= 2 and s[-1] == 1 and s[:-1] in batches
+        for s, c in zip(shapes, cores, strict=True)
+    )
+
+
 @st.composite
 def calls(draw: st.DrawFn, name: str) -> Call:
     row = ROWS[name]
@@ -279,6 +292,7 @@ def calls(draw: st.DrawFn, name: str) -> Call:
         )
     )
     shapes = list(drawn.input_shapes)
+    assume(not refused_as_outer_product(shapes, cores))
     dtypes = [draw(st.sampled_from([F64, F32])) for _ in form]
     values = [
         draw(operands(s, c, d, row.domain.get(n)))

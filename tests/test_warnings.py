@@ -231,6 +231,17 @@ def test_errstate_log_writes_numpys_text_to_the_users_log():
     assert len(ours.lines) == 1
 
 
+@pytest.mark.parametrize("mode", ["call", "log"])
+def test_errstate_call_or_log_without_a_callback_fails_as_numpy_does(mode):
+    with np.errstate(invalid=mode, call=None):
+        with pytest.raises(NameError, match="specified for invalid value") as numpy_info:
+            _gufuncs.inv(ZERO)
+        with pytest.raises(NameError, match="specified for invalid value") as info:
+            qn.inv(ZERO)
+    assert type(info.value) is type(numpy_info.value)
+    assert str(info.value) == str(numpy_info.value)
+
+
 def test_the_users_errstate_is_back_after_the_call():
     with np.errstate(divide="ignore", invalid="warn"):
         before = (np.geterr(), np.geterrcall())

@@ -671,9 +671,15 @@ def _deferring(state: object) -> object:
     """The error state that defers ``state``'s warnings; ``state`` is the current one."""
     deferring = None
     modes = {k: str(mode) for k, mode in np.geterr().items()}
-    if state is not None and "warn" in modes.values():
+    user = np.geterrcall()
+    # A "call" mode without a callback (or "log" without a log) is NumPy's to
+    # refuse, with its own error, when the flag is raised: left as it is.
+    handled = ("call" not in modes.values() or user is not None) and (
+        "log" not in modes.values() or hasattr(user, "write")
+    )
+    if state is not None and "warn" in modes.values() and handled:
         ours = {k: "call" if mode == "warn" else mode for k, mode in modes.items()}
-        deferring = _MAKE_ERRSTATE(call=_Deferred(modes, np.geterrcall()), **ours)
+        deferring = _MAKE_ERRSTATE(call=_Deferred(modes, user), **ours)
     if len(_DEFERRING) >= 64:
         _DEFERRING.clear()
     _DEFERRING[state] = deferring
