@@ -66,12 +66,13 @@ _FROM_SCIPY = (
 )
 
 
-def object_hint(value: object, core: Core | None = None) -> str | None:
-    """What a value that is not an array of numbers is, and what to pass instead.
+def object_hint(value: object, array: npt.NDArray[np.object_], core: Core | None) -> str | None:
+    """What an operand NumPy made an object array of is, and what to pass instead.
 
-    ``value`` is what the caller passed, or the object array NumPy made of it.
-    None where there is nothing better to say than the dtype (an object array
-    of numbers).
+    ``value`` is what the caller passed, ``array`` the object array NumPy made
+    of it (``value`` itself for an object ndarray), ``core`` the operand's core
+    shape where known. None where there is nothing better to say than the
+    dtype (an object array of numbers).
     """
     if _is_rotation(value):
         return f"a scipy.spatial.transform.Rotation; {_FROM_SCIPY}"
@@ -80,9 +81,7 @@ def object_hint(value: object, core: Core | None = None) -> str | None:
             f"a {type(value).__name__} of scipy.spatial.transform.Rotation objects; "
             f"{_FROM_SCIPY} for each r, or of Rotation.concatenate(rotations) for them all"
         )
-    if not (isinstance(value, np.ndarray) and value.dtype.kind == "O"):
-        return None
-    for item in value.flat:
+    for item in array.flat:
         if isinstance(item, numbers.Real):
             continue  # bool, int, float, NumPy's: not what is wrong
         kind = type(item)
@@ -114,8 +113,8 @@ def huge_int_as_float(name: str, value: int) -> float:
 def as_array(name: str, value: object, core: Core | None = None) -> Any:
     """``value`` as an array of real numbers: ndarrays and Dask arrays as they are.
 
-    ``core``, where known, is the operand's core shape, named in the hint a
-    TypeError for an object array gives.
+    ``core``, where known, is the operand's core shape, named in the hint the
+    TypeError for an object array gives (see :func:`object_hint`).
     """
     if type(value) is np.ndarray or is_lazy(value):
         array: Any = value
@@ -128,10 +127,6 @@ def as_array(name: str, value: object, core: Core | None = None) -> Any:
             raise TypeError(f"{name} must be array_like of real numbers; got None")
         if type(value) is int and not -(2**63) <= value < 2**63:
             value = huge_int_as_float(name, value)  # NumPy would make an object array
-        if (hint := object_hint(value, core)) is not None:
-            # Before np.asarray: a SciPy Rotation's __getitem__ and __len__ would
-            # make NumPy build an object array of single rotations, or raise.
-            raise TypeError(f"{name} must hold real numbers (bool, int or float); got {hint}")
         try:
             array = np.asarray(value)
         except (ValueError, TypeError) as error:
@@ -142,7 +137,7 @@ def as_array(name: str, value: object, core: Core | None = None) -> Any:
     if dtype.kind not in "biuf":
         what = "complex numbers" if dtype.kind == "c" else f"dtype {dtype}"
         if dtype.kind == "O":
-            what = object_hint(array, core) or what
+            what = object_hint(value, array, core) or what
         raise TypeError(f"{name} must hold real numbers (bool, int or float); got {what}")
     if dtype.kind == "f" and dtype.itemsize > 8:
         raise TypeError(
@@ -251,8 +246,13 @@ def _check_lengths(
     return {dim: length for dim, (_, length) in seen.items()}
 
 
+def _batch_shape(value: object, core: Core) -> tuple[int, ...]:
+    shape = tuple(getattr(value, "shape", ()))
+    return shape[: len(shape) - len(core)]
+
+
 def refuse_outer_products(
-    names: Sequence[str], values: Sequence[Any], cores: Sequence[Core]
+    operands: Sequence[tuple[str, object, Core]], arrays: Sequence[Any]
 ) -> None:
     """ValueError for a scalar operand shaped like a batch beside it plus an axis of 1.
 
@@ -260,27 +260,30 @@ def refuse_outer_products(
     to ``(N, N)`` items, an outer product, where one angle per axis was almost
     surely meant. The rule needs a batch of at least one axis: an angle of shape
     ``(1,)`` beside one axis ``(3,)`` is the ordinary broadcast to one item.
-    Only shapes are read (of ndarrays, of Dask arrays where they are known);
-    values without a shape (Python floats) pass.
+    ``operands`` are ``(name, value, core)`` as for :func:`prepare`, ``arrays``
+    their arrays (or the values: those without a shape, Python floats, pass).
+    Only shapes are read, of Dask arrays where they are known.
     """
-    for k, core in enumerate(cores):
-        shape = tuple(getattr(values[k], "shape", ()))
-        if core or len(shape) < 2 or shape[-1] != 1:
+    for k, (name, _, core) in enumerate(operands):
+        if core:
+            continue
+        shape = tuple(getattr(arrays[k], "shape", ()))
+        if len(shape) < 2 or shape[-1] != 1:
             continue
         batch = shape[:-1]
-        beside = []
-        for name, value, other in zip(names, values, cores, strict=True):
-            other_shape = tuple(getattr(value, "shape", ()))
-            if other and other_shape[: len(other_shape) - len(other)] == batch:
-                beside.append(name)
+        beside = [
+            other_name
+            for (other_name, _, other), value in zip(operands, arrays, strict=True)
+            if other and _batch_shape(value, other) == batch
+        ]
         if beside:
             items = f"item of {beside[0]}" if len(beside) == 1 else "item"
             raise ValueError(
-                f"{names[k]} has shape {shape}, the batch shape {batch} of {_names(beside)} "
+                f"{name} has shape {shape}, the batch shape {batch} of {_names(beside)} "
                 f"plus an axis of length 1: it would broadcast as an outer product, every "
-                f"{names[k]} with every {items}; pass {names[k]}[..., 0] for one {names[k]} "
-                f"per item, or {' and '.join(n + '[None]' for n in beside)} for a deliberate "
-                "outer product"
+                f"{name} with every {items}; pass {name}[..., 0] for one {name} per item, "
+                f"or {' and '.join(n + '[None]' for n in beside)} for a deliberate outer "
+                "product"
             )
 
 
@@ -302,11 +305,9 @@ def refuse_outer_operands(ufunc: np.ufunc, operands: Sequence[tuple[str, object]
     for k in scalars:
         shape: tuple[int, ...] = getattr(operands[k][1], "shape", ())
         if len(shape) >= 2 and shape[-1] == 1:
-            refuse_outer_products(
-                [n for n, _ in operands],
-                [v for _, v in operands],
-                core_shapes(signature_of(ufunc))[0],
-            )
+            cores = core_shapes(signature_of(ufunc))[0]
+            triples = [(n, v, c) for (n, v), c in zip(operands, cores, strict=True)]
+            refuse_outer_products(triples, [v for _, v in operands])
 
 
 def prepare(*operands: tuple[str, object, Core]) -> Prepared:
@@ -317,7 +318,7 @@ def prepare(*operands: tuple[str, object, Core]) -> Prepared:
         check_core(name, array, core)
         arrays.append(array)
     lengths = _check_lengths(operands, arrays)
-    refuse_outer_products([name for name, _, _ in operands], arrays, [c for _, _, c in operands])
+    refuse_outer_products(operands, arrays)
     dtype = computation_dtype([value for _, value, _ in operands], arrays)
     batches = [
         tuple(array.shape[: array.ndim - len(core)])
