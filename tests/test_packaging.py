@@ -10,6 +10,7 @@ from __future__ import annotations
 import importlib.metadata
 import importlib.resources
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -46,20 +47,34 @@ def test_one_version_number() -> None:
     assert "sed -n \"s/^  version: '\\(.*\\)',$/\\1/p\" meson.build" in RELEASE
 
 
+def source_files() -> list[Path]:
+    """The checkout's files: git's list where there is one, else every file outside
+    build folders (and hidden ones, such as the build folders meson-python makes)."""
+    try:
+        listed = subprocess.run(
+            ["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True
+        ).stdout.decode()
+    except (OSError, subprocess.CalledProcessError):
+        return [
+            path
+            for path in ROOT.rglob("*")
+            if path.is_file()
+            and not any(
+                part.startswith(".") or part in {"build", "dist", "_build"}
+                for part in path.relative_to(ROOT).parts
+            )
+        ]
+    return [ROOT / name for name in listed.split("\0") if name]
+
+
 def test_no_other_file_names_the_version() -> None:
     version = re.escape(meson_version())
     pattern = re.compile(rf"""(version|__version__)\s*[:=]\s*["']{version}["']""")
-    tracked = [
-        path
-        for pattern_ in ("*.py", "*.toml", "*.build", "*.md", "*.in", "*.yml")
-        for path in ROOT.rglob(pattern_)
-        if not {"build", "dist", ".git", "_build"} & set(path.relative_to(ROOT).parts)
-        and ".venv" not in path.parts
-    ]
     offenders = [
         str(path.relative_to(ROOT))
-        for path in tracked
-        if path.name != "meson.build" and pattern.search(path.read_text(encoding="utf-8"))
+        for path in source_files()
+        if path.suffix in {".py", ".toml", ".md", ".in", ".yml", ".cfg", ".txt"}
+        and pattern.search(path.read_text(encoding="utf-8"))
     ]
     assert offenders == []
 

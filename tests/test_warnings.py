@@ -92,7 +92,10 @@ OBJECT_CALLS = [
         "invalid value encountered in inv",
     ),
     ("1 / q", lambda: 1 / Quaternion(0), "invalid value encountered in inv"),
-    ("q ** -1", lambda: Quaternion(0) ** -1, "divide by zero encountered in power"),
+    # An integer power is a product of the module's mul, then its inv for n < 0;
+    # a real power is the module's power.
+    ("q ** -1", lambda: Quaternion(0) ** -1, "invalid value encountered in inv"),
+    ("q ** -0.5", lambda: Quaternion(0) ** -0.5, "divide by zero encountered in power"),
     ("log", lambda: Quaternion(0).log(), "divide by zero encountered in log"),
 ]
 
