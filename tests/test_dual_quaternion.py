@@ -20,6 +20,8 @@ from __future__ import annotations
 import copy
 import inspect
 import pickle
+from decimal import Decimal
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -908,6 +910,9 @@ PRODUCT_REFUSED = [
     (2, r"no rigid motion; scale the array: dq\.array \* s"),
     (2.0, r"dq\.array \* s"),
     (np.float64(2), r"dq\.array \* s"),
+    # Every real number, as Quaternion's operators take them (numbers.Number).
+    (Fraction(1, 2), r"dq\.array \* s"),
+    (Decimal(2), r"dq\.array \* s"),
     (None, None),  # nothing more to say
     ("x", None),
 ]
@@ -937,6 +942,17 @@ def test_product_refusals_say_what_to_write(other, hint, dq):
     with pytest.raises(TypeError, match=supported):
         moved *= other
     assert moved is dq
+
+
+def test_dask_operands_of_the_product_point_to_the_module_functions():
+    da = pytest.importorskip("dask.array")
+    x = da.ones((6, 8), chunks=(3, 8))
+    for product, call in (
+        (lambda: SHIFT * x, r"quaternio\.dual\.mul\(dq\.array, x\)"),
+        (lambda: x * SHIFT, r"quaternio\.dual\.mul\(x, dq\.array\)"),
+    ):
+        with pytest.raises(TypeError, match=r"holds its numbers in memory.*stay lazy \(" + call):
+            product()
 
 
 def test_an_array_cannot_hold_motions_in_place():

@@ -1740,6 +1740,41 @@ def test_ufuncs_on_a_quaternion_say_what_to_use():
         np.add.reduce(Quaternion(np.ones((3, 4))))
 
 
+def test_numpy_ufuncs_with_the_quaternion_on_both_sides_are_its_operators():
+    # np.add(q, q) reaches __array_ufunc__ with the same object on both sides: it is
+    # q + q (by the lecture, componentwise), not a refusal.
+    q = Quaternion(1, 2, 3, 4)
+    assert np.add(q, q) == Quaternion(2, 4, 6, 8)
+    assert np.subtract(q, q) == Quaternion(0, 0, 0, 0)
+    # q q: w = 1 - 4 - 9 - 16, u = 2 w u (u × u = 0).
+    assert np.multiply(q, q) == Quaternion(-28, 4, 6, 8)
+    assert np.equal(q, q) is True
+
+
+def test_numpy_out_and_keywords_are_refused_by_what_they_name():
+    q = Quaternion(1, 2, 3, 4)
+    with pytest.raises(TypeError, match=r"^a NumPy ndarray cannot hold Quaternion results"):
+        np.multiply(q, 2.0, out=np.empty(4))
+    with pytest.raises(TypeError, match=r"keyword arguments \(dtype\) do not apply"):
+        np.multiply(np.float64(2), q, dtype=np.float64)
+    # out=None is no in-place write: the operator answers.
+    assert np.multiply(np.float64(2), q, out=None) == Quaternion(2, 4, 6, 8)
+
+
+def test_dask_operands_of_the_operators_point_to_the_module_functions():
+    da = pytest.importorskip("dask.array")
+    q = Quaternion(1, 2, 3, 4)
+    x = da.ones((6, 4), chunks=(3, 4))
+    for apply, fix in (
+        (lambda: q * x, r"qn\.mul\(q\.array, x\)"),
+        (lambda: x * q, r"qn\.mul\(x, q\.array\)"),
+        (lambda: q / x, r"qn\.mul\(q\.array, qn\.inv\(x\)\)"),
+        (lambda: x + q, r"x \+ q\.array"),
+    ):
+        with pytest.raises(TypeError, match=r"holds its numbers in memory.*stay lazy \(" + fix):
+            apply()
+
+
 def test_numpy_scalars_and_comparisons_still_work_from_the_left():
     q = Quaternion(1, 2, 3, 4)
     assert np.float64(2) * q == Quaternion(2, 4, 6, 8)

@@ -120,7 +120,7 @@ BAD_INPUT = [
         r"^q must hold real numbers \(bool, int or float\); got a list of "
         r"scipy\.spatial\.transform\.Rotation objects; SciPy's quaternions are scalar-last "
         r"\(x, y, z, w\) and quaternio's scalar-first: pass qn\.from_xyzw\(r\.as_quat\(\)\) "
-        r"for each r, or of Rotation\.concatenate\(rotations\) for them all$",
+        r"for each r, or qn\.from_xyzw\(Rotation\.concatenate\(rotations\)\.as_quat\(\)\) for them all$",
     ),
     (
         lambda: qn.conj(np.array([_rotation(), _rotation()], dtype=object)),

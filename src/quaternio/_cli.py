@@ -291,7 +291,8 @@ def _from_quaternions(kind: str, seq: str | None, q: FloatArray, degrees: bool) 
         return _conversions.to_xyzw(q)
     if kind == "axis-angle":
         axis, angle = _conversions.to_axis_angle(q, degrees=degrees)
-        return np.concatenate([axis, angle[:, None]], axis=1)
+        # q is a batch here (rows of the input): the angle is an array.
+        return np.concatenate([axis, np.asarray(angle)[:, None]], axis=1)
     if kind == "rotvec":
         return _conversions.to_rotvec(q, degrees=degrees)
     if kind == "mrp":

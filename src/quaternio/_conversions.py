@@ -124,7 +124,7 @@ def to_axis_angle(
 @overload
 def to_axis_angle(
     q: UnknownFloat, *, degrees: bool = False, out: None = None
-) -> tuple[Floats, Floats]: ...
+) -> tuple[Floats, Floats | np.floating[Any]]: ...
 @overload
 def to_axis_angle(
     q: UnknownShape32, *, degrees: bool = False, out: None = None

@@ -16,6 +16,7 @@ to the methods here.
 
 from __future__ import annotations
 
+import numbers
 from typing import TYPE_CHECKING, Any, SupportsIndex, cast
 
 import numpy as np
@@ -34,6 +35,8 @@ from ._quaternion import (
     _float_dtype,
     _frozen,
     _lazy_error,
+    _may_answer,
+    _ScalarOrArray,
 )
 from ._validation import FloatArray, as_array, check_core, computation_dtype, is_lazy
 
@@ -336,7 +339,7 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
     def _mul(self, other: object) -> DualQuaternion:
         if isinstance(other, DualQuaternion):
             return DualQuaternion._wrap(_dual.mul(self._dq, other._dq))
-        if _user_type_answers(other):
+        if _may_answer(other, "__rmul__"):
             return cast("DualQuaternion", NotImplemented)
         raise TypeError(_product_message(other, first=True))
 
@@ -484,14 +487,16 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
         """
         return DualQuaternion._wrap(_dual.mean(self._dq, weights, axis))
 
-    def to_screw(self) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    def to_screw(
+        self,
+    ) -> tuple[FloatArray, _ScalarOrArray, _ScalarOrArray, FloatArray]:
         """The screw ``(axis, angle, pitch, moment)``; see :func:`quaternio.dual.to_screw`.
 
         Returns
         -------
         axis : ndarray, shape (..., 3)
-        angle : ndarray, shape (...)
-        pitch : ndarray, shape (...)
+        angle, pitch : ndarray, shape (...), or numpy.floating
+            NumPy scalars for one motion.
         moment : ndarray, shape (..., 3)
         """
         axis, angle, pitch, moment = _dual.to_screw(self._dq)
@@ -506,14 +511,6 @@ class DualQuaternion(DualQuaternionBase, Batch["DualQuaternion"]):
         """
         xi: FloatArray = _dual.to_exp_coords(self._dq)
         return xi
-
-
-def _user_type_answers(other: object) -> bool:
-    """Whether ``other`` is of a user's type with its own ``__rmul__`` to try."""
-    known = (np.ndarray, np.generic, str, bytes, list, tuple, int, float, complex, QuaternionBase)
-    if other is None or isinstance(other, known):
-        return False
-    return getattr(type(other), "__rmul__", None) is not None
 
 
 def _in_place_hint(symbol: str, array: object) -> str:
@@ -532,7 +529,13 @@ def _product_message(other: object, *, first: bool) -> str:
         f"unsupported operand types for *: {left!r} and {right!r}. DualQuaternion's * "
         "composes two rigid motions and takes only another DualQuaternion"
     )
-    if isinstance(other, QuaternionBase):
+    if is_lazy(other):
+        order = "quaternio.dual.mul(dq.array, x)" if first else "quaternio.dual.mul(x, dq.array)"
+        hint = (
+            "a DualQuaternion holds its numbers in memory; call the module functions on "
+            f"the Dask array, which stay lazy ({order}, quaternio.dual.transform(x, points))"
+        )
+    elif isinstance(other, QuaternionBase):
         hint = (
             "make the rotation a motion first, DualQuaternion.from_rotation_translation(q, "
             "[0, 0, 0]), or compose the rotations, dq.rotation * q"
@@ -543,7 +546,7 @@ def _product_message(other: object, *, first: bool) -> str:
             "(DualQuaternion(arr)) or call quaternio.dual.mul on arrays; to move points, "
             "dq.transform(points)"
         )
-    elif isinstance(other, (int, float, np.number)):
+    elif isinstance(other, (numbers.Number, np.number)):
         hint = "a scaled dual quaternion is no rigid motion; scale the array: dq.array * s"
     else:
         hint = ""

@@ -242,7 +242,7 @@ def align_vectors(
     return_sensitivity: Literal[False] = False,
     *,
     out: None = None,
-) -> tuple[Floats, Floats]: ...
+) -> tuple[Floats, Floats | np.floating[Any]]: ...
 @overload
 def align_vectors(
     a: UnknownFloat,
@@ -251,7 +251,7 @@ def align_vectors(
     *,
     return_sensitivity: Literal[True],
     out: None = None,
-) -> tuple[Floats, Floats, Floats]: ...
+) -> tuple[Floats, Floats | np.floating[Any], Floats]: ...
 @overload
 def align_vectors(
     a: UnknownFloat,
@@ -260,7 +260,7 @@ def align_vectors(
     return_sensitivity: Literal[True],
     *,
     out: None = None,
-) -> tuple[Floats, Floats, Floats]: ...
+) -> tuple[Floats, Floats | np.floating[Any], Floats]: ...
 @overload
 def align_vectors(
     a: Float32In,

@@ -51,8 +51,9 @@ from ._validation import (
 _RealScalar: TypeAlias = float | np.integer[Any] | np.floating[Any] | np.bool_
 _BoolResult: TypeAlias = bool | npt.NDArray[np.bool_]
 _IntArray: TypeAlias = npt.NDArray[np.int64]
-# The rssd of align_vectors: a NumPy scalar for one problem, an array for a batch.
-_Rssd: TypeAlias = FloatArray | np.floating[Any]
+# A result with no core axes (an angle, align_vectors' rssd): a NumPy scalar for
+# one item, an array for a batch.
+_ScalarOrArray: TypeAlias = FloatArray | np.floating[Any]
 
 
 def _real(value: object) -> Any:
@@ -331,7 +332,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         b: ArrayLike,
         weights: ArrayLike | None = None,
         return_sensitivity: Literal[False] = False,
-    ) -> tuple[Quaternion, _Rssd]: ...
+    ) -> tuple[Quaternion, _ScalarOrArray]: ...
     @overload
     @classmethod
     def align_vectors(
@@ -341,7 +342,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         weights: ArrayLike | None = None,
         *,
         return_sensitivity: Literal[True],
-    ) -> tuple[Quaternion, _Rssd, FloatArray]: ...
+    ) -> tuple[Quaternion, _ScalarOrArray, FloatArray]: ...
     @overload
     @classmethod
     def align_vectors(
@@ -350,7 +351,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         b: ArrayLike,
         weights: ArrayLike | None,
         return_sensitivity: Literal[True],
-    ) -> tuple[Quaternion, _Rssd, FloatArray]: ...
+    ) -> tuple[Quaternion, _ScalarOrArray, FloatArray]: ...
     @overload
     @classmethod
     def align_vectors(
@@ -359,7 +360,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         b: ArrayLike,
         weights: ArrayLike | None = None,
         return_sensitivity: bool = False,
-    ) -> tuple[Quaternion, _Rssd] | tuple[Quaternion, _Rssd, FloatArray]: ...
+    ) -> tuple[Quaternion, _ScalarOrArray] | tuple[Quaternion, _ScalarOrArray, FloatArray]: ...
     @classmethod
     def align_vectors(
         cls,
@@ -367,7 +368,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         b: ArrayLike,
         weights: ArrayLike | None = None,
         return_sensitivity: bool = False,
-    ) -> tuple[Quaternion, _Rssd] | tuple[Quaternion, _Rssd, FloatArray]:
+    ) -> tuple[Quaternion, _ScalarOrArray] | tuple[Quaternion, _ScalarOrArray, FloatArray]:
         """The rotation that best maps ``b`` onto ``a``, with its rssd (and sensitivity).
 
         ``(Quaternion, rssd)`` or ``(Quaternion, rssd, sensitivity)``, as SciPy's
@@ -1065,7 +1066,7 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         """
         return _conversions.to_rotvec(self._q, degrees=degrees)
 
-    def to_axis_angle(self, degrees: bool = False) -> tuple[FloatArray, FloatArray]:
+    def to_axis_angle(self, degrees: bool = False) -> tuple[FloatArray, _ScalarOrArray]:
         """``(axis, angle)`` with the angle in [0, π]; see :func:`quaternio.to_axis_angle`.
 
         Parameters
@@ -1076,7 +1077,8 @@ class Quaternion(QuaternionBase, Batch["Quaternion"]):
         Returns
         -------
         axis : ndarray, shape (..., 3)
-        angle : ndarray, shape (...)
+        angle : ndarray, shape (...), or numpy.floating
+            A NumPy scalar for one quaternion.
         """
         return _conversions.to_axis_angle(self._q, degrees=degrees)
 
@@ -1357,6 +1359,8 @@ def _may_answer(other: object, reflected: str) -> bool:
     known = (np.ndarray, np.generic, str, bytes, list, tuple, numbers.Number)
     if other is None or isinstance(other, (*known, QuaternionBase, DualQuaternionBase)):
         return False
+    if is_lazy(other):  # a Dask array would take us as an array, then decline
+        return False
     return getattr(type(other), reflected, None) is not None
 
 
@@ -1386,13 +1390,18 @@ def _operand_message(symbol: str, other: object, *, quaternion_first: bool) -> s
             _written(symbol, mine, theirs) if quaternion_first else _written(symbol, theirs, mine)
         )
 
-    if isinstance(other, DualQuaternionBase):
+    if is_lazy(other):
+        hint = (
+            "a Quaternion holds its numbers in memory; call the module functions on "
+            f"the Dask array, which stay lazy ({_lazy_function(symbol, quaternion_first)})"
+        )
+    elif isinstance(other, DualQuaternionBase):
         hint = (
             "a rotation and a rigid motion do not combine with this operator; make the "
             "rotation a motion first, DualQuaternion.from_rotation_translation(q, [0, 0, 0]), "
             "then compose the two DualQuaternions with *"
         )
-    elif isinstance(other, QuaternionBase):  # only ** with a quaternion exponent or base
+    elif isinstance(other, QuaternionBase) and symbol == "**":
         hint = (
             "a quaternion exponent is ambiguous, as products do not commute: write "
             "(p.log() * q).exp() or (q * p.log()).exp() for the one meant"
@@ -1416,6 +1425,17 @@ def _operand_message(symbol: str, other: object, *, quaternion_first: bool) -> s
     else:
         hint = ""
     return f"{head}. {supported}" + (f"; {hint}" if hint else "")
+
+
+def _lazy_function(symbol: str, first: bool) -> str:
+    """The module function call that computes ``q <symbol> x`` (or ``x <symbol> q``) lazily."""
+    calls = {
+        "*": ("qn.mul(q.array, x)", "qn.mul(x, q.array)"),
+        "/": ("qn.mul(q.array, qn.inv(x))", "qn.mul(x, qn.inv(q.array))"),
+        "**": ("qn.power(x, t)", "qn.power(x, t)"),
+    }
+    default = ("q.array + x", "x + q.array") if symbol == "+" else ("q.array - x", "x - q.array")
+    return calls.get(symbol, default)[0 if first else 1]
 
 
 def _in_place_hint(symbol: str, array: object) -> str:
@@ -1468,15 +1488,24 @@ def _array_ufunc(
     entry = _UFUNC_OPERATORS.get(ufunc)
     if entry is not None and method == "__call__" and len(inputs) == 2:
         symbol, on_right, on_left = entry
-        if kwargs:
-            other = inputs[0] if inputs[1] is obj else inputs[1]
+        out = kwargs.pop("out", None)
+        if out is not None:  # arr <symbol>= obj, or an explicit out=
+            held = out[0] if isinstance(out, tuple) and out else out
             raise TypeError(
-                f"a NumPy {type(other).__name__} cannot hold {name} results in place "
-                f"({symbol}= or out=); {in_place(symbol, other)}"
+                f"a NumPy {type(held).__name__} cannot hold {name} results in place "
+                f"({symbol}= or out=); {in_place(symbol, held)}"
+            )
+        if kwargs:
+            raise TypeError(
+                f"NumPy's keyword arguments ({', '.join(sorted(kwargs))}) do not apply to "
+                f"{name}'s operators; write the operator itself ({symbol})"
             )
         a, b = inputs
-        operator = getattr(obj, on_right if b is obj else on_left, None)
-        result = NotImplemented if operator is None else operator(a if b is obj else b)
+        # The object's own operator: the left-hand one where it is on the left
+        # (also when it is on both sides, np.add(q, q)), else the reflected one.
+        first = a is obj
+        operator = getattr(obj, on_left if first else on_right, None)
+        result = NotImplemented if operator is None else operator(b if first else a)
         if result is NotImplemented:
             if symbol in ("==", "!="):
                 return (a is b) == (symbol == "==")

@@ -151,7 +151,8 @@ def rodrigues(
         broadcasts against the batch shape of ``v`` and ``axis``: vectors
         ``(N, 3)`` take angles ``(N,)`` or a scalar. Angles ``(N, 1)`` beside
         vectors ``(N, 3)`` are refused with a ``ValueError``: write
-        ``angle[..., 0]``, or ``axis[None]`` for the deliberate outer product.
+        ``angle[..., 0]``, or ``v[None]`` and ``axis[None]`` (every batched
+        vector operand) for the deliberate outer product.
     {degrees}
     {out}
 

@@ -79,7 +79,8 @@ def object_hint(value: object, array: npt.NDArray[np.object_], core: Core | None
     if isinstance(value, (list, tuple)) and _is_rotation(_first_item(value)):
         return (
             f"a {type(value).__name__} of scipy.spatial.transform.Rotation objects; "
-            f"{_FROM_SCIPY} for each r, or of Rotation.concatenate(rotations) for them all"
+            f"{_FROM_SCIPY} for each r, or qn.from_xyzw(Rotation.concatenate(rotations)"
+            ".as_quat()) for them all"
         )
     for item in array.flat:
         if isinstance(item, numbers.Real):

@@ -515,7 +515,9 @@ def to_screw(
     dq: ArrayLike, *, out: tuple[Out, Out1, Out2, Out3]
 ) -> tuple[Out, Out1, Out2, Out3]: ...
 @overload
-def to_screw(dq: UnknownFloat, *, out: None = None) -> tuple[Floats, Floats, Floats, Floats]: ...
+def to_screw(
+    dq: UnknownFloat, *, out: None = None
+) -> tuple[Floats, Floats | np.floating[Any], Floats | np.floating[Any], Floats]: ...
 @overload
 def to_screw(
     dq: UnknownShape32, *, out: None = None
@@ -660,8 +662,9 @@ def from_screw(
         The rotation angle about it, radians. ``angle`` and ``pitch`` broadcast
         against the batch shape of ``axis`` and ``moment``: axes ``(N, 3)`` take
         ``(N,)`` or scalars. Shapes ``(N, 1)`` beside axes ``(N, 3)`` are refused
-        with a ``ValueError``: write ``angle[..., 0]``, or ``axis[None]`` for the
-        deliberate outer product.
+        with a ``ValueError``: write ``angle[..., 0]``, or ``axis[None]`` and
+        ``moment[None]`` (every batched vector operand) for the deliberate outer
+        product.
     pitch : array_like, shape (...)
         The translation along it.
     moment : array_like, shape (..., 3)

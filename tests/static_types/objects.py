@@ -79,7 +79,7 @@ assert_type(p.normalized(), Quaternion)
 assert_type(p.canonical(), Quaternion)
 assert_type(p.exp().log(), Quaternion)
 assert_type(p.rotate([1, 0, 0]), FloatArray)
-assert_type(p.to_axis_angle(degrees=True), tuple[FloatArray, FloatArray])
+assert_type(p.to_axis_angle(degrees=True), tuple[FloatArray, FloatArray | np.floating[Any]])
 assert_type(p.to_matrix(), FloatArray)
 assert_type(p.to_euler("ZYX"), FloatArray)
 assert_type(p.slerp(q, 0.5), Quaternion)
@@ -117,6 +117,10 @@ assert_type(m.rotation, Quaternion)
 assert_type(m.translation, FloatArray)
 assert_type(m.to_rotation_translation(), tuple[Quaternion, FloatArray])
 assert_type(m.to_homogeneous(), FloatArray)
+assert_type(
+    m.to_screw(),
+    tuple[FloatArray, FloatArray | np.floating[Any], FloatArray | np.floating[Any], FloatArray],
+)
 assert_type(DualQuaternion.from_homogeneous(np.eye(4))[0], DualQuaternion)
 assert_type(qn.dual.mul(m.array, m.array), FloatArray)
 
