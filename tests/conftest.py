@@ -20,7 +20,7 @@ settings.register_profile(
     derandomize=os.environ.get("QUATERNIO_HYPOTHESIS_DERANDOMIZE") == "1",
 )
 # CI runs more examples; QUATERNIO_HYPOTHESIS_PROFILE=ci selects it. Most of its
-# budget goes to the compiled kernels' fuzz (tests/test_fuzz.py, 300 examples a
+# budget goes to the compiled kernels' fuzz (tests/test_fuzz.py, 150 examples a
 # function there); the properties of the pure-Python layers get 200.
 settings.register_profile("ci", parent=settings.get_profile("default"), max_examples=200)
 settings.load_profile(os.environ.get("QUATERNIO_HYPOTHESIS_PROFILE", "default"))

@@ -66,6 +66,8 @@ NOT_FUNCTIONS = frozenset({"Quaternion", "i", "j", "k", "__version__", "dual"}) 
     # The keyframe interpolators are classes, tested in tests/test_keyframes.py.
     "RotationSpline",
     "Slerp",
+    # The build's report, tested in tests/test_dispatch.py.
+    "show_config",
 }
 
 # The size of a named core dimension where a test does not choose one.

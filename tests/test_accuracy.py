@@ -32,7 +32,7 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     norm                        1.22 /  1.53          1.00 /  1.49        2
     normalize                   2.56 /  2.81          2.54 /  2.50        3.5
     inv                         2.59 /  3.91          2.13 /  3.47        5
-    rotate                      7.53 / 12.13          7.73 / 11.05        15
+    rotate                      2.76 /  4.38          3.03 /  4.53        6
     rodrigues                   6.64 / 11.43          5.84 / 10.95        14
     slerp, t in [0, 1]          2.61 /  4.37          3.22 /  4.99        6
     slerp, extrapolating        5.37 /  7.32          6.38 /  5.50        9
@@ -447,11 +447,11 @@ CASES = [
         qn.rotate,
         oracle.rotate,
         False,
-        {F64: 15, F32: 15},
-        "q̂ = q/‖q‖ is rounded, so |q̂|² = 1 + δ with δ a few ε, and the unit "
-        "formula v + 2(w t + û × t) then gives (1 + δ)Rv − δv: up to ~2δ‖v‖ (about "
-        "7 ULPs measured with the rest exact), plus the cross products' roundings "
-        "(terms up to 2‖v‖); the largest component is at least ‖v‖/√3",
+        {F64: 6, F32: 6},
+        "R(q) v: each entry of R is a sum of squares or products over ‖q‖² to a "
+        "few roundings of 1 (as to_matrix), and each component a dot product of a "
+        "row with v, three more roundings of terms up to ‖v‖; the largest "
+        "component is at least ‖v‖/√3",
     ),
     Case(
         "rodrigues",

@@ -37,15 +37,16 @@ from numpy.testing import assert_array_equal
 from registry import NAMES, ROWS, Core, Domain, Form, Row, as_tuple, concrete
 
 # Where the Hypothesis budget goes: the compiled kernels, on every layout, dtype
-# and special value. The CI profile gives each function 300 examples (about
-# 3 minutes for the 33 functions on two cores; 1000 each took 10, a third of
-# what CI may take); the default profile's 100 (and the sanitized run's) run as
-# they are. A longer search is `QUATERNIO_FUZZ_EXAMPLES=5000 python -m pytest
+# and special value. The CI profile gives each function 150 examples (about
+# 4 minutes for the 80 functions on the two-core CI machine, whose other core
+# runs the other jobs; 300 took twice that, which CI's half hour cannot spare
+# now that it also builds the core once per CPU target); the default profile's
+# 100 (and the sanitized run's) run as they are. A longer search is `QUATERNIO_FUZZ_EXAMPLES=5000 python -m pytest
 # tests/test_fuzz.py`.
 EXAMPLES = int(
     os.environ.get(
         "QUATERNIO_FUZZ_EXAMPLES",
-        300 if os.environ.get("QUATERNIO_HYPOTHESIS_PROFILE") == "ci" else settings().max_examples,
+        150 if os.environ.get("QUATERNIO_HYPOTHESIS_PROFILE") == "ci" else settings().max_examples,
     )
 )
 

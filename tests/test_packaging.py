@@ -80,7 +80,17 @@ def test_no_other_file_names_the_version() -> None:
 
 
 @pytest.mark.parametrize(
-    "name", ["py.typed", "_gufuncs.pyi", "data/airplane.npz", "__main__.py", "_version.py"]
+    "name",
+    [
+        "py.typed",
+        "_gufuncs.pyi",
+        "_gufuncs.py",
+        "_cpu.pyi",
+        "_build.py",
+        "data/airplane.npz",
+        "__main__.py",
+        "_version.py",
+    ],
 )
 def test_installed_package_has_its_files(name: str) -> None:
     # The wheel must carry what the typed API, the command line and `render` read.

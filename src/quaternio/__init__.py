@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 # The module functions, one private module per family (each lists its own in __all__).
 from . import (
     _algebra,
+    _config,
     _conversions,
     _estimation,
     _euler,
@@ -33,6 +34,7 @@ from . import (
 # would otherwise clash with the quaternion functions.
 from . import dual as dual
 from ._algebra import *  # noqa: F403
+from ._config import *  # noqa: F403
 from ._conversions import *  # noqa: F403
 from ._dual_quaternion import DualQuaternion as DualQuaternion
 from ._estimation import *  # noqa: F403
@@ -69,4 +71,5 @@ if not TYPE_CHECKING:
         *_keyframes.__all__,
         *_symmetry.__all__,
         *_estimation.__all__,
+        *_config.__all__,
     ]

@@ -1,6 +1,7 @@
-# Type stub of the compiled core (src/quaternio/_core/module.cpp): one gufunc per
-# table row, their single-item fast paths, the kernels' condition channel, and
-# the C bases of Quaternion and DualQuaternion. Call the gufuncs through the
+# Type stub of the compiled core (src/quaternio/_core/module.cpp, in the build for
+# the CPU that _gufuncs.py imports): one gufunc per table row, their single-item
+# fast paths, the kernels' condition channel, the C bases of Quaternion and
+# DualQuaternion, and which build it is. Call the gufuncs through the
 # typed functions in quaternio, which validate. The gufuncs are not listed one by one: each is an
 # np.ufunc named as its kernel, and the tables (_core/*.cpp) are the list.
 from collections.abc import Callable
@@ -37,6 +38,13 @@ class DualQuaternionBase:
     def transform(self, points: npt.ArrayLike, /) -> _FloatArray: ...
 
 def take_conditions() -> list[str] | None: ...
+
+# The CPU target of the build in use ("baseline", "x86-64-v3", "x86-64-v4").
+cpu_target: str
+# The environment variable that forces a target, and how _gufuncs.py picks one.
+ENVIRONMENT_VARIABLE: str
+
+def chosen_target(compiled: tuple[str, ...], supported: tuple[str, ...]) -> str: ...
 
 # Every other name is a gufunc of a table row (mul, rotate, ...). stubtest does
 # not take this for the runtime names, hence its allowlist (.ci/stubtest-allowlist.txt).

@@ -72,11 +72,13 @@ def rotate(q: ArrayLike, v: ArrayLike, *, out: FloatArray | None = None) -> Floa
     """Rotate vectors: ``v' = q v q⁻¹``, with ``v`` as the pure quaternion (0, v).
 
     Valid for any non-zero ``q``, unit or not: the result is the rotation by
-    ``q / ‖q‖`` and equals ``to_matrix(q) @ v``. Evaluated by normalizing
-    ``q`` to ``(w, u)`` first, then ``v + 2 (w t + u × t)`` with ``t = u × v``:
-    the sandwich product expanded (15 multiplications instead of two Hamilton
-    products), with every intermediate the size of ``v``, so no ``q`` of any
-    magnitude overflows.
+    ``q / ‖q‖`` and is evaluated as ``to_matrix(q) @ v``: the sandwich product
+    expanded into the rotation matrix (the lecture's H), whose entries are
+    sums of squares and products of ``q``'s components over ``‖q‖²``, then one
+    dot product per component (a few ulps; the shorter form
+    ``v + 2 (w t + u × t)`` rounds more often). ``q`` is scaled by a power of
+    two before it is squared, so no ``q`` of any magnitude overflows. One
+    quaternion and N vectors computes the matrix once.
     Batches broadcast: one quaternion and N vectors, or N of each, element-wise.
     The zero quaternion gives NaN with a ``RuntimeWarning``.
 

@@ -12,8 +12,8 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC(to_axis_angle, "to_axis_angle(q): (axis, angle in [0, pi]). See quaternio.to_axis_angle."),
     QIO_GUFUNC(from_rotvec, "from_rotvec(r): rotation vector to unit quaternion. See quaternio.from_rotvec."),
     QIO_GUFUNC(to_rotvec, "to_rotvec(q): rotation vector, angle in [0, pi]. See quaternio.to_rotvec."),
-    QIO_GUFUNC(to_matrix, "to_matrix(q): 3x3 rotation matrix of q/||q||. See quaternio.to_matrix."),
-    QIO_GUFUNC(to_homogeneous, "to_homogeneous(q, t): 4x4 homogeneous transform. See quaternio.to_homogeneous."),
+    QIO_GUFUNC_LANES(to_matrix, "to_matrix(q): 3x3 rotation matrix of q/||q||. See quaternio.to_matrix."),
+    QIO_GUFUNC_LANES(to_homogeneous, "to_homogeneous(q, t): 4x4 homogeneous transform. See quaternio.to_homogeneous."),
     QIO_GUFUNC_WITH("from_matrix", from_matrix, validated_matrices,
                     "from_matrix(m): unit quaternion, w >= 0, of m or of its nearest rotation; NaN where "
                     "det m <= 0. See quaternio.from_matrix."),

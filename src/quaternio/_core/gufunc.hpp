@@ -44,11 +44,14 @@
 #include <utility>
 
 #include "kernels/common.hpp"
+#include "kernels/lanes.hpp"
 
 #if defined(__GNUC__) || defined(__clang__)
 #define QIO_INLINE_ALL __attribute__((flatten))
+#define QIO_NOINLINE __attribute__((noinline))
 #else
 #define QIO_INLINE_ALL
+#define QIO_NOINLINE
 #endif
 
 namespace qio {
@@ -318,9 +321,30 @@ template <auto Prepare, auto Apply> struct StagedAs {
     static constexpr auto apply = Apply;
 };
 
-template <auto Kernel> struct Gufunc;
+// The lane form of a value type (lanes.hpp): Lanes<T, W> for T, Quat<Lanes<T,
+// W>> for Quat<T>, and so on; in memory, each component's W lanes in a row.
+template <class V, int W> struct LaneOf;
+#if QIO_HAS_LANES
+template <int W> struct LaneOf<float, W> {
+    using type = Lanes<float, W>;
+};
+template <int W> struct LaneOf<double, W> {
+    using type = Lanes<double, W>;
+};
+template <template <class> class C, class T, int W> struct LaneOf<C<T>, W> {
+    using type = C<Lanes<T, W>>;
+};
+#endif
 
-template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
+// The lane kernel of a table row, or nullptr where the kernel has none.
+template <auto LaneKernel> constexpr bool has_lane_kernel = !std::is_same_v<decltype(LaneKernel), std::nullptr_t>;
+
+template <auto Kernel, auto LaneKernel = nullptr> struct Gufunc;
+
+// Kernel: the scalar kernel; LaneKernel: the same kernel compiled for lanes
+// (or nullptr), which the loop over packed items runs on blocks of lane_width
+// items whose inputs are all in the safe range (lanes.hpp), giving the same bits.
+template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gufunc<Kernel, LaneKernel> {
     using Split = Operands<Params...>;
     using Args = typename Split::Tuple;  // the operands, without the Parameters
     static constexpr bool has_parameters = Split::has_parameters;
@@ -357,6 +381,8 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
     static_assert((std::is_reference_v<Params> && ...), "kernel parameters are references");
     static_assert(inputs_first(Indices{}), "a kernel's inputs come before its outputs");
     static_assert(nargs <= max_args, "raise max_args");
+    static_assert(!has_lane_kernel<LaneKernel> || (fixed && !has_parameters),
+                  "a lane kernel has fixed-size operands and no Parameters");
 
     // The gufunc signature, from the operands' layouts: "(4),(3)->(3)".
     static const char* signature()
@@ -473,7 +499,7 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
         // A staged kernel's first stage, where its first input is the fixed one.
         constexpr bool staged = Fixed == 0 && Staged<Kernel>::defined;
         const auto prepared = prepare_fixed<staged>(first);
-        for (npy_intp item = 0; item < n; ++item) {
+        const auto one_item = [&] {
             std::tuple<Value<Arg<I>>...> values{
                 (int(I) == Fixed ? std::get<I>(first)
                                  : load<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), length[I]))...};
@@ -485,8 +511,191 @@ template <class... Params, void (*Kernel)(Params...)> struct Gufunc<Kernel> {
                 Kernel(std::get<I>(values)...);
             (store<PackedCore, Arg<I>>(ptr[I], core + core_offset(int(I)), std::get<I>(values)), ...);
             ((ptr[I] += step[I]), ...);
+        };
+        npy_intp item = 0;
+#if QIO_HAS_LANES
+        // (A staged kernel's second stage alone, one matrix product per item
+        // say, runs one item at a time: the compiler vectorizes that loop as
+        // it is, and lanes measured slower.)
+        if constexpr (PackedCore && PackedOuter && has_lane_kernel<LaneKernel> && !staged) {
+            constexpr int W = lane_width<Scalar>;
+            // The fixed input is checked once, and in lanes it is the same in each.
+            bool fixed_in_range = true;
+            if constexpr (Fixed >= 0) fixed_in_range = fixed_input_in_range<Fixed>(first);
+            const auto fixed_lanes = broadcast_fixed<W, Fixed>(first);
+            while (fixed_in_range && item + W <= n) {
+                item += W * run_blocks<W, Fixed>(ptr, step, fixed_lanes, (n - item) / W, Indices{});
+                // A block out of the safe range, or none left.
+                for (int j = 0; j < W && item < n; ++j, ++item) one_item();
+            }
+        }
+#endif
+        for (; item < n; ++item) one_item();
+    }
+
+#if QIO_HAS_LANES
+    template <std::size_t I> static constexpr bool is_float_input()
+    {
+        return !is_output<Arg<I>> && std::is_same_v<typename ArgLayout<I>::Scalar, Scalar>;
+    }
+
+    template <int Fixed, class Tuple> static bool fixed_input_in_range(const Tuple& first)
+    {
+        using V = Value<Arg<std::size_t(Fixed)>>;
+        return in_safe_range<Scalar, 1>(load_lanes<1, V>(reinterpret_cast<const char*>(&std::get<std::size_t(Fixed)>(first))));
+    }
+
+    // Every float input of a block in the safe range (lanes.hpp); the fixed
+    // input is checked once (fixed_input_in_range), outputs are not read.
+    template <int W, int Fixed, std::size_t... I, class Tuple>
+    static bool block_in_range(const Tuple& values, std::index_sequence<I...>)
+    {
+        return (input_in_range<W, Fixed, I>(std::get<I>(values)) && ...);
+    }
+    template <int W, int Fixed, std::size_t I, class L> static bool input_in_range(const L& value)
+    {
+        if constexpr (is_float_input<I>() && int(I) != Fixed)
+            return in_safe_range<Scalar, W>(value);
+        else
+            return true;
+    }
+
+    // W packed items into lanes: component c of item i goes to lane i of
+    // component c (a transpose of W x N numbers), and back for a store.
+    template <int W> using LaneVector = typename Lanes<Scalar, W>::Vector;
+    template <int W, class V> static typename LaneOf<V, W>::type load_lanes(const char* p)
+    {
+        using L = typename LaneOf<V, W>::type;
+        constexpr int N = int(sizeof(V) / sizeof(Scalar));
+        static_assert(sizeof(L) == W * sizeof(V), "a lane value is W values, component by component");
+        const auto* items = reinterpret_cast<const Scalar*>(p);
+        LaneVector<W> parts[N];
+        if constexpr (N == 4 && W == 4) {
+            const LaneVector<W> a[4] = {load_vector<W>(items), load_vector<W>(items + W), load_vector<W>(items + 2 * W),
+                                        load_vector<W>(items + 3 * W)};
+            transpose4(a, parts);
+        }
+        else {
+            for (int c = 0; c < N; ++c)
+                for (int i = 0; i < W; ++i) parts[c][i] = items[i * N + c];
+        }
+        L lanes;
+        std::memcpy(&lanes, parts, sizeof lanes);
+        return lanes;
+    }
+    template <int W, class V> static void store_lanes(char* p, const typename LaneOf<V, W>::type& lanes)
+    {
+        constexpr int N = int(sizeof(V) / sizeof(Scalar));
+        LaneVector<W> parts[N];
+        std::memcpy(parts, &lanes, sizeof parts);
+        auto* items = reinterpret_cast<Scalar*>(p);
+        if constexpr (N == 4 && W == 4) {
+            LaneVector<W> a[4];
+            transpose4(parts, a);
+            for (int c = 0; c < 4; ++c) store_vector<W>(items + c * W, a[c]);
+        }
+        else {
+            for (int i = 0; i < W; ++i)
+                for (int c = 0; c < N; ++c) items[i * N + c] = parts[c][i];
         }
     }
+    // A vector from (to) W numbers with only the numbers' own alignment.
+    template <int W> static LaneVector<W> load_vector(const Scalar* p)
+    {
+        typedef Scalar Unaligned __attribute__((vector_size(W * sizeof(Scalar)), aligned(sizeof(Scalar))));
+        return *reinterpret_cast<const Unaligned*>(p);
+    }
+    template <int W> static void store_vector(Scalar* p, const LaneVector<W>& v)
+    {
+        typedef Scalar Unaligned __attribute__((vector_size(W * sizeof(Scalar)), aligned(sizeof(Scalar))));
+        *reinterpret_cast<Unaligned*>(p) = v;
+    }
+    // The 4 x 4 transpose of four vectors of four (four quaternions of
+    // doubles with AVX2), in eight shuffles; its own inverse.
+    template <class Vector> static void transpose4(const Vector* a, Vector* r)
+    {
+#if QIO_HAS_SHUFFLE
+        const Vector t0 = __builtin_shufflevector(a[0], a[1], 0, 4, 2, 6);
+        const Vector t1 = __builtin_shufflevector(a[0], a[1], 1, 5, 3, 7);
+        const Vector t2 = __builtin_shufflevector(a[2], a[3], 0, 4, 2, 6);
+        const Vector t3 = __builtin_shufflevector(a[2], a[3], 1, 5, 3, 7);
+        r[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+        r[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+        r[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+        r[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+#else
+        for (int c = 0; c < 4; ++c)
+            for (int i = 0; i < 4; ++i) r[c][i] = a[i][c];
+#endif
+    }
+    // One value in every lane.
+    template <int W, class V> static typename LaneOf<V, W>::type broadcast(const V& value)
+    {
+        using L = typename LaneOf<V, W>::type;
+        constexpr int N = int(sizeof(V) / sizeof(Scalar));
+        Scalar components_of[N], soa[N * W];
+        std::memcpy(components_of, &value, sizeof components_of);
+        for (int c = 0; c < N; ++c)
+            for (int i = 0; i < W; ++i) soa[c * W + i] = components_of[c];
+        L lanes;
+        std::memcpy(&lanes, soa, sizeof lanes);
+        return lanes;
+    }
+
+    // The fixed input in every lane (0 if there is none).
+    template <int W, int Fixed, class Tuple> static auto broadcast_fixed(const Tuple& first)
+    {
+        if constexpr (Fixed >= 0)
+            return broadcast<W>(std::get<std::size_t(Fixed)>(first));
+        else
+            return 0;  // unused
+    }
+
+    // Up to `blocks` blocks of W items in lanes, as long as their inputs are in
+    // the safe range; returns how many it ran, and advances ptr past them.
+    // Out of line, so that the loop over blocks holds nothing but the lane path.
+    template <int W, int Fixed, class F, std::size_t... I>
+    QIO_NOINLINE QIO_INLINE_ALL static npy_intp run_blocks(char** ptr, const npy_intp* step, const F& fixed_lanes,
+                                                           npy_intp blocks, std::index_sequence<I...>)
+    {
+        char* p[] = {ptr[I]...};
+        npy_intp done = 0;
+        for (; done < blocks && run_block<W, Fixed>(p, fixed_lanes, Indices{}); ++done)
+            ((p[I] += W * step[I]), ...);
+        ((ptr[I] = p[I]), ...);
+        return done;
+    }
+
+    // One block of W items in lanes, if its inputs are in the safe range;
+    // false (nothing stored) if not, and the caller runs them one by one.
+    template <int W, int Fixed, class F, std::size_t... I>
+    static bool run_block(char* const* ptr, const F& fixed_lanes, std::index_sequence<I...>)
+    {
+        // Every input of the block is loaded before any output is stored, so
+        // out= may be one of the inputs.
+        std::tuple<typename LaneOf<Value<Arg<I>>, W>::type...> values{
+            lane_operand<W, Fixed, I>(ptr[I], fixed_lanes)...};
+        if (!block_in_range<W, Fixed>(values, Indices{})) return false;
+        LaneKernel(std::get<I>(values)...);
+        (store_lane_operand<W, I>(ptr[I], std::get<I>(values)), ...);
+        return true;
+    }
+    template <int W, int Fixed, std::size_t I, class F>
+    static typename LaneOf<Value<Arg<I>>, W>::type lane_operand(const char* p, const F& fixed_lanes)
+    {
+        using L = typename LaneOf<Value<Arg<I>>, W>::type;
+        if constexpr (is_output<Arg<I>>)
+            return L{};
+        else if constexpr (int(I) == Fixed)
+            return fixed_lanes;
+        else
+            return load_lanes<W, Value<Arg<I>>>(p);
+    }
+    template <int W, std::size_t I> static void store_lane_operand(char* p, const typename LaneOf<Value<Arg<I>>, W>::type& v)
+    {
+        if constexpr (is_output<Arg<I>>) store_lanes<W, Value<Arg<I>>>(p, v);
+    }
+#endif
 
     template <bool IsStaged, class Tuple> static auto prepare_fixed(const Tuple& first)
     {

@@ -33,11 +33,11 @@ struct GufuncSpec {
 
 // The row of a kernel; `parameters` is given exactly when its first parameter
 // is a Parameters type, and must be of that type (checked at compile time).
-template <auto KernelFloat, auto KernelDouble>
+template <auto KernelFloat, auto KernelDouble, auto LanesFloat = nullptr, auto LanesDouble = nullptr>
 constexpr GufuncSpec make_row(const char* name, const char* doc, const void* parameters)
 {
-    using F = Gufunc<KernelFloat>;
-    using D = Gufunc<KernelDouble>;
+    using F = Gufunc<KernelFloat, LanesFloat>;
+    using D = Gufunc<KernelDouble, LanesDouble>;
     static_assert(F::nin == D::nin && F::nout == D::nout, "one kernel, two dtypes");
     static_assert(std::is_same_v<typename F::Scalar, float> && std::is_same_v<typename D::Scalar, double>);
     static_assert(std::is_same_v<typename F::ParameterType, typename D::ParameterType>);
@@ -58,10 +58,11 @@ constexpr GufuncSpec make_row(const char* name, const char* doc, const void* par
     return spec;
 }
 
-template <auto KernelFloat, auto KernelDouble> constexpr GufuncSpec make_spec(const char* name, const char* doc)
+template <auto KernelFloat, auto KernelDouble, auto LanesFloat = nullptr, auto LanesDouble = nullptr>
+constexpr GufuncSpec make_spec(const char* name, const char* doc)
 {
     static_assert(!Gufunc<KernelDouble>::has_parameters, "this kernel takes Parameters: use QIO_GUFUNC_WITH");
-    return make_row<KernelFloat, KernelDouble>(name, doc, nullptr);
+    return make_row<KernelFloat, KernelDouble, LanesFloat, LanesDouble>(name, doc, nullptr);
 }
 
 template <auto KernelFloat, auto KernelDouble>
@@ -74,6 +75,17 @@ constexpr GufuncSpec make_spec(const char* name, const char* doc,
 
 // A table row for kernel template K, instantiated for float and double, named K.
 #define QIO_GUFUNC(K, doc) ::qio::make_spec<&::qio::K<float>, &::qio::K<double>>(#K, doc)
+// The same for a kernel written in the lane model whose helpers all have lane
+// versions (kernels/lanes.hpp): also instantiated for lanes of float and of
+// double, which the loops over packed items run on blocks in the safe range.
+#if QIO_HAS_LANES
+#define QIO_LANES_OF(K, T) &::qio::K<::qio::Lanes<T, ::qio::lane_width<T>>>
+#else
+#define QIO_LANES_OF(K, T) nullptr
+#endif
+#define QIO_GUFUNC_LANES(K, doc)                                                                             \
+    ::qio::make_spec<&::qio::K<float>, &::qio::K<double>, QIO_LANES_OF(K, float), QIO_LANES_OF(K, double)>( \
+        #K, doc)
 // A row named `name` for kernel template K with the per-gufunc Parameters `parameters`.
 // A kernel of a namespace inside qio, registered as space_K: qio::dual::mul as dual_mul.
 #define QIO_GUFUNC_OF(space, K, doc) \

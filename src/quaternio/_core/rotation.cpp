@@ -6,8 +6,13 @@
 
 namespace qio {
 
+// One rotation applied to many vectors: its matrix once, then a matrix product
+// per vector.
+template <> struct Staged<&rotate<float>> : StagedAs<&rotation_block<float>, &apply_rotation<float>> {};
+template <> struct Staged<&rotate<double>> : StagedAs<&rotation_block<double>, &apply_rotation<double>> {};
+
 static GufuncSpec rows[] = {
-    QIO_GUFUNC(rotate, "rotate(q, v): q v q^-1. See quaternio.rotate."),
+    QIO_GUFUNC_LANES(rotate, "rotate(q, v): q v q^-1. See quaternio.rotate."),
     QIO_GUFUNC(rodrigues, "rodrigues(v, axis, angle): Rodrigues' rotation formula. See quaternio.rodrigues."),
     QIO_GUFUNC(slerp, "slerp(p, q, t): spherical linear interpolation on the shorter arc. See quaternio.slerp."),
     QIO_GUFUNC(from_two_vectors, "from_two_vectors(a, b): the shortest arc from a to b. See quaternio.from_two_vectors."),

@@ -30,7 +30,7 @@ template <class T> inline void norm(const Quat<T>& q, T& r)
 {
     Rescaling<T> scaling;
     const Quat<T> s = rescaled(q, scaling);
-    r = std::sqrt(sum_of_squares(s)) * scaling.undo;
+    r = sqrt(sum_of_squares(s)) * scaling.undo;
 }
 
 // q / ||q||, as q * (1 / ||q||): one division instead of four (the divider is
@@ -39,7 +39,7 @@ template <class T> inline void norm(const Quat<T>& q, T& r)
 template <class T> inline void normalize(const Quat<T>& q, Quat<T>& r)
 {
     Quat<T> s = q;
-    const T k = reciprocal_of_norm(std::sqrt(direction_norm2(s)));
+    const T k = reciprocal_of_norm(sqrt(direction_norm2(s)));
     r = {s.w * k, s.x * k, s.y * k, s.z * k};
 }
 

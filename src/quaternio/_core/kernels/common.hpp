@@ -106,6 +106,11 @@ inline void report(bool when, Condition condition) { reported_conditions |= when
 
 // ---------------------------------------------------------------- helpers
 
+// The square root, called unqualified by the kernels so that a lane type
+// finds its own (lanes.hpp) where T is one.
+inline float sqrt(float x) { return std::sqrt(x); }
+inline double sqrt(double x) { return std::sqrt(x); }
+
 template <class T> inline T dot(const Vec3<T>& a, const Vec3<T>& b)
 {
     return a.x * b.x + a.y * b.y + a.z * b.z;
@@ -265,7 +270,7 @@ template <class T> inline T direction_norm2(Quat<T>& q)
 template <class T> inline T direction_length(Vec3<T>& v, Rescaling<T>& r)
 {
     v = rescaled(v, r);
-    return std::sqrt(dot(v, v));
+    return sqrt(dot(v, v));
 }
 
 // ---------------------------------------------------------------- vectors, accurately

@@ -134,7 +134,7 @@ template <class T> inline Quat<T> shepperd(const Mat3<T>& a, T one)
     const Quat<T> candidates[4] = {{t0, a0, a1, a2}, {a0, t1, s0, s1}, {a1, s0, t2, s2}, {a2, s1, s2, t3}};
     const Quat<T> q = choose(select(use_trace, 0, select(use_x, 1, select(use_y, 2, 3))), candidates);
     Quat<T> unit = q;
-    const T len = std::sqrt(direction_norm2(unit));
+    const T len = sqrt(direction_norm2(unit));
     // An infinite candidate (from infinite input) has no direction: NaN in
     // every component, w included (1 / inf = 0 would make w zero).
     const T k = select(is_finite(len), std::copysign(reciprocal_of_norm(len), unit.w),
@@ -220,8 +220,8 @@ template <class T> QIO_RARE_PATH Quat<T> nearest_rotation(const Mat3<T>& a)
     }
     constexpr T converged = power_of_two<T>(-(std::numeric_limits<T>::digits / 2));  // ~sqrt(eps)
     for (int step = 0; step < 16; ++step) {
-        const T kx = T(1) / std::sqrt(dot(x[0], x[0]) + dot(x[1], x[1]) + dot(x[2], x[2]));
-        const T kc = T(1) / std::sqrt(dot(c[0], c[0]) + dot(c[1], c[1]) + dot(c[2], c[2]));
+        const T kx = T(1) / sqrt(dot(x[0], x[0]) + dot(x[1], x[1]) + dot(x[2], x[2]));
+        const T kc = T(1) / sqrt(dot(c[0], c[0]) + dot(c[1], c[1]) + dot(c[2], c[2]));
         T delta2 = T(0);
         for (int i = 0; i < 3; ++i) {
             const Vec3<T> p = scale(x[i], kx), q = scale(c[i], kc);
@@ -233,7 +233,7 @@ template <class T> QIO_RARE_PATH Quat<T> nearest_rotation(const Mat3<T>& a)
         c[0] = cross(x[1], x[2]), c[1] = cross(x[2], x[0]), c[2] = cross(x[0], x[1]);
     }
     const Mat3<T> u = {{{x[0].x, x[0].y, x[0].z}, {x[1].x, x[1].y, x[1].z}, {x[2].x, x[2].y, x[2].z}}};
-    const T one = std::sqrt((dot(x[0], x[0]) + dot(x[1], x[1]) + dot(x[2], x[2])) / T(3));
+    const T one = sqrt((dot(x[0], x[0]) + dot(x[1], x[1]) + dot(x[2], x[2])) / T(3));
     return shepperd(u, one);
 }
 
@@ -339,7 +339,7 @@ template <class T> inline void to_mrp(const Quat<T>& q, Vec3<T>& r)
 {
     Quat<T> s;
     canonical(q, s);
-    const T den = std::sqrt(direction_norm2(s)) + s.w;
+    const T den = sqrt(direction_norm2(s)) + s.w;
     const bool infinite = !is_finite(den) && !is_nan(den);
     const T k = reciprocal_of_norm(select(infinite, T(0), den));  // 0/0 for zero or infinite q
     r = {s.x * k, s.y * k, s.z * k};

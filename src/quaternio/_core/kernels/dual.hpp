@@ -117,7 +117,7 @@ template <class T> inline void normalize(const DualQuat<T>& dq, DualQuat<T>& r)
 {
     Rescaling<T> scaling;
     const Quat<T> s = rescaled(dq.real, scaling);
-    const T k = reciprocal_of_norm(std::sqrt(sum_of_squares(s)));
+    const T k = reciprocal_of_norm(sqrt(sum_of_squares(s)));
     const Quat<T> unit = scaled(s, k);
     const Quat<T> d = scaled(scaled(dq.dual, k), scaling.factor);
     r = {unit, add(d, scaled(unit, -dot4(unit, d)))};

@@ -66,11 +66,11 @@ template <class T> inline Decomposition<T> jacobi(Mat4<T> a)
             for (int q = p + 1; q < 4; ++q) {
                 const T apq = a.m[p][q];
                 const T d = a.m[q][q] - a.m[p][p];
-                const T root = std::sqrt(d * d + T(4) * apq * apq);
+                const T root = sqrt(d * d + T(4) * apq * apq);
                 const T denominator = std::fabs(d) + root;
                 const T numerator = T(2) * select(std::signbit(d), -apq, apq);
                 const T t = numerator / select(is_zero(denominator), T(1), denominator);
-                const T c = T(1) / std::sqrt(T(1) + t * t), s = t * c;
+                const T c = T(1) / sqrt(T(1) + t * t), s = t * c;
                 const T app = a.m[p][p], aqq = a.m[q][q];
                 for (int k = 0; k < 4; ++k) {
                     const T akp = a.m[k][p], akq = a.m[k][q];
@@ -344,7 +344,7 @@ inline Alignment<Wide> align(const Rows<Vec3<T>>& a, const Rows<Vec3<T>>& b, con
         ssd += wi * dot(d, d);
     }
     const Wide undo_w = Wide(1) / fw, undo_v = Wide(1) / fv;  // powers of two
-    r.rssd = std::sqrt(ssd) * std::sqrt(undo_w) * undo_v;
+    r.rssd = sqrt(ssd) * sqrt(undo_w) * undo_v;
     const bool nothing = !fixed && is_zero(bm.m[0][0]) && is_zero(bm.m[0][1]) && is_zero(bm.m[0][2]) &&
                          is_zero(bm.m[1][0]) && is_zero(bm.m[1][1]) && is_zero(bm.m[1][2]) &&
                          is_zero(bm.m[2][0]) && is_zero(bm.m[2][1]) && is_zero(bm.m[2][2]);

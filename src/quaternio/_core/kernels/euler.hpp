@@ -107,12 +107,12 @@ template <class T> inline DavenportFrame<T> davenport_frame(const Mat3<T>& axes,
     // the triple product it counts as 0.
     const bool flip = order_key(sin_l) < 0 && magnitude(sin_l) > magnitude(T(8) * std::numeric_limits<T>::epsilon());
     sin_l = std::fabs(sin_l);
-    const T r = std::sqrt(cos_l * cos_l + sin_l * sin_l);  // 1 but for the axes' rounding
+    const T r = sqrt(cos_l * cos_l + sin_l * sin_l);  // 1 but for the axes' rounding
     cos_l = cos_l / r, sin_l = sin_l / r;
     // cos(l/2) = sqrt((1 + cos l)/2), sin(l/2) = sin l / (2 cos(l/2)) for cos l >= 0;
     // the mirror image for cos l < 0, where 1 + cos l would cancel.
     const bool obtuse = order_key(cos_l) < 0;
-    const T big = std::sqrt((T(1) + std::fabs(cos_l)) / T(2));
+    const T big = sqrt((T(1) + std::fabs(cos_l)) / T(2));
     const T small = sin_l / (T(2) * big);
     return {n1, select(flip, scale(n[1], T(-1)), n[1]), select(flip, scale(nc, T(-1)), nc),
             select(obtuse, small, big), select(obtuse, big, small), flip, valid};
@@ -170,7 +170,7 @@ template <class T> inline void to_davenport(const Order& order, const Quat<T>& q
     const T a = t.w, b = dot(tv, f.n1), c = dot(tv, f.n2), d = dot(tv, f.nc);
 
     const T half_sum = std::atan2(b, a), half_diff = std::atan2(d, c);
-    const T h1 = std::sqrt(a * a + b * b), h2 = std::sqrt(c * c + d * d);
+    const T h1 = sqrt(a * a + b * b), h2 = sqrt(c * c + d * d);
     // tan(lock / 2): middle = 2 atan2(h2, h1) is within the lock of 0 or pi.
     const T k = lock_tolerance<T> / T(2);
     const bool near_zero = order_key(h2) <= order_key(k * h1);

@@ -109,7 +109,7 @@ template <class T> inline Coefficients<T> coefficients(const Vec3<T>& r)
     const bool small = magnitude(s) < magnitude(T(1));
     // Both sides are computed: the closed forms get θ = 1 where the series is used.
     const T ss = select(small, T(1), s);
-    const T theta = std::sqrt(ss);
+    const T theta = sqrt(ss);
     T sh, ch;
     sin_cos(theta / T(2), sh, ch);
     const T sin_theta = T(2) * sh * ch;

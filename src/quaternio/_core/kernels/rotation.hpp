@@ -12,18 +12,26 @@
 namespace qio {
 
 
-// q v q^-1 for any non-zero q. With q normalized to (w, u) and t = u x v, the
-// sandwich product expands to v' = v + 2 (w t + u x t), which is 15
-// multiplications instead of two Hamilton products, and equals R(q / ||q||) v.
-// Normalizing first (rather than dividing by ||q||^2 at the end) keeps every
-// intermediate the size of v, so no q of any magnitude over- or underflows.
+// R v, for the rotation matrix R of rotation_block: the second stage of rotate.
+template <class T> inline void apply_rotation(const Mat3<T>& r, const Vec3<T>& v, Vec3<T>& out)
+{
+    const auto& m = r.m;
+    out = {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z, m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
+           m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
+}
+
+// q v q^-1 for any non-zero q, as R(q) v with R(q) the rotation matrix of
+// q / ||q|| (the lecture's H, rotation_block in conversions.hpp): the sandwich
+// product expanded. Each entry of R is a sum of squares or products of q's
+// components over ||q||^2, accurate to a few roundings of 1, and each result
+// component one dot product with v; the shorter form v + 2 (w t + u x t)
+// (t = u x v) takes 15 multiplications instead of 27 but rounds twice as often
+// on the way and is up to 4 times less accurate. q is rescaled (exactly) before
+// it is squared, so no q of any magnitude over- or underflows. Where one q
+// rotates many vectors, R(q) is computed once (the staged form in rotation.cpp).
 template <class T> inline void rotate(const Quat<T>& q, const Vec3<T>& v, Vec3<T>& r)
 {
-    Quat<T> unit;
-    normalize(q, unit);
-    const Vec3<T> u = vector_part(unit);
-    const Vec3<T> t = cross(u, v);
-    r = add(v, scale(add(scale(t, unit.w), cross(u, t)), T(2)));
+    apply_rotation(rotation_block(q), v, r);
 }
 
 // Rodrigues' formula, straight from the vectors (no quaternion):
@@ -56,7 +64,7 @@ template <class T> inline void slerp(const Quat<T>& p, const Quat<T>& q, const T
     if (std::signbit(a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z)) b = {-b.w, -b.x, -b.y, -b.z};
     const Quat<T> d = {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
     const Quat<T> s = {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
-    const T omega = T(2) * std::atan2(std::sqrt(sum_of_squares(d)), std::sqrt(sum_of_squares(s)));
+    const T omega = T(2) * std::atan2(sqrt(sum_of_squares(d)), sqrt(sum_of_squares(s)));
     const T sin_omega = std::sin(omega);
     T ka = T(1) - t, kb = t;
     if (!is_zero(sin_omega)) {
@@ -104,7 +112,7 @@ template <class T> inline void from_two_vectors(const Vec3<T>& a, const Vec3<T>&
     Rescaling<T> scaling_n;
     const Vec3<T> u = to_unit_binade(a), v = to_unit_binade(b);
     const T uu = dot(u, u), vv = dot(v, v);  // in [1, 12) unless a vector is zero or not finite
-    const T lengths = std::sqrt(uu * vv);    // |u||v|
+    const T lengths = sqrt(uu * vv);    // |u||v|
     const T c = dot(u, v);
     Vec3<T> n = accurate_cross(u, v);
     const T s_scaled = direction_length(n, scaling_n);  // n is rescaled too
@@ -115,7 +123,7 @@ template <class T> inline void from_two_vectors(const Vec3<T>& a, const Vec3<T>&
     // Divided, not multiplied by a reciprocal: for collinear vectors one of x, y
     // is 0 and the other its own length, so the identity and the half-turn come
     // out exact. x = y = 0 only for a zero vector: 0/0, NaN with the invalid flag.
-    const T length = std::sqrt(x * x + y * y) * one_or_invalid<T>(is_infinite(uu) || is_infinite(vv));
+    const T length = sqrt(x * x + y * y) * one_or_invalid<T>(is_infinite(uu) || is_infinite(vv));
     const bool collinear = is_zero(s_scaled);
     const Vec3<T> axis = select(collinear, perpendicular(u), scale(n, T(1) / select(collinear, T(1), s_scaled)));
     const T cw = x / length, sw = y / length;
