@@ -69,6 +69,14 @@ def _cpu_model() -> str:
     return platform.processor() or "unknown CPU"
 
 
+def _dispatch(config: dict[str, Any]) -> str:
+    """The CPU target in use, of those compiled and those the CPU runs."""
+    return (
+        f"{config['target in use']} build (compiled: {', '.join(config['compiled targets'])}; "
+        f"this CPU runs: {', '.join(config['targets this CPU runs'])})"
+    )
+
+
 def header_lines(libraries: Sequence[Peer]) -> list[str]:
     """Date, machine, versions and native thread pools."""
     usable = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
@@ -88,6 +96,9 @@ def header_lines(libraries: Sequence[Peer]) -> list[str]:
         f"{os.cpu_count()} logical CPUs, {usable} usable by this process",
         f"Python {platform.python_version()} ({platform.python_implementation()}), "
         f"NumPy {np.__version__}, quaternio {qn.__version__}",
+        "quaternio's core: the "
+        + _dispatch(qn.show_config(mode="dicts")["CPU dispatch"])
+        + " (QUATERNIO_CPU_TARGET picks another)",
         "peers: " + ", ".join(version(p.distribution, p.module) for p in external),
         "also: " + ", ".join(version(name, module) for name, module in others),
     ]

@@ -82,6 +82,7 @@ FAMILIES = {
     "quaternio._kinematics": ("Kinematics", "Angular velocity and its exact integration."),
     "quaternio._estimation": ("Estimation", "Means and the best alignment of two sets of vectors."),
     "quaternio._symmetry": ("Symmetry groups", "The finite rotation groups and reduction by them."),
+    "quaternio._config": ("Configuration", "How quaternio was built and which CPU target it runs."),
 }
 
 
