@@ -753,7 +753,7 @@ def _exact_chunk(task: tuple[str, str, Sequence[str], list[tuple[Any, ...]]]) ->
     op_name, dtype_name, variants, items = task
     op, dtype = BY_NAME[op_name], np.dtype(dtype_name)
     out = []
-    with _digits():
+    with _digits(), mpmath.workdps(DPS):  # the oracle's digits, and the variants' own
         for args in items:
             main = op.exact(*args)
             out.append(

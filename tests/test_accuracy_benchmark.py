@@ -95,7 +95,7 @@ def test_each_missed_target_has_its_worst_input(quick: subprocess.CompletedProce
     # Every miss has its line; a row without a target (float32, hostile) may have one
     # (beyond the hostile bound); a row that meets its target has none.
     assert {key for key, r in rows.items() if r[8] == "no"} <= set(named)
-    assert all(rows[key][8] in ("no", "—") for key in named)  # type: ignore[index]
+    assert all(rows[key][8] in ("no", "—") for key in named)
     for line in worst:
         assert " ULPs at (" in line
         assert "exact [" in line
