@@ -1,4 +1,4 @@
-"""The accuracy judge: every kernel's error in ULPs against mpmath, beside SciPy and numpy-quaternion.
+"""The accuracy judge: every kernel's ULPs against mpmath, beside SciPy and numpy-quaternion.
 
 Run from the repository root (``pip install ".[test,bench]"``: mpmath comes with the
 test extra, the peers with the bench extra; a peer that is not installed is skipped)::
@@ -67,21 +67,26 @@ range):
 * ``angle≈π``: half-turns less θ: quaternions with w = ±10^U(−9, −7) (≈5e-8); angles
   π ± 10^U(−9, −7), and π itself in a tenth;
 * ``angle≈2π``: quaternions −(≈1, ≈5e-9 û); angles 2π ± 10^U(−9, −7);
-* ``1e±150``: quaternions and vectors of norm 10^(±150 + U(−1, 1)); angles and
-  rotation vectors that small (never that large); matrices so scaled; for mul, both
-  factors so scaled (products from 1e-300 to 1e300);
-* ``1e±300``: as 1e±150 (mul: the other factor random);
+* ``1e±150``: quaternions and vectors of norm 10^(±150 + U(−1, 1)); angles,
+  rotation vectors and exp's vector part that small (never that large); matrices
+  so scaled;
+* ``1e±300``: as 1e±150;
 * ``subnormal``: half the items with every component subnormal, half with w ≈ ±1 (a
   vector or an axis ≈ 1) and the rest subnormal; angles subnormal; matrices of
   rotations by subnormal angles, or subnormal multiples of rotations;
 * ``mixed``: every component ±10^U(−300, 300) on its own (angles, rotation vectors
-  and exp's vector part ±10^U(−300, 0.5); matrices: rotations by 10^U(−300, −20)).
+  and exp's components ±10^U(−300, 0.5); matrices: rotations by 10^U(−300, −20)).
 
-For rotate and rodrigues the vector takes the kind's magnitude too; slerp's
+mul's second factor is of the kind too for the angle kinds and 1e±150 (products
+from 1e-300 to 1e300), random for the others.
+
+For rotate and rodrigues the vector takes the kind's magnitude too. slerp's
 endpoints take the kind (``angle≈0``: q a rotation by θ after p; ``angle≈2π``: q ≈
-−p; no ``angle≈π``, where the shorter arc is undetermined), "slerp_near" scales
-near-parallel endpoints by each magnitude kind; to_euler keeps away from gimbal lock
-as above. Kinds that mean nothing for an op give it random input of that kind's
+−p; ``angle≈π``: two such quaternions, not a half-turn apart, where the shorter
+arc would be undetermined). "slerp_near" takes p of the kind's magnitude and q a
+rotation by 10^U(−8, −2) after it, scaled by U(1/2, 2), or for the angle kinds by
+10^U(−12, −10) (angle≈2π: then negated). to_euler keeps away from gimbal lock as
+above. Kinds that mean nothing for an op give it random input of that kind's
 magnitude.
 
 Each item's reference costs milliseconds of mpmath (from_matrix's eigensolver the
