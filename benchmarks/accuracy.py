@@ -391,6 +391,7 @@ class Op:
     exact: Callable[..., Any]  # the oracle on one item: a list of parts (lists of mpf)
     peers: dict[str, PeerCall] = field(default_factory=dict)
     angles: bool = False  # ULPs of π, modulo 2π
+    half_turn_sign_free: bool = False  # a result with w = 0 is measured up to sign
 
 
 def _unit_axis(axis: Array) -> Array:
@@ -586,6 +587,7 @@ def _ops() -> list[Op]:
                     "unit",
                 ),
             ),
+            half_turn_sign_free=True,
         ),
         Op(
             "from_axis_angle",
@@ -828,12 +830,12 @@ def _period(dtype: np.dtype[Any]) -> tuple[float, float]:
 
 
 def errors(
-    got: Parts, exact: Exact, dtype: np.dtype[Any], *, signless: bool, angles: bool
+    got: Parts, exact: Exact, dtype: np.dtype[Any], *, signless: bool | Array, angles: bool
 ) -> Array:
     """Per item, the error in ULPs (inf where a result is not finite, nan where nan)."""
     got = tuple(np.array(g, dtype=np.float64) for g in got)
-    if signless:  # a rotation's quaternion: the peer's sign
-        flip = np.sum(got[0] * exact.hi[0], axis=-1) < 0
+    if np.any(signless):  # a rotation's quaternion: the library's sign
+        flip = signless & (np.sum(got[0] * exact.hi[0], axis=-1) < 0)
         got[0][flip] *= -1
     worst = np.zeros(len(got[0]))
     with np.errstate(all="ignore"):
@@ -1021,7 +1023,11 @@ def _finish_row(
     kept = tuple(a[ok] for a in args)
     with np.errstate(all="ignore"):
         ours_got = op.ours(*kept)
-    ours_e = errors(ours_got, exact["same"], dtype, signless=False, angles=op.angles)
+    # The quaternion of a half-turn (w = 0 exactly) has no preferred sign: w ≥ 0 holds
+    # for q and −q, so there the sign is quaternio's.
+    x = exact["same"]
+    half_turn = op.half_turn_sign_free & (x.hi[0][:, 0] == 0) & (x.lo[0][:, 0] == 0)
+    ours_e = errors(ours_got, x, dtype, signless=half_turn, angles=op.angles)
     ours = cell(ours_e)
     peers: dict[str, Cell | None] = {}
     for name in PEER_NAMES:
