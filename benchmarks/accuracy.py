@@ -18,7 +18,9 @@ each part is counted so and the item's error is the larger: ``to_axis_angle`` (t
 axis, and the angle alone, so a tiny angle keeps its relative accuracy). Euler angles
 (``to_euler``) are counted in ULPs of π (an absolute error: a small angle is a
 difference of larger ones), the difference taken modulo 2π (π and −π are one angle).
-An item whose exact result overflows the dtype is left out (and counted).
+An item whose exact result overflows the dtype is left out (and counted). A
+quaternion from a matrix is measured up to sign where its exact w is within an ULP
+of 0 (a half-turn, where w ≥ 0 holds for q and −q and rounding decides).
 
 **The rows.** For each op, dtype (float64, float32) and set: quaternio's largest and
 median error over the items, SciPy's and numpy-quaternion's largest on the same
@@ -391,7 +393,7 @@ class Op:
     exact: Callable[..., Any]  # the oracle on one item: a list of parts (lists of mpf)
     peers: dict[str, PeerCall] = field(default_factory=dict)
     angles: bool = False  # ULPs of π, modulo 2π
-    half_turn_sign_free: bool = False  # a result with w = 0 is measured up to sign
+    half_turn_sign_free: bool = False  # a result with |w| ≤ 1 ULP is measured up to sign
 
 
 def _unit_axis(axis: Array) -> Array:
@@ -1023,10 +1025,11 @@ def _finish_row(
     kept = tuple(a[ok] for a in args)
     with np.errstate(all="ignore"):
         ours_got = op.ours(*kept)
-    # The quaternion of a half-turn (w = 0 exactly) has no preferred sign: w ≥ 0 holds
-    # for q and −q, so there the sign is quaternio's.
+    # The quaternion of a half-turn (w = 0) has no preferred sign: w ≥ 0 holds for q and
+    # −q; within an ULP of it (of the largest component) rounding decides the sign. There
+    # the sign is quaternio's.
     x = exact["same"]
-    half_turn = op.half_turn_sign_free & (x.hi[0][:, 0] == 0) & (x.lo[0][:, 0] == 0)
+    half_turn = op.half_turn_sign_free & (np.abs(x.hi[0][:, 0] + x.lo[0][:, 0]) <= 1)
     ours_e = errors(ours_got, x, dtype, signless=half_turn, angles=op.angles)
     ours = cell(ours_e)
     peers: dict[str, Cell | None] = {}

@@ -202,8 +202,8 @@ def test_nan_and_inf_are_failures(accuracy: ModuleType) -> None:
 
 
 def test_half_turns_are_measured_up_to_sign(accuracy: ModuleType) -> None:
-    # Exact half-turns (w = 0): q and −q both have w ≥ 0, so from_matrix's sign is free
-    # there, and only there.
+    # Half-turns (w within an ULP of 0): q and −q both have w ≥ 0 (to rounding), so
+    # from_matrix's sign is free there, and only there.
     op = accuracy.BY_NAME["from_matrix"]
     assert op.half_turn_sign_free
     half_turns = np.array([np.diag([1.0, -1.0, -1.0]), np.diag([-1.0, -1.0, 1.0])])
@@ -212,7 +212,7 @@ def test_half_turns_are_measured_up_to_sign(accuracy: ModuleType) -> None:
     exact = accuracy.exact_results(None, op, np.dtype(np.float64), ["same"], (m,))
     got = -np.array([oracle.rounded(oracle.from_matrix(item), np.float64) for item in m])
     x = exact["same"]
-    free = (x.hi[0][:, 0] == 0) & (x.lo[0][:, 0] == 0)
+    free = np.abs(x.hi[0][:, 0] + x.lo[0][:, 0]) <= 1
     assert free.tolist() == [True, True, False]
     e = accuracy.errors((got,), x, np.dtype(np.float64), signless=free, angles=False)
     assert e[:2].tolist() == [0, 0]
