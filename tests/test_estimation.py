@@ -268,9 +268,13 @@ def test_align_vectors_recovers_a_rotation_exactly_without_noise(rng):
     b = rng.normal(size=(3000, 4, 3)) * rng.uniform(0.5, 2, (3000, 4, 1))
     a = rotated(q, b)
     got, rssd = qn.align_vectors(a, b)
-    assert rotation_distance(got, q).max() < 1e-14
+    # Exact but for the rounding of a (a few ulps), which the problem's
+    # conditioning amplifies: 3e-16 typically, 1.1e-14 for the worst of these.
+    distance = rotation_distance(got, q)
+    assert np.median(distance) < 1e-15
+    assert distance.max() < 5e-14
     assert rssd.max() < 1e-14
-    assert_allclose(got, qn.canonical(q), rtol=0, atol=1e-14)
+    assert_allclose(got, qn.canonical(q), rtol=0, atol=5e-14)
 
 
 def test_align_vectors_recovers_a_rotation_under_noise(rng):

@@ -66,7 +66,7 @@ def show_config(mode: Literal["stdout", "dicts"] = "stdout") -> dict[str, Any] |
 
     Examples
     --------
-    >>> config = qn.show_config(mode="dicts")
+    >>> config = show_config(mode="dicts")
     >>> config["CPU dispatch"]["target in use"] in config["CPU dispatch"]["compiled targets"]
     True
     """
