@@ -569,18 +569,20 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
         constexpr int N = int(sizeof(V) / sizeof(Scalar));
         static_assert(sizeof(L) == W * sizeof(V), "a lane value is W values, component by component");
         const auto* items = reinterpret_cast<const Scalar*>(p);
-        LaneVector<W> parts[N];
+        L lanes;
         if constexpr (N == 4 && W == 4) {
             const LaneVector<W> a[4] = {load_vector<W>(items), load_vector<W>(items + W), load_vector<W>(items + 2 * W),
                                         load_vector<W>(items + 3 * W)};
+            LaneVector<W> parts[4];
             transpose4(a, parts);
+            std::memcpy(&lanes, parts, sizeof lanes);
         }
         else {
+            Scalar soa[N * W];
             for (int c = 0; c < N; ++c)
-                for (int i = 0; i < W; ++i) parts[c][i] = items[i * N + c];
+                for (int i = 0; i < W; ++i) soa[c * W + i] = items[i * N + c];
+            std::memcpy(&lanes, soa, sizeof lanes);
         }
-        L lanes;
-        std::memcpy(&lanes, parts, sizeof lanes);
         return lanes;
     }
     template <int W, class V> static void store_lanes(char* p, const typename LaneOf<V, W>::type& lanes)
@@ -624,8 +626,10 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
         r[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
         r[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 #else
+        Scalar t[16];
         for (int c = 0; c < 4; ++c)
-            for (int i = 0; i < 4; ++i) r[c][i] = a[i][c];
+            for (int i = 0; i < 4; ++i) t[c * 4 + i] = a[i][c];
+        std::memcpy(r, t, sizeof t);
 #endif
     }
     // One value in every lane.

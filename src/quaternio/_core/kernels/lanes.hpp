@@ -15,11 +15,12 @@
 // scalar kernel's result bit for bit, its flags included. The one difference
 // is the rescaling: a lane kernel never rescales (rescaled() below leaves the
 // values as they are), and the loop runs it only on blocks where the scalar
-// kernel would not rescale either: every component of every input in the
-// safe range [2^(emin/2), 2^(emax/2 - 2)) or zero (in_safe_range). The scalar
-// kernel multiplies by the factor 1 there, which is exact. Every other block
-// (huge, tiny, subnormal, infinite or NaN components anywhere in it) goes
-// through the scalar kernel item by item.
+// kernel would not rescale either: for every item, each input's largest
+// magnitude zero or in the safe range [2^(emin/2), 2^(emax/2 - 2))
+// (in_safe_range). The scalar kernel multiplies by the factor 1 there, which
+// is exact. Every other block (an item with a huge or tiny largest component,
+// or an infinite or NaN one, anywhere in it) goes through the scalar kernel
+// item by item.
 //
 // Only kernels whose helpers all have lane versions here compile for lanes;
 // their table rows say so (QIO_GUFUNC_LANES in registry.hpp), and they may
@@ -32,7 +33,7 @@
 
 // Lanes are compiled for the AVX2 and AVX-512 targets: the baseline's SSE2 has
 // no 64-bit integer compares, which the range check needs, and with two
-// doubles a vector the blocks gain nothing over one item at a time.
+// doubles a vector the blocks measured slower than one item at a time.
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__AVX2__)
 #define QIO_HAS_LANES 1
 #else
@@ -123,7 +124,7 @@ template <class T, int W> inline Vec3<Lanes<T, W>> select(LaneMask<T, W> mask, c
 template <class T, int W> inline LaneMask<T, W> is_zero(Lanes<T, W> x) { return {x.v == T(0)}; }
 
 // No rescaling in lanes: the loop runs a lane kernel only on blocks whose
-// components all lie in the range where the scalar kernel's factor is 1.
+// items' largest magnitudes lie where the scalar kernel's factor is 1.
 template <class T, int W> inline Quat<Lanes<T, W>> rescaled(const Quat<Lanes<T, W>>& q, Rescaling<Lanes<T, W>>& r)
 {
     r = {Lanes<T, W>(T(1)), Lanes<T, W>(T(1))};
