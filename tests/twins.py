@@ -147,12 +147,9 @@ def inv(q: Array) -> Array:
 
 
 def rotate(q: Array, v: Array) -> Array:
-    """v + 2 (w t + u × t), t = u × v, for the unit quaternion (w, u) of q: q v q⁻¹ expanded."""
-    w, *u = _parts(normalize(q))
+    """R(q) v, the lecture's matrix of q (over ‖q‖²) times v: q v q⁻¹ expanded."""
     v_ = _parts(v)
-    t = _cross(u, v_)
-    ut = _cross(u, t)
-    return _stack([vi + (ti * w + uti) * 2 for vi, ti, uti in zip(v_, t, ut, strict=True)])
+    return _stack([row[0] * v_[0] + row[1] * v_[1] + row[2] * v_[2] for row in _rotation_rows(q)])
 
 
 def rodrigues(v: Array, axis: Array, angle: Array, degrees: bool = False) -> Array:
