@@ -441,6 +441,9 @@ def test_exp_log_power_against_the_oracle_at_extremes():
         [1e-300, -3e-300, 2e-300, 1e-300],
         [-1e308, 1e308, 1e308, 1e308],
         [-1.0, 1e-200, 0.0, 0.0],  # near the negative real axis
+        # w huge, the vector part far smaller still: measured on its own scale,
+        # not rescaled with w to subnormals that lose its direction.
+        [-3.80934504210764e271, 2.2905708428237725e-47, -8.708003146453478e-180, -2.29e-50],
     ]
     with np.errstate(all="raise", under="ignore"):  # tiny squares underflow harmlessly
         for q in cases:

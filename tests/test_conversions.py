@@ -160,6 +160,24 @@ def test_to_axis_angle_at_extreme_magnitudes(q, axis, angle):
     assert float(got_angle) == pytest.approx(angle, rel=4 * EPS)
 
 
+@pytest.mark.parametrize(
+    "q",
+    [
+        np.array([-4.941119063599138e260, 3.412508901117532e-256, -4.2539937265941585e-245, -5.73e-100]),
+        np.array([4.3042223e31, -5.809881e-09, 1.4289785e-10, 4.926813e-10], dtype=np.float32),
+        np.array([1e300, 0, 3e-300, 4e-300]),  # the angle underflows to 0: the axis stays
+    ],
+)
+def test_to_axis_angle_keeps_a_vector_part_far_smaller_than_w(q):
+    # Rescaled together with w, such a vector part would turn subnormal or zero
+    # and lose its direction; it is measured on its own scale.
+    with np.errstate(over="raise", invalid="raise", divide="raise"):
+        axis, angle = qn.to_axis_angle(q)
+    exact_axis, exact_angle = oracle.to_axis_angle(q)
+    assert oracle.ulp_error(axis, exact_axis, q.dtype, each=True) <= 3.5
+    assert oracle.ulp_error(angle, [exact_angle], q.dtype, each=True) <= 3.5
+
+
 def test_to_axis_angle_in_degrees():
     _, angle = qn.to_axis_angle(qn.from_axis_angle([1, 1, 0], 135, degrees=True), degrees=True)
     assert angle == pytest.approx(135, abs=1e-12)

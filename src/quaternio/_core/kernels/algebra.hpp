@@ -98,10 +98,12 @@ template <class T> inline Polar<T> polar(const Quat<T>& q)
     Polar<T> p;
     p.s = rescaled(q, p.scaling);
     p.norm2 = sum_of_squares(p.s);
-    Vec3<T> u = vector_part(p.s);
+    // u from q itself, not from s: where w is much larger, u's components in s
+    // could have become subnormal and lost their digits (and so n its direction).
+    Vec3<T> u = vector_part(q);
     Rescaling<T> scaling_u;
-    const T n = direction_length(u, scaling_u);  // of u rescaled again
-    p.angle = std::atan2(n * scaling_u.undo, p.s.w);
+    const T n = direction_length(u, scaling_u);
+    p.angle = std::atan2(n * relative_scale(scaling_u, p.scaling), p.s.w);
     const bool no_vector = is_zero(n);
     const bool infinite = !is_finite(n) && !is_nan(n);
     // 1 / n where u has a direction; 0/0 = NaN (invalid) where it is infinite.

@@ -255,6 +255,16 @@ template <class T> inline Vec3<T> rescaled(const Vec3<T>& v, Rescaling<T>& r)
     return scale(v, r.factor);
 }
 
+// The factor that takes a length measured in `inner`'s scale (a part of a
+// vector rescaled on its own) to `outer`'s (the whole vector's): undo of the one
+// times factor of the other, both powers of two. Where the part is so much
+// smaller than the whole that this underflows to 0 or a subnormal power of two,
+// the part's length in the whole's scale is below the smallest float anyway.
+template <class T> inline T relative_scale(const Rescaling<T>& inner, const Rescaling<T>& outer)
+{
+    return inner.undo * outer.factor;
+}
+
 // ||q||^2 of q or of a power-of-two rescaled copy, which then replaces q. Every
 // kernel that needs only the direction q / ||q|| (normalize, rotate, to_matrix,
 // ...) uses this: rescaling does not change the direction.

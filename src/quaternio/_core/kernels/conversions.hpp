@@ -26,8 +26,8 @@ template <class T> inline void to_axis_angle(const Quat<T>& q, Vec3<T>& axis, T&
 {
     Rescaling<T> scaling, scaling_u;
     const Quat<T> s = rescaled(q, scaling);
-    Vec3<T> u = vector_part(s);
-    const T n = direction_length(u, scaling_u);  // of u rescaled again
+    Vec3<T> u = vector_part(q);  // from q, not s: see polar (algebra.hpp)
+    const T n = direction_length(u, scaling_u);
     if (!(is_finite(n) && is_finite(s.w)) || (is_zero(n) && is_zero(s.w))) {
         const T nan = (is_nan(n) || is_nan(s.w)) ? std::numeric_limits<T>::quiet_NaN() : undefined<T>();
         axis = {nan, nan, nan};
@@ -39,7 +39,7 @@ template <class T> inline void to_axis_angle(const Quat<T>& q, Vec3<T>& axis, T&
         angle = T(0);
         return;
     }
-    angle = T(2) * std::atan2(n * scaling_u.undo, std::fabs(s.w));
+    angle = T(2) * std::atan2(n * relative_scale(scaling_u, scaling), std::fabs(s.w));
     const T k = select(std::signbit(s.w), -n, n);
     axis = scale(u, T(1) / k);
 }
