@@ -296,6 +296,37 @@ template <class T> inline T difference_of_products(T a, T b, T c, T d)
     return std::fma(a, b, -cd) + error;
 }
 
+// ||v|| as an unevaluated sum hi + lo (hi the rounded length, lo the rest, to
+// within about 2^-100 of ||v||) of the power-of-two rescaled copy that
+// replaces v, as direction_length: v's own length is (hi + lo) * r.undo. Each
+// square is split exactly into its rounded value and error (a fused
+// multiply-add), the rounded squares summed with their errors recovered
+// (Knuth's two-sum), and the square root corrected by Newton's step
+// lo = (S - hi^2) / (2 hi), hi^2 again exact through fma. For kernels that
+// feed a length to a function of slope 1 (cos, sin): hi alone carries its
+// rounding, up to half an ULP, into every component of the result.
+template <class T> struct Length {
+    T hi, lo;
+};
+template <class T> inline T two_sum_error(T a, T b, T s)
+{
+    const T b_part = s - a;
+    return (a - (s - b_part)) + (b - b_part);
+}
+template <class T> inline Length<T> accurate_length(Vec3<T>& v, Rescaling<T>& r)
+{
+    v = rescaled(v, r);
+    const T xx = v.x * v.x, yy = v.y * v.y, zz = v.z * v.z;
+    const T errors = std::fma(v.x, v.x, -xx) + std::fma(v.y, v.y, -yy) + std::fma(v.z, v.z, -zz);
+    const T xy = xx + yy, sum = xy + zz;
+    const T rest = errors + two_sum_error(xx, yy, xy) + two_sum_error(xy, zz, sum);
+    const T hi = sqrt(sum);
+    // At ||v|| = 0 the step would be 0/0: 0/1 instead, so no flag is raised.
+    const bool zero = is_zero(hi);
+    const T lo = select(zero, T(0), std::fma(-hi, hi, sum) + rest) / select(zero, T(1), T(2) * hi);
+    return {hi, lo};
+}
+
 // a x b with every component accurate relative to itself: the cross product of
 // two nearly parallel vectors is a difference of nearly equal products, which
 // the plain formula (cross() in common.hpp) gets only to rounding of |a||b|.
