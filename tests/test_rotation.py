@@ -153,6 +153,24 @@ def test_rodrigues_with_zero_axis_and_nonzero_angle_is_nan():
         assert np.isnan(qn.rodrigues([1, 2, 3], [0, 0, 0], 0.5)).all()
 
 
+@pytest.mark.parametrize(
+    "axis",
+    [
+        [3e-300, -4e-300, 1e-300],
+        [5e-320, 0, -2e-320],  # subnormal
+        [1e300, 2e300, -2e300],
+        [1.7e308, -1.7e308, 1.7e308],  # ‖axis‖² and ‖axis‖ beyond DBL_MAX
+        [1, 1e-200, -1e-180],  # components far apart
+    ],
+)
+def test_rodrigues_takes_any_axis_length(axis):
+    # Only the axis's direction counts, however far its length is from 1.
+    v, angle = [0.3, -1.2, 2.0], 2.1
+    with np.errstate(over="raise", invalid="raise", divide="raise"):  # u_y u_z may underflow
+        got = qn.rodrigues(v, axis, angle)
+    assert oracle.ulp_error(got, oracle.rodrigues(v, axis, angle), np.float64) <= 4
+
+
 def test_rotate_by_zero_quaternion_is_nan_and_follows_errstate():
     with pytest.warns(RuntimeWarning):
         assert np.isnan(qn.rotate([0, 0, 0, 0], [1, 2, 3])).all()

@@ -137,9 +137,11 @@ def rodrigues(
     """Rotate ``v`` about ``axis`` by ``angle`` with Rodrigues' vector formula.
 
     ``v' = cos θ v + (1 − cos θ)(v·û)û + sin θ (û × v)`` with ``û = axis/‖axis‖``,
-    computed from the vectors directly, without a quaternion (``1 − cos θ`` is
-    evaluated as ``2 sin²(θ/2)``, which keeps its digits for small angles).
-    It agrees with ``rotate(from_axis_angle(axis, angle), v)``. A zero axis with
+    computed from the axis and angle directly, without a quaternion, as the
+    matrix ``R = cos θ I + sin θ [û]× + (1 − cos θ) û ûᵀ`` applied to ``v``
+    (``1 − cos θ`` is evaluated as ``2 sin²(θ/2)``, which keeps its digits for
+    small angles, and ``û ûᵀ`` as ``axis axisᵀ / ‖axis‖²``, so the axis is never
+    rounded to unit length). It agrees with ``rotate(from_axis_angle(axis, angle), v)``. A zero axis with
     a zero angle leaves ``v`` unchanged; with a non-zero angle it gives NaN and
     a ``RuntimeWarning``.
 

@@ -34,18 +34,36 @@ template <class T> inline void rotate(const Quat<T>& q, const Vec3<T>& v, Vec3<T
     apply_rotation(rotation_block(q), v, r);
 }
 
-// Rodrigues' formula, straight from the vectors (no quaternion):
-//   v' = cos(a) v + (1 - cos(a)) (v.u) u + sin(a) (u x v).
-// 1 - cos(a) is evaluated as 2 sin^2(a/2): the same number without the
-// cancellation that loses all its digits for small angles.
+// Rodrigues' formula, straight from the axis and angle (no quaternion):
+//   v' = cos(a) v + (1 - cos(a)) (v.u) u + sin(a) (u x v) = R v,
+//   R = cos(a) I + sin(a) [u]x + (1 - cos(a)) u u^T,
+// applied as the matrix R, whose entries are accurate to a few roundings of 1,
+// so each result component is one dot product with v: the vector form sums
+// three vectors as long as v whose roundings add up to twice as much. The axis
+// n is not normalized (each rounded component of u = n / ||n|| would carry its
+// rounding into five entries): u_i u_j (1 - cos a) is n_i n_j (1 - cos a) / ||n||^2
+// and u_i sin a is n_i sin a / ||n||, of a power-of-two rescaled copy of n.
+// sin a, cos a and 1 - cos a come from one sine and cosine of a/2, as 2 s c,
+// (c - s)(c + s) and 2 s^2: the last without the cancellation that loses all
+// the digits of 1 - cos a for small angles.
 template <class T> inline void rodrigues(const Vec3<T>& v, const Vec3<T>& axis, const T& angle, Vec3<T>& r)
 {
-    const Vec3<T> u = unit_axis(axis, angle);
-    T s, c;
-    sin_cos(angle, s, c);
-    const T h = std::sin(angle / T(2));
-    const T one_minus_c = T(2) * h * h;
-    r = add(add(scale(v, c), scale(u, one_minus_c * dot(v, u))), scale(cross(u, v), s));
+    Rescaling<T> scaling;
+    Vec3<T> n = rescaled(axis, scaling);
+    T n2 = dot(n, n), length = sqrt(n2);
+    if (!is_finite(length) || is_zero(length)) {  // no direction: unit_axis says what then
+        n = unit_axis(axis, angle);
+        n2 = length = T(1);
+    }
+    T sh, ch;
+    sin_cos(angle / T(2), sh, ch);
+    const T s = T(2) * sh * ch / length, c = (ch - sh) * (ch + sh), t = T(2) * sh * sh / n2;
+    const T xy = t * (n.x * n.y), xz = t * (n.x * n.z), yz = t * (n.y * n.z);
+    const T sx = s * n.x, sy = s * n.y, sz = s * n.z;
+    const Mat3<T> m = {{{c + t * (n.x * n.x), xy - sz, xz + sy},
+                        {xy + sz, c + t * (n.y * n.y), yz - sx},
+                        {xz - sy, yz + sx, c + t * (n.z * n.z)}}};
+    apply_rotation(m, v, r);
 }
 
 // Spherical linear interpolation between the rotations p and q:
