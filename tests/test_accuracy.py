@@ -33,11 +33,11 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     normalize                   2.56 /  2.81          2.54 /  2.50        3.5
     inv                         2.59 /  3.91          2.13 /  3.47        5
     rotate                      2.76 /  4.38          3.03 /  4.53        6
-    rodrigues                   6.64 / 11.43          5.84 / 10.95        14
+    rodrigues                   2.70 /  5.71          3.43 /  5.62        7.5
     slerp, t in [0, 1]          2.61 /  4.37          3.22 /  4.99        6
     slerp, extrapolating        5.37 /  7.32          6.38 /  5.50        9
     from_axis_angle             2.17 /  3.01          2.27 /  3.08        4
-    to_axis_angle               2.06 /  2.46          1.83 /  2.73        3.5
+    to_axis_angle               2.06 /  2.59          1.83 /  2.73        3.5
     from_rotvec                 2.19 /  2.69          1.88 /  2.44        3.5
     from_rotvec, vector part    2.02 /  2.28          1.61 /  2.45        3.5
     to_rotvec                   2.48 /  3.06          2.13 /  2.90        4
@@ -51,8 +51,8 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     to_euler (ULPs of π)        1.47 /  2.58*         1.34 /  1.66*       4
     to_euler proper             1.02 /  1.05*         1.02 /  1.26*       3.5
     to_davenport                2.30 /  3.12*         2.04 /  3.13*       4.5
-    exp                         2.85 /  5.01          2.66 /  4.56        6
-    exp, vector part            2.33 /  2.85          2.01 /  2.72        4
+    exp                         1.93 /  2.55          1.61 /  2.87        4
+    exp, vector part            2.33 /  2.85          2.01 /  2.63        4
     log                         1.94 /  2.87          1.93 /  2.81        3.5
     log, vector part            1.75 /  3.33          2.32 /  3.44        4
     power, |t| ≤ 1              1.95 /  4.46          2.50 /  4.09        6
@@ -459,9 +459,9 @@ CASES = [
         qn.rodrigues,
         oracle.rodrigues,
         False,
-        {F64: 14, F32: 14},
-        "as rotate: the rounded unit axis (|û|² = 1 + δ) enters quadratically, "
-        "plus sin θ and cos θ and three terms up to ‖v‖ each",
+        {F64: 7.5, F32: 7.5},
+        "the matrix cos θ I + sin θ [û]× + (1 − cos θ) û ûᵀ, each entry a few "
+        "roundings of 1 (sin θ/2 and cos θ/2, ‖axis‖²), times v: three terms up to ‖v‖",
     ),
     Case(
         "slerp",
@@ -703,9 +703,10 @@ CASES += [
         qn.exp,
         oracle.exp,
         False,
-        {F64: 6, F32: 6},
-        "e^w (correctly rounded or nearly) times cos a and sin(a)/a u for a = ‖u‖ "
-        "≤ π rounded by ~1.5 ULPs, which moves cos a and sin a by up to a ULPs of 1",
+        {F64: 4, F32: 4},
+        "e^w (correctly rounded or nearly) times cos a and sin(a)/a u, with a = ‖u‖ "
+        "as hi + lo and the first-order correction in lo (the rounding of a alone "
+        "would move cos a by up to a ULPs of 1)",
     ),
     Case(
         "exp vector part",
