@@ -1,6 +1,6 @@
 // Unit tests of the bit-level helpers of src/quaternio/_core/kernels/common.hpp:
 // classification and order read from the bits, the power-of-two rescaling, the
-// reciprocal of a norm, select. Built and run by tests/test_cpp_helpers.py;
+// reciprocal of a norm, select, the exact error of a square. Built and run by tests/test_cpp_helpers.py;
 // prints each failed check and exits non-zero if any failed.
 #include <cfenv>
 #include <cmath>
@@ -102,6 +102,31 @@ template <class T> void reciprocal()
     std::feclearexcept(FE_ALL_EXCEPT);
 }
 
+// square_error(x, x * x) is x^2 - fl(x^2) exactly: the C library's fma, which
+// rounds once, gives the same exact number, wherever it is representable: for
+// x^2 at least 2^(2p) above the smallest normal (below, the error's last bits
+// fall under the subnormal range, as they do for fma; in the kernels those
+// components sit beside one near 1, where their squares' errors do not count).
+// Every binade from there to a quarter of the exponent range (the kernels pass
+// rescaled values of at most about 4), with digits that fill the mantissa.
+template <class T> void square_errors()
+{
+    using L = std::numeric_limits<T>;
+    int mismatches = 0;
+    T x = T(1.2345678901234567);
+    for (int e = L::min_exponent / 2 + L::digits; e <= L::max_exponent / 4; ++e) {
+        for (int k = 0; k < 64; ++k) {
+            x = x * T(1.6180339887498949);  // keep every bit of the mantissa busy
+            while (x >= T(2)) x = x / T(2);
+            const T v = std::ldexp(k % 2 ? -x : x, e);
+            const T vv = v * v;
+            if (qio::square_error(v, vv) != std::fma(v, v, -vv)) ++mismatches;
+        }
+    }
+    CHECK(mismatches == 0);
+    CHECK(qio::square_error(T(0), T(0)) == T(0));
+}
+
 void selection()
 {
     CHECK(qio::select(true, 1.0, 2.0) == 1.0);
@@ -131,6 +156,8 @@ int main()
     rescaling<double>();
     reciprocal<float>();
     reciprocal<double>();
+    square_errors<float>();
+    square_errors<double>();
     selection();
     conditions();
     std::printf("%s: %d failed\n", failures ? "FAILED" : "ok", failures);

@@ -131,18 +131,19 @@ template <class T> inline void exp(const Quat<T>& q, Quat<T>& r)
     // would pass an ULP, and far beyond a's digits say nothing of sin a: no
     // correction there (the result's norm e^w and direction stay exact).
     const Length<T> length = accurate_length(u, scaling);
-    const T a = length.hi * scaling.undo, lo = length.lo * scaling.undo;
-    const T a_lo = select(magnitude(lo) < magnitude(std::sqrt(std::numeric_limits<T>::epsilon())), lo, T(0));
+    const T a = length.hi * scaling.undo;
     T s0, c0;
     sin_cos(a, s0, c0);
+    const T lo = length.lo * scaling.undo;
+    const bool corrected = magnitude(lo) < magnitude(std::sqrt(std::numeric_limits<T>::epsilon()));
+    const T a_lo = select(corrected, lo, T(0)), lo_over_a = select(corrected, length.ratio, T(0));
     const T c = c0 - s0 * a_lo;
-    // sin(a + lo) / (a + lo) = k0 + lo (cos a - k0) / a to first order in lo,
+    // sin(a + lo) / (a + lo) = k0 + (lo / a) (cos a - k0) to first order in lo,
     // with k0 = sin(a) / a: the correction is tiny, so k rounds as k0 does.
     // 1 at a = 0 (no 0/0 there).
     const bool real = is_zero(a);
-    const T a_or_one = select(real, T(1), a);
-    const T k0 = s0 / a_or_one;
-    const T k = select(real, T(1), k0 + a_lo * (c0 - k0) / a_or_one);
+    const T k0 = s0 / select(real, T(1), a);
+    const T k = select(real, T(1), k0 + lo_over_a * (c0 - k0));
     const T m = std::exp(q.w);
     r = {m * c, select(is_zero(q.x), q.x, m * (k * q.x)), select(is_zero(q.y), q.y, m * (k * q.y)),
          select(is_zero(q.z), q.z, m * (k * q.z))};

@@ -296,17 +296,33 @@ template <class T> inline T difference_of_products(T a, T b, T c, T d)
     return std::fma(a, b, -cd) + error;
 }
 
+// x^2 - xx exactly, for xx = x * x rounded (Dekker's product, after
+// Veltkamp's split x = h + l into halves of the digits, whose products h^2,
+// 2 h l and l^2 are exact): fma(x, x, -xx) without fma, which the builds call in
+// the C library (see meson.build), several times slower here than these seven
+// operations. For |x| far below the largest float (the rescaled components
+// the kernels pass are at most about 1), so the split's product cannot overflow.
+template <class T> inline T square_error(T x, T xx)
+{
+    const T split = std::is_same_v<T, float> ? T(4097) : T(134217729);  // 2^ceil(p/2) + 1
+    const T c = split * x;
+    const T h = c - (c - x), l = x - h;
+    return ((h * h - xx) + T(2) * h * l) + l * l;
+}
+
 // ||v|| as an unevaluated sum hi + lo (hi the rounded length, lo the rest, to
 // within about 2^-100 of ||v||) of the power-of-two rescaled copy that
 // replaces v, as direction_length: v's own length is (hi + lo) * r.undo. Each
-// square is split exactly into its rounded value and error (a fused
-// multiply-add), the rounded squares summed with their errors recovered
-// (Knuth's two-sum), and the square root corrected by Newton's step
-// lo = (S - hi^2) / (2 hi), hi^2 again exact through fma. For kernels that
-// feed a length to a function of slope 1 (cos, sin): hi alone carries its
-// rounding, up to half an ULP, into every component of the result.
+// square is split exactly into its rounded value and error (square_error),
+// the rounded squares summed with their errors recovered (Knuth's two-sum),
+// and the square root corrected by Newton's step lo = (S - hi^2) / (2 hi),
+// S - hi^2 again exact, taken as lo = hi * ratio with
+// ratio = lo / hi = (S - hi^2) / (2 S), which callers that need lo / hi get
+// without a second division. For kernels that feed a length to a function of
+// slope 1 (cos, sin): hi alone carries its rounding, up to half an ULP, into
+// every component of the result.
 template <class T> struct Length {
-    T hi, lo;
+    T hi, lo, ratio;
 };
 template <class T> inline T two_sum_error(T a, T b, T s)
 {
@@ -317,14 +333,16 @@ template <class T> inline Length<T> accurate_length(Vec3<T>& v, Rescaling<T>& r)
 {
     v = rescaled(v, r);
     const T xx = v.x * v.x, yy = v.y * v.y, zz = v.z * v.z;
-    const T errors = std::fma(v.x, v.x, -xx) + std::fma(v.y, v.y, -yy) + std::fma(v.z, v.z, -zz);
+    const T errors = square_error(v.x, xx) + square_error(v.y, yy) + square_error(v.z, zz);
     const T xy = xx + yy, sum = xy + zz;
     const T rest = errors + two_sum_error(xx, yy, xy) + two_sum_error(xy, zz, sum);
-    const T hi = sqrt(sum);
+    const T hi = sqrt(sum), hh = hi * hi;
+    // S - hi^2: S - hh is exact (the two are within a factor 2), then hh's error.
+    const T gap = (sum - hh) - square_error(hi, hh) + rest;
     // At ||v|| = 0 the step would be 0/0: 0/1 instead, so no flag is raised.
     const bool zero = is_zero(hi);
-    const T lo = select(zero, T(0), std::fma(-hi, hi, sum) + rest) / select(zero, T(1), T(2) * hi);
-    return {hi, lo};
+    const T ratio = select(zero, T(0), gap) / select(zero, T(1), T(2) * sum);
+    return {hi, hi * ratio, ratio};
 }
 
 // a x b with every component accurate relative to itself: the cross product of
