@@ -163,7 +163,9 @@ def test_to_axis_angle_at_extreme_magnitudes(q, axis, angle):
 @pytest.mark.parametrize(
     "q",
     [
-        np.array([-4.941119063599138e260, 3.412508901117532e-256, -4.2539937265941585e-245, -5.73e-100]),
+        np.array(
+            [-4.941119063599138e260, 3.412508901117532e-256, -4.2539937265941585e-245, -5.73e-100]
+        ),
         np.array([4.3042223e31, -5.809881e-09, 1.4289785e-10, 4.926813e-10], dtype=np.float32),
         np.array([1e300, 0, 3e-300, 4e-300]),  # the angle underflows to 0: the axis stays
     ],
