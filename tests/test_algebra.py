@@ -464,6 +464,17 @@ def test_exp_log_power_against_the_oracle_at_extremes():
         assert huge[3] == 0
 
 
+@pytest.mark.parametrize(
+    "q", [[0.0, 1e-150, 2e-151, 0.0], [0.5, 3e-160, 0.0, -1e-150], [1.0, 2.0, -1e-150, 3.0]]
+)
+def test_exp_of_small_vector_parts_raises_no_underflow(q):
+    # The compensated length scales u to the unit binade first: its squares'
+    # errors do not underflow where ||u||^2 itself does not.
+    with np.errstate(all="raise"):
+        got = qn.exp(q)
+    assert oracle.ulp_error(got, oracle.exp(q), np.float64) <= 4
+
+
 def test_exp_of_a_real_is_np_exp_also_where_it_overflows():
     assert_array_equal(
         qn.exp([[1.0, 0, 0, 0], [-2.0, 0, -0.0, 0]]), [[np.e, 0, 0, 0], [np.exp(-2), 0, 0, 0]]

@@ -161,12 +161,18 @@ def test_rodrigues_with_zero_axis_and_nonzero_angle_is_nan():
         [1e300, 2e300, -2e300],
         [1.7e308, -1.7e308, 1.7e308],  # ‖axis‖² and ‖axis‖ beyond DBL_MAX
         [1, 1e-200, -1e-180],  # components far apart
+        [1e150, -3e149, 2e149],  # inside the range that needs no rescaling for a norm
+        [2e-154, 1e-154, -3e-154],
     ],
 )
-def test_rodrigues_takes_any_axis_length(axis):
-    # Only the axis's direction counts, however far its length is from 1.
-    v, angle = [0.3, -1.2, 2.0], 2.1
-    with np.errstate(over="raise", invalid="raise", divide="raise"):  # u_y u_z may underflow
+@pytest.mark.parametrize("angle", [2.1, 1e-5, 1e-150])
+def test_rodrigues_takes_any_axis_length(axis, angle):
+    # Only the axis's direction counts, however far its length is from 1: no
+    # overflow, and no underflow but where the exact product of two components
+    # (u_y u_z of the axis with components far apart) lies below the range.
+    v = [0.3, -1.2, 2.0]
+    underflow = "ignore" if axis[1] == 1e-200 or angle == 1e-150 else "raise"
+    with np.errstate(over="raise", invalid="raise", divide="raise", under=underflow):
         got = qn.rodrigues(v, axis, angle)
     assert oracle.ulp_error(got, oracle.rodrigues(v, axis, angle), np.float64) <= 4
 

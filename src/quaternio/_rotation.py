@@ -134,7 +134,7 @@ def rodrigues(
     degrees: bool = False,
     out: FloatArray | None = None,
 ) -> FloatArray:
-    """Rotate ``v`` about ``axis`` by ``angle`` with Rodrigues' vector formula.
+    """Rotate ``v`` about ``axis`` by ``angle`` with Rodrigues' rotation formula.
 
     ``v' = cos θ v + (1 − cos θ)(v·û)û + sin θ (û × v)`` with ``û = axis/‖axis‖``,
     computed from the axis and angle directly, without a quaternion, as the

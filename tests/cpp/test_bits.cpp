@@ -107,8 +107,9 @@ template <class T> void reciprocal()
 // x^2 at least 2^(2p) above the smallest normal (below, the error's last bits
 // fall under the subnormal range, as they do for fma; in the kernels those
 // components sit beside one near 1, where their squares' errors do not count).
-// Every binade from there to a quarter of the exponent range (the kernels pass
-// rescaled values of at most about 4), with digits that fill the mantissa.
+// Every binade from there to a quarter of the exponent range (accurate_length
+// passes values of at most 4, scaled to the unit binade), with digits that
+// fill the mantissa.
 template <class T> void square_errors()
 {
     using L = std::numeric_limits<T>;

@@ -126,17 +126,20 @@ template <class T> inline void exp(const Quat<T>& q, Quat<T>& r)
     Vec3<T> u = vector_part(q);
     Rescaling<T> scaling;
     // a = hi + lo: the rounding of ||u|| alone would move cos a and sin a by up
-    // to half an ULP of a; the first-order correction in lo removes it. Where
-    // |lo| passes sqrt(eps) (a beyond about 2^(p/2)) the neglected lo^2 / 2
-    // would pass an ULP, and far beyond a's digits say nothing of sin a: no
-    // correction there (the result's norm e^w and direction stay exact).
+    // to half an ULP of a; the first-order correction in lo removes it. It is
+    // taken for a in [2^-(p/2), 2^(p/2)) only: below, it is under an ULP of
+    // cos a and of sin(a)/a (a lo is about a^2 eps) and would only underflow;
+    // above, the neglected lo^2 / 2 would pass an ULP, and far above a's digits
+    // say nothing of sin a (the result's norm e^w and direction stay exact).
     const Length<T> length = accurate_length(u, scaling);
     const T a = length.hi * scaling.undo;
     T s0, c0;
     sin_cos(a, s0, c0);
-    const T lo = length.lo * scaling.undo;
-    const bool corrected = magnitude(lo) < magnitude(std::sqrt(std::numeric_limits<T>::epsilon()));
-    const T a_lo = select(corrected, lo, T(0)), lo_over_a = select(corrected, length.ratio, T(0));
+    constexpr T low = power_of_two<T>(-std::numeric_limits<T>::digits / 2);
+    constexpr T high = power_of_two<T>(std::numeric_limits<T>::digits / 2);
+    const bool corrected = magnitude(a) >= magnitude(low) && magnitude(a) < magnitude(high);
+    const T a_lo = select(corrected, length.lo, T(0)) * scaling.undo;
+    const T lo_over_a = select(corrected, length.ratio, T(0));
     const T c = c0 - s0 * a_lo;
     // sin(a + lo) / (a + lo) = k0 + (lo / a) (cos a - k0) to first order in lo,
     // with k0 = sin(a) / a: the correction is tiny, so k rounds as k0 does.

@@ -257,9 +257,10 @@ template <class T> inline Vec3<T> rescaled(const Vec3<T>& v, Rescaling<T>& r)
 
 // The factor that takes a length measured in `inner`'s scale (a part of a
 // vector rescaled on its own) to `outer`'s (the whole vector's): undo of the one
-// times factor of the other, both powers of two. Where the part is so much
-// smaller than the whole that this underflows to 0 or a subnormal power of two,
-// the part's length in the whole's scale is below the smallest float anyway.
+// times factor of the other, both powers of two, at most 1 (the part is no
+// larger than the whole). Where the part is so much smaller than the whole that
+// this is a subnormal power of two (exact) or 0, the part's length in the whole's
+// scale is a subnormal or below the smallest float, and rounds as such.
 template <class T> inline T relative_scale(const Rescaling<T>& inner, const Rescaling<T>& outer)
 {
     return inner.undo * outer.factor;
@@ -294,55 +295,6 @@ template <class T> inline T difference_of_products(T a, T b, T c, T d)
     const T cd = c * d;
     const T error = std::fma(-c, d, cd);  // cd - c d, exactly
     return std::fma(a, b, -cd) + error;
-}
-
-// x^2 - xx exactly, for xx = x * x rounded (Dekker's product, after
-// Veltkamp's split x = h + l into halves of the digits, whose products h^2,
-// 2 h l and l^2 are exact): fma(x, x, -xx) without fma, which the builds call in
-// the C library (see meson.build), several times slower here than these seven
-// operations. For |x| far below the largest float (the rescaled components
-// the kernels pass are at most about 1), so the split's product cannot overflow.
-template <class T> inline T square_error(T x, T xx)
-{
-    const T split = std::is_same_v<T, float> ? T(4097) : T(134217729);  // 2^ceil(p/2) + 1
-    const T c = split * x;
-    const T h = c - (c - x), l = x - h;
-    return ((h * h - xx) + T(2) * h * l) + l * l;
-}
-
-// ||v|| as an unevaluated sum hi + lo (hi the rounded length, lo the rest, to
-// within about 2^-100 of ||v||) of the power-of-two rescaled copy that
-// replaces v, as direction_length: v's own length is (hi + lo) * r.undo. Each
-// square is split exactly into its rounded value and error (square_error),
-// the rounded squares summed with their errors recovered (Knuth's two-sum),
-// and the square root corrected by Newton's step lo = (S - hi^2) / (2 hi),
-// S - hi^2 again exact, taken as lo = hi * ratio with
-// ratio = lo / hi = (S - hi^2) / (2 S), which callers that need lo / hi get
-// without a second division. For kernels that feed a length to a function of
-// slope 1 (cos, sin): hi alone carries its rounding, up to half an ULP, into
-// every component of the result.
-template <class T> struct Length {
-    T hi, lo, ratio;
-};
-template <class T> inline T two_sum_error(T a, T b, T s)
-{
-    const T b_part = s - a;
-    return (a - (s - b_part)) + (b - b_part);
-}
-template <class T> inline Length<T> accurate_length(Vec3<T>& v, Rescaling<T>& r)
-{
-    v = rescaled(v, r);
-    const T xx = v.x * v.x, yy = v.y * v.y, zz = v.z * v.z;
-    const T errors = square_error(v.x, xx) + square_error(v.y, yy) + square_error(v.z, zz);
-    const T xy = xx + yy, sum = xy + zz;
-    const T rest = errors + two_sum_error(xx, yy, xy) + two_sum_error(xy, zz, sum);
-    const T hi = sqrt(sum), hh = hi * hi;
-    // S - hi^2: S - hh is exact (the two are within a factor 2), then hh's error.
-    const T gap = (sum - hh) - square_error(hi, hh) + rest;
-    // At ||v|| = 0 the step would be 0/0: 0/1 instead, so no flag is raised.
-    const bool zero = is_zero(hi);
-    const T ratio = select(zero, T(0), gap) / select(zero, T(1), T(2) * sum);
-    return {hi, hi * ratio, ratio};
 }
 
 // a x b with every component accurate relative to itself: the cross product of
@@ -383,15 +335,20 @@ template <class T> inline Vec3<T> direction(const Vec3<T>& v)
 // 1e-150 vectors); products of two vectors scaled so cannot. Zero, infinite and
 // NaN m keep the factor 1. Integer arithmetic and selects on the exponent bits,
 // as in rescaling_for (common.hpp).
-template <class T> inline T unit_binade_factor(Bits<T> m)
+// unit_binade_rescaling gives the factor with its inverse (undo, as in
+// Rescaling), for kernels that need the length in the original scale.
+template <class T> inline Rescaling<T> unit_binade_rescaling(Bits<T> m)
 {
     constexpr int mantissa = std::numeric_limits<T>::digits - 1;                  // 52, 23
     constexpr Bits<T> top = Bits<T>(2 * std::numeric_limits<T>::max_exponent - 2);  // 2046, 254
     const Bits<T> e = m >> mantissa;  // biased exponent: 0 for zero and subnormals, top + 1 for inf, NaN
-    // 2^-E has biased exponent top - e, kept within the normal range [1, top - 1].
+    // 2^-E has biased exponent top - e, kept within the normal range [1, top - 1],
+    // and its inverse top minus that.
     const Bits<T> f = select(e == 0, top - 1, select(e >= top, Bits<T>(1), top - e));
-    return select(e > top, T(1), from_bits<T>(f << mantissa));
+    const bool special = e > top;
+    return {select(special, T(1), from_bits<T>(f << mantissa)), select(special, T(1), from_bits<T>((top - f) << mantissa))};
 }
+template <class T> inline T unit_binade_factor(Bits<T> m) { return unit_binade_rescaling<T>(m).factor; }
 template <class T> inline Vec3<T> to_unit_binade(const Vec3<T>& v)
 {
     return scale(v, unit_binade_factor<T>(max_magnitude(v)));
@@ -400,6 +357,67 @@ template <class T> inline Quat<T> to_unit_binade(const Quat<T>& q)
 {
     const T k = unit_binade_factor<T>(max_magnitude(q));
     return {q.w * k, q.x * k, q.y * k, q.z * k};
+}
+
+// x^2 - xx exactly, for xx = x * x rounded (Dekker's product, after
+// Veltkamp's split x = h + l into halves of the digits, whose products h^2,
+// 2 h l and l^2 are exact): fma(x, x, -xx) without fma, which the builds call in
+// the C library (see meson.build), several times slower here than these seven
+// operations. For |x| far below the largest float (accurate_length passes
+// components of at most 2), so the split's product cannot overflow; where x^2
+// is within 2^(2p) of the smallest normal the error's last bits are lost, as
+// they would be by fma.
+template <class T> inline T square_error(T x, T xx)
+{
+    const T split = T(Bits<T>(1) << ((std::numeric_limits<T>::digits + 1) / 2)) + T(1);  // 2^ceil(p/2) + 1
+    const T c = split * x;
+    const T h = c - (c - x), l = x - h;
+    return ((h * h - xx) + T(2) * h * l) + l * l;
+}
+
+// ||v|| as an unevaluated sum hi + lo (hi the rounded length, lo the rest, to
+// within about 2^-100 of ||v||) of the copy that replaces v, scaled by a power
+// of two to the unit binade (largest component in [1, 2), so that the squares'
+// errors that count do not underflow): v's own length is (hi + lo) * r.undo.
+// Each square is split exactly into its rounded value and error (square_error),
+// the rounded squares summed with their errors recovered (Knuth's two-sum),
+// and the square root corrected by Newton's step lo = (S - hi^2) / (2 hi),
+// S - hi^2 again exact, taken as lo = hi * ratio with
+// ratio = lo / hi = (S - hi^2) / (2 S), which callers that need lo / hi get
+// without a second division. For kernels that feed a length to a function of
+// slope 1 (cos, sin): hi alone carries its rounding, up to half an ULP, into
+// every component of the result.
+template <class T> struct Length {
+    T hi, lo, ratio;
+};
+template <class T> inline T two_sum_error(T a, T b, T s)
+{
+    const T b_part = s - a;
+    return (a - (s - b_part)) + (b - b_part);
+}
+template <class T> inline Length<T> accurate_length(Vec3<T>& v, Rescaling<T>& r)
+{
+    r = unit_binade_rescaling<T>(max_magnitude(v));
+    v = scale(v, r.factor);
+    const T xx = v.x * v.x, yy = v.y * v.y, zz = v.z * v.z;
+    // A component below 2^-p (the largest is in [1, 2)) has a square whose error
+    // is below 2^-3p of the sum, beneath what lo keeps: it is left out, so that
+    // its split does not underflow where its square does not.
+    constexpr T negligible = power_of_two<T>(-std::numeric_limits<T>::digits);
+    const auto error_of_square = [&](T x, T square) {
+        const bool kept = magnitude(x) >= magnitude(negligible);
+        return square_error(select(kept, x, T(0)), select(kept, square, T(0)));
+    };
+    const T errors = error_of_square(v.x, xx) + error_of_square(v.y, yy) + error_of_square(v.z, zz);
+    const T xy = xx + yy, sum = xy + zz;
+    const T rest = errors + two_sum_error(xx, yy, xy) + two_sum_error(xy, zz, sum);
+    const T hi = sqrt(sum), hh = hi * hi;
+    // S - hi^2: S - hh is exact (the two are within a factor 2), then hh's error.
+    const T gap = (sum - hh) - square_error(hi, hh) + rest;
+    // At ||v|| = 0 the step would be 0/0: 0/1 instead, so no flag is raised.
+    const bool zero = is_zero(hi);
+    const T ratio = select(zero, T(0), gap) / select(zero, T(1), T(2) * sum);
+    return {hi, hi * ratio, ratio};
 }
 
 // The unit axis of an axis-angle pair. A zero axis is accepted only with a zero

@@ -42,14 +42,16 @@ template <class T> inline void rotate(const Quat<T>& q, const Vec3<T>& v, Vec3<T
 // three vectors as long as v whose roundings add up to twice as much. The axis
 // n is not normalized (each rounded component of u = n / ||n|| would carry its
 // rounding into five entries): u_i u_j (1 - cos a) is n_i n_j (1 - cos a) / ||n||^2
-// and u_i sin a is n_i sin a / ||n||, of a power-of-two rescaled copy of n.
+// and u_i sin a is n_i sin a / ||n||, of n scaled by a power of two to the unit
+// binade (largest component in [1, 2) for any normal axis: ||n||^2 in [1, 12],
+// so neither (1 - cos a) / ||n||^2 nor sin a / ||n|| underflows where the angle
+// does not).
 // sin a, cos a and 1 - cos a come from one sine and cosine of a/2, as 2 s c,
 // (c - s)(c + s) and 2 s^2: the last without the cancellation that loses all
 // the digits of 1 - cos a for small angles.
 template <class T> inline void rodrigues(const Vec3<T>& v, const Vec3<T>& axis, const T& angle, Vec3<T>& r)
 {
-    Rescaling<T> scaling;
-    Vec3<T> n = rescaled(axis, scaling);
+    Vec3<T> n = to_unit_binade(axis);
     T n2 = dot(n, n), length = sqrt(n2);
     if (!is_finite(length) || is_zero(length)) {  // no direction: unit_axis says what then
         n = unit_axis(axis, angle);
