@@ -153,19 +153,25 @@ def rotate(q: Array, v: Array) -> Array:
 
 
 def rodrigues(v: Array, axis: Array, angle: Array, degrees: bool = False) -> Array:
-    """cos θ v + (1 − cos θ)(v·û)û + sin θ (û × v), with 1 − cos θ as 2 sin²(θ/2)."""
+    """R v with R = cos θ I + sin θ [û]× + (1 − cos θ) û ûᵀ, Rodrigues' formula as a matrix.
+
+    sin θ, cos θ and 1 − cos θ are 2 s c, (c − s)(c + s) and 2 s² of s, c = sin, cos
+    θ/2 (1 − cos θ without cancellation for small angles). As a matrix product, an
+    infinite component of v meets every entry of its column: NaN where an entry is
+    0 (0 · inf), ±inf elsewhere, as for rotate.
+    """
     if degrees:
         angle = np.deg2rad(angle)
-    u = _unit_axis(axis, angle)
+    x, y, z = _unit_axis(axis, angle)
+    sh, ch = np.sin(angle / 2), np.cos(angle / 2)
+    s, c, t = 2 * sh * ch, (ch - sh) * (ch + sh), 2 * sh * sh
+    rows = [
+        [c + t * x * x, t * x * y - s * z, t * x * z + s * y],
+        [t * x * y + s * z, c + t * y * y, t * y * z - s * x],
+        [t * x * z - s * y, t * y * z + s * x, c + t * z * z],
+    ]
     v_ = _parts(v)
-    c, s = np.cos(angle), np.sin(angle)
-    h = np.sin(angle / 2)
-    one_minus_c = 2 * h * h
-    vu = _dot(v_, u)
-    uv = _cross(u, v_)
-    return _stack(
-        [vi * c + ui * (one_minus_c * vu) + uvi * s for vi, ui, uvi in zip(v_, u, uv, strict=True)]
-    )
+    return _stack([row[0] * v_[0] + row[1] * v_[1] + row[2] * v_[2] for row in rows])
 
 
 def slerp_weights(p: Array, q: Array, t: Array) -> tuple[list[Array], list[Array], Array, Array]:
@@ -206,13 +212,14 @@ def from_axis_angle(axis: Array, angle: Array, degrees: bool = False) -> Array:
 def to_axis_angle(q: Array, degrees: bool = False) -> tuple[Array, Array]:
     """Angle 2 atan2(‖u‖, |w|) in [0, π], the sign of w folded into the axis.
 
-    q is rescaled as a whole, then its vector part on its own, so that neither a
+    q is rescaled as a whole, and its vector part on its own (from q, so that it
+    keeps its direction however much smaller than w it is), so that neither a
     huge q nor a tiny rotation angle is lost. Not a rotation (zero or infinite
     components): NaN. The identity has no axis: (1, 0, 0) by convention.
     """
-    s, _ = _rescaled(_parts(q))
+    s, e = _rescaled(_parts(q))
     w = s[0]
-    u, eu = _rescaled(s[1:])
+    u, eu = _rescaled(_parts(q)[1:])  # from q: in s it may have underflowed to zero
     n = np.sqrt(_dot(u, u))
     undefined = ~(np.isfinite(n) & np.isfinite(w)) | ((n == 0) & (w == 0))
     identity = ~undefined & (n == 0)
@@ -222,7 +229,7 @@ def to_axis_angle(q: Array, degrees: bool = False) -> tuple[Array, Array]:
         np.where(undefined, nan, np.where(identity, _constant(n, one), c / divisor))
         for c, one in zip(u, (1, 0, 0), strict=True)
     ]
-    angle = 2 * np.arctan2(np.ldexp(n, eu), np.abs(w))
+    angle = 2 * np.arctan2(np.ldexp(n, eu - e), np.abs(w))
     angle = np.where(undefined, nan, np.where(identity, _constant(n, 0), angle))
     if degrees:
         angle = np.rad2deg(angle)
@@ -528,9 +535,9 @@ def polar(q: Array) -> tuple[list[Array], Array, Array, list[Array]]:
     """
     s, e = _rescaled(_parts(q))
     w = s[0]
-    u, eu = _rescaled(s[1:])
+    u, eu = _rescaled(_parts(q)[1:])  # from q: in s it may have underflowed to zero
     n = np.sqrt(_dot(u, u))
-    theta = np.arctan2(np.ldexp(n, eu), w)
+    theta = np.arctan2(np.ldexp(n, eu - e), w)
     none = n == 0
     negative_real = none & np.signbit(w) & (w != 0)
     limit = [np.where(negative_real, np.copysign(_constant(w, 1), s[1]), s[1]), s[2], s[3]]
