@@ -475,6 +475,18 @@ def test_exp_of_small_vector_parts_raises_no_underflow(q):
     assert oracle.ulp_error(got, oracle.exp(q), np.float64) <= 4
 
 
+def test_power_of_a_rescaled_quaternion_to_a_huge_exponent_is_zero_or_inf():
+    # ‖q‖ᵗ = ‖s‖ᵗ 2^(e t) of the rescaled copy s: one factor overflows, the other
+    # underflows; the result is 0 or inf, not NaN (the fuzz found this).
+    q = np.full(4, -1e-200)
+    with np.errstate(under="ignore"):
+        assert_array_equal(qn.power(q, 3.35e153), 0)
+    with pytest.warns(RuntimeWarning, match="overflow"):
+        assert np.isinf(qn.power(q, -3.35e153)).all()
+    with np.errstate(under="ignore"):
+        assert_array_equal(qn.power(np.float32(1e-30) * np.ones(4, np.float32), 1e30), 0)
+
+
 def test_exp_of_a_real_is_np_exp_also_where_it_overflows():
     assert_array_equal(
         qn.exp([[1.0, 0, 0, 0], [-2.0, 0, -0.0, 0]]), [[np.e, 0, 0, 0], [np.exp(-2), 0, 0, 0]]

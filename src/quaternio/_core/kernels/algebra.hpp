@@ -194,7 +194,13 @@ template <class T> inline void power(const Quat<T>& q, const T& t, Quat<T>& r)
     const Quat<T> square_of = select(two, q, identity);
     Quat<T> square;
     mul(square_of, square_of, square);
-    const T m = std::pow(p.norm2, t / T(2)) * std::pow(p.scaling.undo, t);
+    // ||q||^t = ||s||^t undo^t of the rescaled copy s (||s|| in [1, 4)). Where
+    // undo^t is 0 or inf, so is ||q||^t, whatever ||s||^t: that factor is then
+    // not computed (its exponent 0), as it could overflow where the other
+    // underflows, with a NaN (inf * 0) and a flag the result does not have.
+    const T by_undo = std::pow(p.scaling.undo, t);
+    const bool beyond = is_zero(by_undo) || is_infinite(by_undo);
+    const T m = select(beyond, by_undo, std::pow(p.norm2, select(beyond, T(0), t / T(2))) * by_undo);
     const T angle = select(is_zero(p.angle), p.angle, t * p.angle);
     T s, c;
     sin_cos(angle, s, c);
