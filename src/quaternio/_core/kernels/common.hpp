@@ -346,7 +346,8 @@ template <class T> inline Rescaling<T> unit_binade_rescaling(Bits<T> m)
     // and its inverse top minus that.
     const Bits<T> f = select(e == 0, top - 1, select(e >= top, Bits<T>(1), top - e));
     const bool special = e > top;
-    return {select(special, T(1), from_bits<T>(f << mantissa)), select(special, T(1), from_bits<T>((top - f) << mantissa))};
+    const T factor = from_bits<T>(f << mantissa), undo = from_bits<T>((top - f) << mantissa);
+    return {select(special, T(1), factor), select(special, T(1), undo)};
 }
 template <class T> inline T unit_binade_factor(Bits<T> m) { return unit_binade_rescaling<T>(m).factor; }
 template <class T> inline Vec3<T> to_unit_binade(const Vec3<T>& v)
