@@ -570,7 +570,13 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
         static_assert(sizeof(L) == W * sizeof(V), "a lane value is W values, component by component");
         const auto* items = reinterpret_cast<const Scalar*>(p);
         L lanes;
-        if constexpr (N == 4 && W == 4) {
+        if constexpr (N == 1) {
+            // One vector load: a copy through memory (below) would be written in
+            // halves and read whole, which the CPU cannot forward.
+            const LaneVector<W> v = load_vector<W>(items);
+            std::memcpy(&lanes, &v, sizeof lanes);
+        }
+        else if constexpr (N == 4 && W == 4) {
             const LaneVector<W> a[4] = {load_vector<W>(items), load_vector<W>(items + W), load_vector<W>(items + 2 * W),
                                         load_vector<W>(items + 3 * W)};
             LaneVector<W> parts[4];
@@ -591,7 +597,10 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
         LaneVector<W> parts[N];
         std::memcpy(parts, &lanes, sizeof parts);
         auto* items = reinterpret_cast<Scalar*>(p);
-        if constexpr (N == 4 && W == 4) {
+        if constexpr (N == 1) {
+            store_vector<W>(items, parts[0]);
+        }
+        else if constexpr (N == 4 && W == 4) {
             LaneVector<W> a[4];
             transpose4(parts, a);
             for (int c = 0; c < 4; ++c) store_vector<W>(items + c * W, a[c]);
