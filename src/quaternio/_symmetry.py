@@ -171,16 +171,18 @@ def _cyclic(order: int, main: int) -> FloatArray:
     2πk/n = hπ + πm/n: h half-turns (h = 0, 1 or 2, the nearest multiple of π;
     their quaternions 1, e and −1 are exact, and so is their product with
     another rotation about e) and the rest, πm/n with m = 2k − hn, |m| ≤ n/2,
-    whose angle rounds once. So the multiples of π are exact (w = 0 for the
-    half-turn, not cos(π/2) rounded) and the others are within the rounding of
-    cos and sin.
+    whose angle is π times m/n in lowest terms: so the multiples of π are exact
+    (w = 0 for the half-turn, not cos(π/2) rounded), so are the quarter-turns
+    (π/2 of a reduced 1/2, where 6π/12 would round twice), and the others are
+    within two roundings of the angle and the rounding of cos and sin.
     """
     k = np.arange(order)
     h = (4 * k + order) // (2 * order)  # round(2k/n), halves up
     m = 2 * k - h * order
+    g = np.gcd(m, order)
     e = np.zeros(3)
     e[main] = 1.0
-    rest = from_axis_angle(e, np.pi * m / order)
+    rest = from_axis_angle(e, np.pi * (m // g) / (order // g))
     turns = np.zeros((3, 4))
     turns[0, 0], turns[1, 1 + main], turns[2, 0] = 1.0, 1.0, -1.0
     return mul(turns[h], rest)

@@ -2,9 +2,13 @@
 // registered in the submodule quaternio._gufuncs._testing and nowhere public:
 // variable-length core dimensions, per-gufunc Parameters, bool and int64
 // operands, the condition (warning) channel, and staged kernels. Their kernels are here, not
-// in kernels/, because they are not part of the library's mathematics.
+// in kernels/, because they are not part of the library's mathematics. One row
+// exposes a helper of the mathematics that no public gufunc returns as it is:
+// sin_cos (kernels/trig.hpp), one item at a time and in lanes, which
+// tests/test_trig.py measures against mpmath.
 #include <cstdint>
 
+#include "kernels/trig.hpp"
 #include "registry.hpp"
 
 namespace qio {
@@ -107,6 +111,9 @@ template <class T> inline void stage_count(const Vec3<T>& a, const T& x, T& r) {
 template <> struct Staged<&stage_count<float>> : StagedAs<&count_stage<float>, &counted_apply<float>> {};
 template <> struct Staged<&stage_count<double>> : StagedAs<&count_stage<double>, &counted_apply<double>> {};
 
+// "()->(),()": sin x and cos x (kernels/trig.hpp).
+template <class T> inline void sine_cosine(const T& x, T& s, T& c) { sin_cos(x, s, c); }
+
 static GufuncSpec rows[] = {
     QIO_GUFUNC(weighted_sum, "weighted_sum(q, w): sum of w_i q_i (a test of variable-length dimensions)."),
     QIO_GUFUNC(running_sum, "running_sum(q): running sums (a test of variable-length outputs)."),
@@ -119,6 +126,7 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC(negate_where, "negate_where(q, mask): -q where mask (a test of bool inputs)."),
     QIO_GUFUNC(report_negative, "report_negative(x): x, reporting a condition for x < 0 (a test of conditions)."),
     QIO_GUFUNC(stage_count, "stage_count(a, x): the count of first stages run (a test of staged kernels)."),
+    QIO_GUFUNC_LANES(sine_cosine, "sine_cosine(x): sin x and cos x, the kernels' own (a test of kernels/trig.hpp)."),
 };
 
 const GufuncTable testing_gufuncs = {"_testing", rows, sizeof(rows) / sizeof(rows[0])};

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "common.hpp"
+#include "trig.hpp"
 
 namespace qio {
 

@@ -430,38 +430,19 @@ template <class T> inline Vec3<T> unit_axis(const Vec3<T>& axis, T angle)
     Vec3<T> a = axis;
     Rescaling<T> scaling;
     const T n = direction_length(a, scaling);
-    if (is_finite(n) && !is_zero(n)) return scale(a, T(1) / n);
-    if (is_zero(n) && is_zero(angle)) return {T(0), T(0), T(0)};
-    const T nan = is_nan(n) ? n : is_nan(angle) ? angle : undefined<T>();
-    return {nan, nan, nan};
-}
-
-// sin x and cos x in one call where the C library has one: glibc's sincos does
-// the argument reduction once, which makes the pair about a third cheaper.
-inline void sin_cos(double x, double& s, double& c)
-{
-#if defined(__GLIBC__)
-    ::sincos(x, &s, &c);
-#else
-    s = std::sin(x), c = std::cos(x);
-#endif
-}
-inline void sin_cos(float x, float& s, float& c)
-{
-#if defined(__GLIBC__)
-    ::sincosf(x, &s, &c);
-#else
-    s = std::sin(x), c = std::cos(x);
-#endif
-}
-
-// The versor (cos(a/2), sin(a/2) u) of a rotation by a about the unit axis u
-// (as unit_axis gives it: NaN components give an all-NaN result, w included).
-template <class T> inline Quat<T> versor(const Vec3<T>& u, T angle)
-{
-    T s, c;
-    sin_cos(angle / T(2), s, c);
-    return {select(is_nan(u.x), u.x, c), u.x * s, u.y * s, u.z * s};
+    // Lanes never see an infinite or NaN axis (the loop's range check).
+    if constexpr (std::is_floating_point_v<T>) {
+        if (!is_finite(n)) {
+            const T nan = is_nan(n) ? n : is_nan(angle) ? angle : undefined<T>();
+            return {nan, nan, nan};
+        }
+    }
+    // u = a / n. A zero axis: 0 / 1 with a zero angle (the identity), the NaN
+    // angle / 1 with a NaN one (quiet), 0 / 0 (NaN, invalid) with any other.
+    const auto zero = is_zero(n), nan_angle = is_nan(angle);
+    const T k = select(zero, select(nan_angle, angle, T(0)), T(1)) /
+                select(zero, select(is_zero(angle) || nan_angle, T(1), T(0)), n);
+    return select(zero && is_zero(angle), Vec3<T>{T(0), T(0), T(0)}, scale(a, k));
 }
 
 }  // namespace qio

@@ -12,6 +12,7 @@
 
 #include "algebra.hpp"
 #include "common.hpp"
+#include "trig.hpp"
 
 namespace qio {
 

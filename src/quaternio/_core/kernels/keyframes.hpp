@@ -33,6 +33,7 @@
 #include <cstddef>
 
 #include "common.hpp"
+#include "trig.hpp"
 
 namespace qio {
 

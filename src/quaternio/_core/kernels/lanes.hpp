@@ -144,6 +144,12 @@ template <class T, int W> inline typename LaneMask<T, W>::Vector magnitude_bits(
     std::memcpy(&b, &x.v, sizeof b);
     return b & std::make_signed_t<Bits<T>>(~(Bits<T>(1) << (8 * sizeof(T) - 1)));
 }
+// x is NaN, from the bits (quiet), as is_nan in common.hpp.
+template <class T, int W> inline LaneMask<T, W> is_nan(Lanes<T, W> x)
+{
+    using S = std::make_signed_t<Bits<T>>;
+    return {magnitude_bits(x) > S(magnitude(std::numeric_limits<T>::infinity()))};
+}
 template <class V> inline V lane_larger(V a, V b)
 {
     const V a_larger = a > b;
@@ -163,6 +169,23 @@ template <class T, int W> inline typename LaneMask<T, W>::Vector max_magnitude_b
     return lane_larger(lane_larger(magnitude_bits(v.x), magnitude_bits(v.y)), magnitude_bits(v.z));
 }
 
+// Whether every lane's magnitude bits m (magnitude_bits, max_magnitude_bits)
+// are zero or lie in [bits of low, bits of high): integer compares, no branch
+// but the one on the block's answer.
+template <class T, int W>
+inline bool all_in_range(const typename LaneMask<T, W>::Vector& m, T low_value, T high_value)
+{
+    using S = std::make_signed_t<Bits<T>>;
+    const Bits<T> sign = Bits<T>(1) << (8 * sizeof(T) - 1);
+    const Bits<T> low = magnitude(low_value), span = magnitude(high_value) - low;
+    // m in [low, high) is m - low < span unsigned; xor with the sign bit turns
+    // the unsigned order into the signed one, which every target compares.
+    const typename LaneMask<T, W>::Vector outside = ~((((m - S(low)) ^ S(sign)) < S(span ^ sign)) | (m == 0));
+    S any = 0;
+    for (int i = 0; i < W; ++i) any |= outside[i];
+    return any == 0;
+}
+
 // Whether in every lane the largest magnitude m of the value (a quaternion,
 // a vector, a number) is zero or lies in [2^(emin/2), 2^(emax/2 - 2)): exactly
 // where rescaling_for (common.hpp) gives the factor 1, so that a lane kernel
@@ -171,19 +194,9 @@ template <class T, int W> inline typename LaneMask<T, W>::Vector max_magnitude_b
 // maximum; here the whole block takes the scalar path).
 template <class T, int W, class L> inline bool in_safe_range(const L& value)
 {
-    using S = std::make_signed_t<Bits<T>>;
-    using Vector = typename LaneMask<T, W>::Vector;
     constexpr T low_value = power_of_two<T>(std::numeric_limits<T>::min_exponent / 2);
     constexpr T high_value = power_of_two<T>(std::numeric_limits<T>::max_exponent / 2 - 2);
-    const Bits<T> sign = Bits<T>(1) << (8 * sizeof(T) - 1);
-    const Bits<T> low = magnitude(low_value), span = magnitude(high_value) - low;
-    const Vector m = max_magnitude_bits(value);
-    // m in [low, high) is m - low < span unsigned; xor with the sign bit turns
-    // the unsigned order into the signed one, which every target compares.
-    const Vector outside = ~((((m - S(low)) ^ S(sign)) < S(span ^ sign)) | (m == 0));
-    S any = 0;
-    for (int i = 0; i < W; ++i) any |= outside[i];
-    return any == 0;
+    return all_in_range<T, W>(max_magnitude_bits(value), low_value, high_value);
 }
 
 #endif  // QIO_HAS_LANES
