@@ -187,11 +187,11 @@ def test_every_target_gives_the_baselines_bits(tmp_path):
     assert len(baseline) >= 2 * len(NAMES)
     for target in SUPPORTED[1:]:
         assert results[target].keys() == baseline.keys()
-        # Today every kernel is bit-identical across targets: the arithmetic is
-        # the same IEEE operations in the same order (no contraction into fused
-        # multiply-adds), and sin, cos, atan2, ... come from the same C library
-        # on every target. (Vector transcendentals, when they come, will be
-        # held to their ulp bounds here instead.)
+        # Every kernel is bit-identical across targets: the arithmetic is the
+        # same IEEE operations in the same order (no contraction into fused
+        # multiply-adds), sin and cos are the kernels' own (kernels/trig.hpp,
+        # the same operations again), and atan2, exp, log, ... come from the
+        # same C library on every target.
         differing = [
             key
             for key, value in baseline.items()
@@ -203,7 +203,16 @@ def test_every_target_gives_the_baselines_bits(tmp_path):
 # ---------------------------------------------------------------- lanes against one item at a time
 
 # The functions whose loops run blocks in lanes on the wider targets.
-LANE_FUNCTIONS = ["norm", "normalize", "inv", "rotate", "to_matrix", "to_homogeneous"]
+LANE_FUNCTIONS = [
+    "norm",
+    "normalize",
+    "inv",
+    "rotate",
+    "to_matrix",
+    "to_homogeneous",
+    "from_axis_angle",
+    "from_rotvec",
+]
 
 
 # Values on both sides of the safe range's ends (2^-511 and 2^510 in double,

@@ -58,7 +58,7 @@ template <class T> inline void from_rotvec(const Vec3<T>& rotvec, Quat<T>& r)
     sin_cos(half, s, c);
     // Both sides of a select are evaluated: divide by 1, not 0, where the
     // result is not used, so the identity raises no flag.
-    const bool identity = is_zero(angle);
+    const auto identity = is_zero(angle);
     const T k = select(identity, T(0.5), s / select(identity, T(1), angle));
     r = {c, rotvec.x * k, rotvec.y * k, rotvec.z * k};
 }
