@@ -122,6 +122,7 @@ import oracle  # noqa: E402
 from reference import hamilton  # noqa: E402
 
 import quaternio as qn  # noqa: E402
+from quaternio import _gufuncs  # noqa: E402
 
 try:
     from scipy.spatial.transform import Rotation, Slerp
@@ -469,6 +470,12 @@ def _npq_slerp_exact(args: tuple[Any, ...], main: Any) -> Any:
         return [oracle.mul(p, oracle.power(oracle.mul(oracle.inv(p), q), t))]
 
 
+def _sin_cos_exact(x: Any) -> Any:
+    with mpmath.workdps(oracle.DPS):
+        a = oracle.exact(x)
+        return [[mpmath.sin(a)], [mpmath.cos(a)]]
+
+
 VARIANTS: dict[str, Callable[[tuple[Any, ...], Any], Any]] = {
     "same": lambda args, main: main,
     "unit": _unit_exact,
@@ -700,6 +707,14 @@ def _ops() -> list[Op]:
             lambda q: [oracle.to_davenport(q, _ZYX, False)],
             peers(scipy=sc("rq.as_euler('ZYX')", lambda q: _rot(q).as_euler("ZYX"))),
             angles=True,
+        ),
+        # The kernels' own sine and cosine (kernels/trig.hpp), through the test-only
+        # gufunc that returns them: sin and cos are two parts, each in ULPs of itself.
+        Op(
+            "sin_cos",
+            lambda rng, k, d, kind: (angles(rng, k, d, kind),),
+            lambda x: _parts(*_gufuncs._testing.sine_cosine(x)),
+            _sin_cos_exact,
         ),
     ]
 

@@ -42,6 +42,7 @@ OPS = [
     "log",
     "from_euler",
     "to_euler",
+    "sin_cos",
 ]
 
 
