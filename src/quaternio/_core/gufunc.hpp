@@ -576,6 +576,14 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
             const LaneVector<W> v = load_vector<W>(items);
             std::memcpy(&lanes, &v, sizeof lanes);
         }
+#if QIO_HAS_SHUFFLE
+        else if constexpr (N == 3 && W > 1) {
+            const LaneVector<W> v[3] = {load_vector<W>(items), load_vector<W>(items + W), load_vector<W>(items + 2 * W)};
+            LaneVector<W> parts[3];
+            deinterleave3<W>(v, parts, std::make_index_sequence<std::size_t(W)>{});
+            std::memcpy(&lanes, parts, sizeof lanes);
+        }
+#endif
         else if constexpr (N == 4 && W == 4) {
             const LaneVector<W> a[4] = {load_vector<W>(items), load_vector<W>(items + W), load_vector<W>(items + 2 * W),
                                         load_vector<W>(items + 3 * W)};
@@ -583,6 +591,15 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
             transpose4(a, parts);
             std::memcpy(&lanes, parts, sizeof lanes);
         }
+#if QIO_HAS_SHUFFLE
+        else if constexpr (N == 4 && W > 1) {
+            const LaneVector<W> v[4] = {load_vector<W>(items), load_vector<W>(items + W), load_vector<W>(items + 2 * W),
+                                        load_vector<W>(items + 3 * W)};
+            LaneVector<W> parts[4];
+            deinterleave4<W>(v, parts, std::make_index_sequence<std::size_t(W)>{});
+            std::memcpy(&lanes, parts, sizeof lanes);
+        }
+#endif
         else {
             Scalar soa[N * W];
             for (int c = 0; c < N; ++c)
@@ -600,11 +617,25 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
         if constexpr (N == 1) {
             store_vector<W>(items, parts[0]);
         }
+#if QIO_HAS_SHUFFLE
+        else if constexpr (N == 3 && W > 1) {
+            LaneVector<W> v[3];
+            interleave3<W>(parts, v, std::make_index_sequence<std::size_t(W)>{});
+            for (int k = 0; k < 3; ++k) store_vector<W>(items + k * W, v[k]);
+        }
+#endif
         else if constexpr (N == 4 && W == 4) {
             LaneVector<W> a[4];
             transpose4(parts, a);
             for (int c = 0; c < 4; ++c) store_vector<W>(items + c * W, a[c]);
         }
+#if QIO_HAS_SHUFFLE
+        else if constexpr (N == 4 && W > 1) {
+            LaneVector<W> v[4];
+            interleave4<W>(parts, v, std::make_index_sequence<std::size_t(W)>{});
+            for (int k = 0; k < 4; ++k) store_vector<W>(items + k * W, v[k]);
+        }
+#endif
         else {
             for (int i = 0; i < W; ++i)
                 for (int c = 0; c < N; ++c) items[i * N + c] = parts[c][i];
@@ -641,6 +672,78 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
         std::memcpy(r, t, sizeof t);
 #endif
     }
+#if QIO_HAS_SHUFFLE
+    // Three vectors v of W packed 3-vectors (x0 y0 z0 x1 ...) to their x, y and
+    // z lanes, and back, in two shuffles each: the element e = 3 i + c of the
+    // packed row (lane i of component c) is in vector e / W. The first shuffle
+    // takes what lies in the first two vectors, the second the rest from the
+    // third (index 0 where a lane is filled by the other shuffle).
+    static constexpr int from_first_two(int e, int W) { return e < 2 * W ? e : 0; }
+    static constexpr int then_third(int e, int j, int W) { return e < 2 * W ? j : e - W; }
+    template <int W, std::size_t... J>
+    static void deinterleave3(const LaneVector<W>* v, LaneVector<W>* parts, std::index_sequence<J...>)
+    {
+        for_each_component<3>([&](auto c) {
+            constexpr int C = decltype(c)::value;
+            const LaneVector<W> t = __builtin_shufflevector(v[0], v[1], from_first_two(3 * int(J) + C, W)...);
+            parts[C] = __builtin_shufflevector(t, v[2], then_third(3 * int(J) + C, int(J), W)...);
+        });
+    }
+    // Element e = k W + j of the packed row is component e % 3 of lane e / 3:
+    // the first shuffle takes the x and y components, the second the z ones.
+    static constexpr int x_or_y(int e, int W) { return e % 3 == 0 ? e / 3 : e % 3 == 1 ? W + e / 3 : 0; }
+    static constexpr int then_z(int e, int j, int W) { return e % 3 == 2 ? W + e / 3 : j; }
+    template <int W, std::size_t... J>
+    static void interleave3(const LaneVector<W>* parts, LaneVector<W>* v, std::index_sequence<J...>)
+    {
+        for_each_component<3>([&](auto k) {
+            constexpr int K = decltype(k)::value;
+            const LaneVector<W> t = __builtin_shufflevector(parts[0], parts[1], x_or_y(K * W + int(J), W)...);
+            v[K] = __builtin_shufflevector(t, parts[2], then_z(K * W + int(J), int(J), W)...);
+        });
+    }
+    // The same for four vectors of W packed quaternions (where W is not 4, which
+    // transpose4 does in fewer shuffles): the first two vectors hold the
+    // elements e < 2 W, the other two the rest; one shuffle of each pair, and
+    // one of the two results.
+    static constexpr int in_pair(int e, int pair, int W) { return e / (2 * W) == pair ? e % (2 * W) : 0; }
+    static constexpr int of_pairs(int e, int i, int W) { return e < 2 * W ? i : W + i; }
+    template <int W, std::size_t... J>
+    static void deinterleave4(const LaneVector<W>* v, LaneVector<W>* parts, std::index_sequence<J...>)
+    {
+        for_each_component<4>([&](auto c) {
+            constexpr int C = decltype(c)::value;
+            const LaneVector<W> a = __builtin_shufflevector(v[0], v[1], in_pair(4 * int(J) + C, 0, W)...);
+            const LaneVector<W> b = __builtin_shufflevector(v[2], v[3], in_pair(4 * int(J) + C, 1, W)...);
+            parts[C] = __builtin_shufflevector(a, b, of_pairs(4 * int(J) + C, int(J), W)...);
+        });
+    }
+    // Element e = k W + j of the packed row is component e % 4 of lane e / 4:
+    // w and x from one shuffle, y and z from another, then one of the two.
+    static constexpr int of_components(int e, int first, int W)
+    {
+        return e % 4 == first ? e / 4 : e % 4 == first + 1 ? W + e / 4 : 0;
+    }
+    static constexpr int of_halves(int e, int j, int W) { return e % 4 < 2 ? j : W + j; }
+    template <int W, std::size_t... J>
+    static void interleave4(const LaneVector<W>* parts, LaneVector<W>* v, std::index_sequence<J...>)
+    {
+        for_each_component<4>([&](auto k) {
+            constexpr int K = decltype(k)::value;
+            const LaneVector<W> a = __builtin_shufflevector(parts[0], parts[1], of_components(K * W + int(J), 0, W)...);
+            const LaneVector<W> b = __builtin_shufflevector(parts[2], parts[3], of_components(K * W + int(J), 2, W)...);
+            v[K] = __builtin_shufflevector(a, b, of_halves(K * W + int(J), int(J), W)...);
+        });
+    }
+    template <int N, class F> static void for_each_component(F&& f)
+    {
+        for_each_index(f, std::make_index_sequence<std::size_t(N)>{});
+    }
+    template <class F, std::size_t... C> static void for_each_index(F& f, std::index_sequence<C...>)
+    {
+        (f(std::integral_constant<int, int(C)>{}), ...);
+    }
+#endif
     // One value in every lane.
     template <int W, class V> static typename LaneOf<V, W>::type broadcast(const V& value)
     {
