@@ -289,6 +289,29 @@ def test_blocks_in_lanes_give_the_bits_of_single_items(rng, name, dtype):
         assert batch_flags == item_flags
 
 
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_zero_axes_inside_lane_blocks(rng, dtype):
+    # A zero axis lies in the safe range, so its block runs in lanes: with a zero
+    # angle it is the identity, with any other NaN and the invalid flag, as one
+    # item at a time; its neighbours are unaffected.
+    axis = rng.normal(size=(32, 3)).astype(dtype)
+    angle = rng.uniform(-3, 3, 32).astype(dtype)
+    axis[[5, 17]] = 0.0
+    angle[5] = 0.0
+    with np.errstate(invalid="raise"), pytest.raises(FloatingPointError):
+        qn.from_axis_angle(axis, angle)
+    with np.errstate(invalid="ignore"):
+        q = qn.from_axis_angle(axis, angle)
+    assert_array_equal(q[5], [1.0, 0.0, 0.0, 0.0])
+    assert np.isnan(q[17]).all()
+    others = np.delete(np.arange(32), [5, 17])
+    np.testing.assert_allclose(
+        np.linalg.norm(q[others], axis=-1), 1.0, rtol=4 * np.finfo(dtype).eps
+    )
+    with np.errstate(invalid="raise"):
+        qn.from_axis_angle(axis[others], angle[others])
+
+
 @pytest.mark.parametrize("name", ["normalize", "inv"])
 def test_out_may_be_the_input_of_a_lane_block(rng, name):
     q = rng.normal(size=(67, 4))
