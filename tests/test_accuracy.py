@@ -33,7 +33,7 @@ modest headroom. Measured worst cases (x86-64 Linux, GCC, the default release bu
     normalize                   2.56 /  2.81          2.54 /  2.50        3.5
     inv                         2.59 /  3.91          2.13 /  3.47        5
     rotate                      2.76 /  4.38          3.03 /  4.53        6
-    rodrigues                   2.70 /  5.71          3.43 /  5.62        7.5
+    rodrigues                   2.70 /  5.71          0.49 /  0.50        7.5 (float32: 1)
     slerp, t in [0, 1]          2.61 /  4.37          3.22 /  4.99        6
     slerp, extrapolating        5.37 /  7.32          6.38 /  5.50        9
     from_axis_angle             2.17 /  3.01          2.27 /  3.08        4
@@ -459,9 +459,10 @@ CASES = [
         qn.rodrigues,
         oracle.rodrigues,
         False,
-        {F64: 7.5, F32: 7.5},
+        {F64: 7.5, F32: 1},
         "the matrix cos θ I + sin θ [û]× + (1 − cos θ) û ûᵀ, each entry a few "
-        "roundings of 1 (sin θ/2 and cos θ/2, ‖axis‖²), times v: three terms up to ‖v‖",
+        "roundings of 1 (sin θ/2 and cos θ/2, ‖axis‖²), times v: three terms up to ‖v‖; "
+        "float32 is computed in float64 and rounded once",
     ),
     Case(
         "slerp",

@@ -158,10 +158,13 @@ def rodrigues(v: Array, axis: Array, angle: Array, degrees: bool = False) -> Arr
     sin θ, cos θ and 1 − cos θ are 2 s c, (c − s)(c + s) and 2 s² of s, c = sin, cos
     θ/2 (1 − cos θ without cancellation for small angles). As a matrix product, an
     infinite component of v meets every entry of its column: NaN where an entry is
-    0 (0 · inf), ±inf elsewhere, as for rotate.
+    0 (0 · inf), ±inf elsewhere, as for rotate. float32 input is computed in float64.
     """
     if degrees:
         angle = np.deg2rad(angle)
+    dtype = np.result_type(v, axis, angle)
+    if dtype == np.float32:  # float32 is computed in float64 and rounded once
+        return rodrigues(*(np.asarray(a, np.float64) for a in (v, axis, angle))).astype(np.float32)
     x, y, z = _unit_axis(axis, angle)
     sh, ch = np.sin(angle / 2), np.cos(angle / 2)
     s, c, t = 2 * sh * ch, (ch - sh) * (ch + sh), 2 * sh * sh

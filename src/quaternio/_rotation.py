@@ -141,7 +141,8 @@ def rodrigues(
     matrix ``R = cos θ I + sin θ [û]× + (1 − cos θ) û ûᵀ`` applied to ``v``
     (``1 − cos θ`` is evaluated as ``2 sin²(θ/2)``, which keeps its digits for
     small angles, and ``û ûᵀ`` as ``axis axisᵀ / ‖axis‖²``, so the axis is never
-    rounded to unit length). It agrees with
+    rounded to unit length); float32 input is computed in float64 and rounded
+    once. It agrees with
     ``rotate(from_axis_angle(axis, angle), v)``. A zero axis with a zero angle
     leaves ``v`` unchanged; with a non-zero angle it gives NaN and a
     ``RuntimeWarning``.

@@ -67,6 +67,16 @@ template <class T> inline void rodrigues(const Vec3<T>& v, const Vec3<T>& axis, 
                         {xz - sy, yz + sx, c + t * (n.z * n.z)}}};
     apply_rotation(m, v, r);
 }
+// float: computed in double and rounded once. In float the entries' own
+// roundings (each a few of 1) reach 5.6 ULPs of the result; the one-item loop
+// costs about the same in either precision.
+template <> inline void rodrigues<float>(const Vec3<float>& v, const Vec3<float>& axis, const float& angle,
+                                         Vec3<float>& r)
+{
+    Vec3<double> wide;
+    rodrigues<double>({v.x, v.y, v.z}, {axis.x, axis.y, axis.z}, double(angle), wide);
+    r = {float(wide.x), float(wide.y), float(wide.z)};
+}
 
 // Spherical linear interpolation between the rotations p and q:
 //   slerp(a, b, t) = [sin((1 - t) W) a + sin(t W) b] / sin W
