@@ -360,21 +360,24 @@ template <class T> inline Quat<T> to_unit_binade(const Quat<T>& q)
     return {q.w * k, q.x * k, q.y * k, q.z * k};
 }
 
-// x^2 - xx exactly, for xx = x * x rounded (Dekker's product, after
-// Veltkamp's split x = h + l into halves of the digits, whose products h^2,
-// 2 h l and l^2 are exact): fma(x, x, -xx) without fma, which the builds call in
-// the C library (see meson.build), several times slower here than these seven
-// operations. For |x| far below the largest float (accurate_length passes
-// components of at most 2), so the split's product cannot overflow; where x^2
-// is within 2^(2p) of the smallest normal the error's last bits are lost, as
-// they would be by fma.
-template <class T> inline T square_error(T x, T xx)
+// a b - ab exactly, for ab = a * b rounded (Dekker's product, after
+// Veltkamp's split of each factor into halves of the digits, a = ah + al,
+// whose partial products are exact): fma(a, b, -ab) without fma, which the
+// builds call in the C library (see meson.build), several times slower here
+// than these operations. T is the scalar type, V it or lanes of it. For
+// factors far below the largest float (accurate_length passes components of
+// at most 2, atan2 quotients of at most 1 and divisors below 2^500), so the
+// split's product cannot overflow; where the product is within 2^(2p) of the
+// smallest normal the error's last bits are lost, as they would be by fma.
+template <class T> constexpr T veltkamp_split = T(Bits<T>(1) << ((std::numeric_limits<T>::digits + 1) / 2)) + T(1);
+template <class T, class V = T> inline V product_error(V a, V b, V ab)
 {
-    const T split = T(Bits<T>(1) << ((std::numeric_limits<T>::digits + 1) / 2)) + T(1);  // 2^ceil(p/2) + 1
-    const T c = split * x;
-    const T h = c - (c - x), l = x - h;
-    return ((h * h - xx) + T(2) * h * l) + l * l;
+    const V split = V(veltkamp_split<T>);  // 2^ceil(p/2) + 1
+    const V ca = split * a, cb = split * b;
+    const V ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
+    return (((ah * bh - ab) + ah * bl) + al * bh) + al * bl;
 }
+template <class T> inline T square_error(T x, T xx) { return product_error<T>(x, x, xx); }
 
 // ||v|| as an unevaluated sum hi + lo (hi the rounded length, lo the rest, to
 // within about 2^-100 of ||v||) of the copy that replaces v, scaled by a power
