@@ -1,4 +1,4 @@
-"""The kernels' own sine and cosine (``_core/kernels/trig.hpp``) against mpmath.
+"""The kernels' own sine, cosine and atan2 (``_core/kernels/trig.hpp``) against mpmath.
 
 ``sin_cos`` is what every kernel with an angle uses (``from_axis_angle``,
 ``from_rotvec``, ``exp``, ``slerp``, the Euler kernels, ...); the test-only
@@ -10,6 +10,14 @@ and must still be right to its last digits). The bounds: 1 ULP for float64,
 whose measured worst is 0.75, and 0.51 for float32 (computed in double and
 rounded once: within an ULP's thousandth of correct rounding) over the whole
 float range; beyond 2^20 the C library's sin and cos take the argument.
+
+``atan2`` (``arc_tangent``, what ``to_axis_angle``, ``to_rotvec``, ``log``,
+``slerp`` and the Euler kernels use) is held to the same bounds (float64's
+measured worst is 0.85), over pairs of every sign and ratio, the ends of the
+reduction's intervals (ratios 7/16, 11/16, 1), tiny ratios and the magnitudes
+up to 2^±500 where it is the kernels' own; beyond, and for zeros, infinities
+and NaN, it is the C library's, whose signed zeros and multiples of π it must
+give.
 """
 
 from __future__ import annotations
@@ -28,6 +36,7 @@ from oracle import DPS, ulp_error
 from quaternio import _cpu, _gufuncs
 
 sine_cosine = _gufuncs._testing.sine_cosine
+arc_tangent = _gufuncs._testing.arc_tangent
 
 F64, F32 = np.dtype(np.float64), np.dtype(np.float32)
 BOUND = {F64: 1.0, F32: 0.51}
@@ -175,13 +184,16 @@ with np.errstate(all="ignore"):
     for dtype in (np.float64, np.float32):
         for r in _gufuncs._testing.sine_cosine(x.astype(dtype)):
             print(r.tobytes().hex())
+        y = x[::-1] * 10.0 ** rng.uniform(-30, 30, x.size)
+        print(_gufuncs._testing.arc_tangent(y.astype(dtype), x.astype(dtype)).tobytes().hex())
 """
 
 
 @pytest.mark.skipif(len(_cpu.supported_targets()) < 2, reason="this CPU runs only the baseline")
 def test_every_target_gives_the_same_bits():
     # The same IEEE operations in the same order on every target (no fused
-    # multiply-add): the vector builds' sines are the baseline's, bit for bit.
+    # multiply-add): the vector builds' sines and arc tangents are the
+    # baseline's, bit for bit.
     outputs = []
     for target in _cpu.supported_targets():
         done = subprocess.run(
@@ -194,3 +206,95 @@ def test_every_target_gives_the_same_bits():
         assert done.returncode == 0, done.stderr
         outputs.append(done.stdout)
     assert all(out == outputs[0] for out in outputs[1:])
+
+
+# ---------------------------------------------------------------- atan2
+
+
+def atan2_pairs(rng: np.random.Generator, dtype: np.dtype[Any]) -> dict[str, tuple[Any, Any]]:
+    n = 1200
+    sign = lambda k: rng.choice([-1.0, 1.0], k)  # noqa: E731
+    ones = np.ones(n // 3)
+
+    def near(ratio: float, k: int) -> Any:
+        return ratio * (1 + rng.uniform(-1e-3, 1e-3, k))
+
+    top = 120 if dtype == F64 else 30  # within the kernels' own range, and float32's
+    return {
+        "normal pairs": (rng.normal(size=n), rng.normal(size=n)),
+        "ratio near 7/16": (near(7 / 16, n // 3) * sign(n // 3), ones * sign(n // 3)),
+        "ratio near 11/16": (near(11 / 16, n // 3) * sign(n // 3), ones * sign(n // 3)),
+        "ratio near 1": (near(1.0, n // 3) * sign(n // 3), ones * sign(n // 3)),
+        "tiny ratios": (
+            rng.normal(size=n // 3) * 10.0 ** rng.uniform(-35, -5, n // 3),
+            ones * sign(n // 3),
+        ),
+        "magnitudes": (
+            rng.normal(size=n // 2) * 10.0 ** rng.uniform(-top, top, n // 2),
+            rng.normal(size=n // 2) * 10.0 ** rng.uniform(-top, top, n // 2),
+        ),
+    }
+
+
+@pytest.mark.parametrize("dtype", [F64, F32])
+def test_atan2_is_within_its_ulp_bound(rng, dtype):
+    for name, (y, x) in atan2_pairs(rng, dtype).items():
+        y, x = np.asarray(y).astype(dtype), np.asarray(x).astype(dtype)
+        with mpmath.workdps(DPS):
+            exact = [
+                mpmath.atan2(mpmath.mpf(float(a)), mpmath.mpf(float(b)))
+                for a, b in zip(y, x, strict=True)
+            ]
+        # Packed (lanes where the build has them) and strided (one item at a time).
+        for yl, xl in ((y, x), (np.repeat(y, 2)[::2], np.repeat(x, 2)[::2])):
+            error = ulp_error(arc_tangent(yl, xl), exact, dtype, each=True)
+            assert error <= BOUND[dtype], f"atan2 on {name}: {error:.3f} ULPs"
+
+
+@pytest.mark.parametrize("dtype", [F64, F32])
+def test_atan2_of_zeros_and_infinities(dtype):
+    pi, half = dtype.type(np.pi), dtype.type(np.pi / 2)
+    inf = dtype.type(np.inf)
+    cases = [
+        ((0.0, 1.0), 0.0), ((-0.0, 1.0), -0.0), ((0.0, -1.0), pi), ((-0.0, -1.0), -pi),
+        ((0.0, 0.0), 0.0), ((-0.0, 0.0), -0.0), ((0.0, -0.0), pi), ((-0.0, -0.0), -pi),
+        ((1.0, 0.0), half), ((1.0, -0.0), half), ((-1.0, 0.0), -half),
+        ((1.0, inf), 0.0), ((1.0, -inf), pi), ((inf, 1.0), half), ((-inf, -1.0), -half),
+        ((inf, inf), dtype.type(np.pi / 4)), ((inf, -inf), dtype.type(3 * np.pi / 4)),
+    ]  # fmt: skip
+    y = np.array([c[0][0] for c in cases], dtype=dtype)
+    x = np.array([c[0][1] for c in cases], dtype=dtype)
+    expected = np.array([c[1] for c in cases], dtype=dtype)
+    with np.errstate(all="raise"):
+        got = arc_tangent(y, x)
+    assert_array_equal(got, expected)
+    assert_array_equal(np.signbit(got), np.signbit(expected))
+    with np.errstate(all="raise"):
+        assert np.isnan(
+            arc_tangent(np.array([np.nan, 1.0], dtype), np.array([1.0, np.nan], dtype))
+        ).all()
+
+
+@pytest.mark.parametrize("dtype", [F64, F32])
+def test_atan2_lanes_give_the_bits_of_single_items(rng, dtype):
+    specials = special_values(dtype)
+    for n in [1, 4, 5, 8, 9, 16, 17, 33]:
+        y = rng.normal(size=n).astype(dtype)
+        x = rng.normal(size=n).astype(dtype)
+        y[rng.integers(n)] = rng.choice(specials)
+        x[rng.integers(n)] = rng.choice(specials)
+        with np.errstate(all="ignore"):
+            batch = arc_tangent(y, x)
+            items = np.array([arc_tangent(a, b) for a, b in zip(y, x, strict=True)], dtype=dtype)
+        assert_array_equal(batch.view(f"u{dtype.itemsize}"), items.view(f"u{dtype.itemsize}"))
+
+
+@pytest.mark.parametrize("dtype", [F64, F32])
+def test_finite_atan2_raises_no_flag(rng, dtype):
+    # Ratios whose atan2 is a normal number (below, underflow is the result's).
+    top = 140 if dtype == F64 else 15
+    y = rng.normal(size=200) * 10.0 ** rng.uniform(-top, top, 200)
+    x = rng.normal(size=200) * 10.0 ** rng.uniform(-top, top, 200)
+    with np.errstate(all="raise"):
+        got = arc_tangent(y.astype(dtype), x.astype(dtype))
+    assert np.isfinite(got).all()

@@ -4,8 +4,8 @@
 // operands, the condition (warning) channel, and staged kernels. Their kernels are here, not
 // in kernels/, because they are not part of the library's mathematics. One row
 // exposes a helper of the mathematics that no public gufunc returns as it is:
-// sin_cos (kernels/trig.hpp), one item at a time and in lanes, which
-// tests/test_trig.py measures against mpmath.
+// sin_cos and atan2 (kernels/trig.hpp), one item at a time and in lanes,
+// which tests/test_trig.py measures against mpmath.
 #include <cstdint>
 
 #include "kernels/trig.hpp"
@@ -113,6 +113,8 @@ template <> struct Staged<&stage_count<double>> : StagedAs<&count_stage<double>,
 
 // "()->(),()": sin x and cos x (kernels/trig.hpp).
 template <class T> inline void sine_cosine(const T& x, T& s, T& c) { sin_cos(x, s, c); }
+// "(),()->()": atan2(y, x) (kernels/trig.hpp).
+template <class T> inline void arc_tangent(const T& y, const T& x, T& r) { r = atan2(y, x); }
 
 static GufuncSpec rows[] = {
     QIO_GUFUNC(weighted_sum, "weighted_sum(q, w): sum of w_i q_i (a test of variable-length dimensions)."),
@@ -127,6 +129,7 @@ static GufuncSpec rows[] = {
     QIO_GUFUNC(report_negative, "report_negative(x): x, reporting a condition for x < 0 (a test of conditions)."),
     QIO_GUFUNC(stage_count, "stage_count(a, x): the count of first stages run (a test of staged kernels)."),
     QIO_GUFUNC_LANES(sine_cosine, "sine_cosine(x): sin x and cos x, the kernels' own (a test of kernels/trig.hpp)."),
+    QIO_GUFUNC_LANES(arc_tangent, "arc_tangent(y, x): atan2(y, x), the kernels' own (a test of kernels/trig.hpp)."),
 };
 
 const GufuncTable testing_gufuncs = {"_testing", rows, sizeof(rows) / sizeof(rows[0])};

@@ -120,6 +120,29 @@ template <class T, int W> inline Vec3<Lanes<T, W>> select(LaneMask<T, W> mask, c
     return {select(mask, a.x, b.x), select(mask, a.y, b.y), select(mask, a.z, b.z)};
 }
 
+// The scalar type and width of a lane type, and one lane of a lane value (or
+// the value with one lane set): for running the one-item kernel on the lanes
+// of a block that a lane kernel cannot take itself.
+template <class L> struct LaneInfo;
+template <class T, int W> struct LaneInfo<Lanes<T, W>> {
+    using Scalar = T;
+    static constexpr int width = W;
+};
+template <class T, int W> inline T lane(const Lanes<T, W>& x, int i) { return x.v[i]; }
+template <class T, int W> inline Quat<T> lane(const Quat<Lanes<T, W>>& q, int i)
+{
+    return {q.w.v[i], q.x.v[i], q.y.v[i], q.z.v[i]};
+}
+template <class T, int W> inline Vec3<T> lane(const Vec3<Lanes<T, W>>& v, int i)
+{
+    return {v.x.v[i], v.y.v[i], v.z.v[i]};
+}
+template <class T, int W> inline void set_lane(Lanes<T, W>& x, int i, T value) { x.v[i] = value; }
+template <class T, int W> inline void set_lane(Vec3<Lanes<T, W>>& v, int i, const Vec3<T>& value)
+{
+    v.x.v[i] = value.x, v.y.v[i] = value.y, v.z.v[i] = value.z;
+}
+
 // x == 0 (either sign): a quiet comparison, and a lane kernel never sees NaN.
 template <class T, int W> inline LaneMask<T, W> is_zero(Lanes<T, W> x) { return {x.v == T(0)}; }
 
@@ -183,6 +206,16 @@ inline bool all_in_range(const typename LaneMask<T, W>::Vector& m, T low_value, 
     const typename LaneMask<T, W>::Vector outside = ~((((m - S(low)) ^ S(sign)) < S(span ^ sign)) | (m == 0));
     S any = 0;
     for (int i = 0; i < W; ++i) any |= outside[i];
+    return any == 0;
+}
+
+// Whether no lane's magnitude bits are zero.
+template <class T, int W> inline bool none_zero(const typename LaneMask<T, W>::Vector& m)
+{
+    using S = std::make_signed_t<Bits<T>>;
+    const typename LaneMask<T, W>::Vector zero = m == 0;
+    S any = 0;
+    for (int i = 0; i < W; ++i) any |= zero[i];
     return any == 0;
 }
 

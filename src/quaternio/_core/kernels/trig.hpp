@@ -1,7 +1,10 @@
-// sin x and cos x together, in the project's own code, for one number and for
-// lanes of them (lanes.hpp), so that kernels using them (versor: from_axis_angle,
-// from_euler, ...) compile to either, and a lane gives the one-item result bit
-// for bit.
+// sin x and cos x together, and atan2(y, x), in the project's own code, for one
+// number and for lanes of them (lanes.hpp), so that kernels using them (versor:
+// from_axis_angle, from_euler, ...; to_axis_angle, slerp, log, ...) compile to
+// either, and a lane gives the one-item result bit for bit. atan2 is described
+// at reduced_atan2 below: fdlibm's atan, its quotient's rounding recovered,
+// within 1 ULP (0.85 measured); the C library's for zeros, infinities, NaN
+// and magnitudes beyond 2^+-500.
 //
 // Method (the classic one of Cody and Waite as fdlibm and FreeBSD's msun apply
 // it; the constants are theirs):
@@ -138,6 +141,105 @@ template <class D> inline void reduced_sin_cos_for_float(D x, D& s, D& c)
     by_quadrant(x, shifted, sine, cosine, s, c);
 }
 
+// atan2 (fdlibm's s_atan.c): atan(1/2) and atan(1) = pi/4 as hi + lo, pi/2
+// likewise, and the polynomial of atan t = t - t^3 (A0 + t^2 A1 + ...) on
+// |t| < 7/16.
+constexpr double atan_half_hi = 0x1.dac670561bb4fp-2, atan_half_lo = 0x1.a2b7f222f65e2p-56;
+constexpr double atan_one_hi = 0x1.921fb54442d18p-1, atan_one_lo = 0x1.1a62633145c07p-55;
+constexpr double pio2_hi = 0x1.921fb54442d18p+0, pio2_lo = 0x1.1a62633145c07p-54;
+constexpr double A0 = 0x1.555555555550dp-2, A1 = -0x1.999999998ebc4p-3, A2 = 0x1.24924920083ffp-3,
+                 A3 = -0x1.c71c6fe231671p-4, A4 = 0x1.745cdc54c206ep-4, A5 = -0x1.3b0f2af749a6dp-4,
+                 A6 = 0x1.10d66a0d03d51p-4, A7 = -0x1.dde2d52defd9ap-5, A8 = 0x1.97b4b24760debp-5,
+                 A9 = -0x1.2b4442c6a6c2fp-5, A10 = 0x1.0ad3ae322da11p-6;
+// Where it applies: the larger of |y| and |x| in [2^-500, 2^500) (so that no
+// product below overflows or underflows), the other anything finite.
+constexpr double atan2_smallest = 0x1p-500, atan2_largest = 0x1p500;
+
+// What atan2 (and its callers) need of a number or of lanes, from the bits
+// (quiet on every value): |x|, |a| < |b|, the sign bit, |m| with the sign of s.
+template <class T, class = std::enable_if_t<std::is_floating_point_v<T>>> inline T absolute(T x)
+{
+    return from_bits<T>(magnitude(x));
+}
+template <class T, class = std::enable_if_t<std::is_floating_point_v<T>>> inline bool smaller(T a, T b)
+{
+    return magnitude(a) < magnitude(b);
+}
+template <class T, class = std::enable_if_t<std::is_floating_point_v<T>>> inline bool negative(T x)
+{
+    return std::signbit(x);
+}
+inline double with_sign_of(double m, double s) { return std::copysign(m, s); }
+#if QIO_HAS_LANES
+template <class T, int W> inline Lanes<T, W> absolute(const Lanes<T, W>& x)
+{
+    const typename LaneMask<T, W>::Vector b = magnitude_bits(x);
+    Lanes<T, W> r;
+    std::memcpy(&r.v, &b, sizeof b);
+    return r;
+}
+template <class T, int W> inline LaneMask<T, W> smaller(const Lanes<T, W>& a, const Lanes<T, W>& b)
+{
+    return {magnitude_bits(a) < magnitude_bits(b)};
+}
+template <class T, int W> inline LaneMask<T, W> negative(const Lanes<T, W>& x)
+{
+    typename LaneMask<T, W>::Vector b;
+    std::memcpy(&b, &x.v, sizeof b);
+    return {b < 0};
+}
+template <class T, int W> inline Lanes<T, W> with_sign_of(const Lanes<T, W>& m, const Lanes<T, W>& s)
+{
+    using S = std::make_signed_t<Bits<T>>;
+    typename LaneMask<T, W>::Vector a, b;
+    std::memcpy(&a, &m.v, sizeof a);
+    std::memcpy(&b, &s.v, sizeof b);
+    const S sign = std::numeric_limits<S>::min();
+    a = (a & ~sign) | (b & sign);
+    Lanes<T, W> r;
+    std::memcpy(&r.v, &a, sizeof a);
+    return r;
+}
+#endif
+
+// atan2(y, x) where it applies (above). With m and M the smaller and larger of
+// |y| and |x|: r = m / M in [0, 1], its rounding error recovered exactly
+// (Dekker's product) as r_lo; atan r from fdlibm's reduction (atan(1/2) +
+// atan t or pi/4 + atan t with t = (2r - 1)/(2 + r) or (r - 1)/(r + 1) above
+// 7/16) and polynomial, plus r_lo / (1 + r^2); then pi/2 - atan r where |y| > |x|,
+// pi - that where x < 0 (either zero), the constant's two parts added exactly
+// (two-sum) before the rest; and the sign of y. Below 2^-100, atan r = r.
+template <class D> inline D reduced_atan2(D y, D x)
+{
+    const D ax = absolute(x), ay = absolute(y);
+    const auto swap = smaller(ax, ay);
+    const D m = select(swap, ax, ay), big = select(swap, ay, ax);
+    const D r = m / big;
+    // Below 2^-100 the correction and the polynomial are beneath an ULP, and
+    // would underflow: they are computed on 0 there.
+    const auto tiny = smaller(r, D(smallest));
+    const D rr = select(tiny, D(0), r), mm = select(tiny, D(0), m);
+    const D p = rr * big;
+    const D r_lo = ((mm - p) - product_error<double>(rr, big, p)) / big;  // mm - p is exact (Sterbenz)
+    const auto first = smaller(rr, D(0.4375)), second = smaller(rr, D(0.6875));
+    const D a = select(first, D(1), select(second, D(2), D(1))), b = select(first, D(0), D(1));
+    const D head = select(first, D(0), select(second, D(atan_half_hi), D(atan_one_hi)));
+    const D head_lo = select(first, D(0), select(second, D(atan_half_lo), D(atan_one_lo)));
+    const D t = (a * rr - b) / (a + b * rr);
+    const D z = t * t, w = z * z;
+    const D odd = z * (D(A0) + w * (D(A2) + w * (D(A4) + w * (D(A6) + w * (D(A8) + w * D(A10))))));
+    const D even = w * (D(A1) + w * (D(A3) + w * (D(A5) + w * (D(A7) + w * D(A9)))));
+    const D tail = (t - (t * (odd + even) - (head_lo + r_lo / (D(1) + rr * rr)))) + select(tiny, r, D(0));
+    // atan r = head + tail; theta = k +- atan r.
+    const auto x_negative = negative(x);
+    const auto minus = (swap && !x_negative) || (!swap && x_negative);
+    const D k = select(swap, D(pio2_hi), select(x_negative, D(2 * pio2_hi), D(0)));
+    const D k_lo = select(swap, D(pio2_lo), select(x_negative, D(2 * pio2_lo), D(0)));
+    const D h = select(minus, -head, head), rest = select(minus, -tail, tail);
+    const D sum = k + h;
+    return with_sign_of(sum + ((two_sum_error(k, h, sum) + k_lo) + rest), y);
+}
+
 inline bool polynomial_applies(double x)
 {
     const Bits<double> m = magnitude(x);
@@ -173,6 +275,17 @@ inline void sin_cos(float x, float& s, float& c)
     s = float(sd), c = float(cd);
 }
 
+// atan2(y, x), the kernels' own where both are finite and the larger magnitude
+// lies in [2^-500, 2^500); the C library's elsewhere (zeros, infinities, NaN,
+// the extremes). float in double, rounded once.
+inline double atan2(double y, double x)
+{
+    const Bits<double> m = larger(magnitude(y), magnitude(x));  // NaN's bits are the largest
+    if (m >= magnitude(trig::atan2_smallest) && m < magnitude(trig::atan2_largest)) return trig::reduced_atan2(y, x);
+    return std::atan2(y, x);
+}
+inline float atan2(float y, float x) { return float(atan2(double(y), double(x))); }
+
 #if QIO_HAS_LANES
 
 template <int W> inline void sin_cos(Lanes<double, W> x, Lanes<double, W>& s, Lanes<double, W>& c)
@@ -207,6 +320,28 @@ template <int W> inline void sin_cos(Lanes<float, W> x, Lanes<float, W>& s, Lane
             }
         }
     }
+}
+
+template <int W> inline Lanes<double, W> atan2(Lanes<double, W> y, Lanes<double, W> x)
+{
+    const auto m = lane_larger(magnitude_bits(y), magnitude_bits(x));
+    if (all_in_range<double, W>(m, trig::atan2_smallest, trig::atan2_largest) && none_zero<double, W>(m))
+        return trig::reduced_atan2(y, x);
+    Lanes<double, W> r;
+    for (int i = 0; i < W; ++i) r.v[i] = atan2(y.v[i], x.v[i]);
+    return r;
+}
+template <int W> inline Lanes<float, W> atan2(Lanes<float, W> y, Lanes<float, W> x)
+{
+    constexpr int H = W / 2;
+    Lanes<float, W> r;
+    for (int h = 0; h < 2; ++h) {
+        Lanes<double, H> yd, xd;
+        for (int i = 0; i < H; ++i) yd.v[i] = double(y.v[h * H + i]), xd.v[i] = double(x.v[h * H + i]);
+        const Lanes<double, H> rd = atan2(yd, xd);
+        for (int i = 0; i < H; ++i) r.v[h * H + i] = float(rd.v[i]);
+    }
+    return r;
 }
 
 #endif  // QIO_HAS_LANES
