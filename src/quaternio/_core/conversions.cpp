@@ -9,9 +9,9 @@ namespace qio {
 
 static GufuncSpec rows[] = {
     QIO_GUFUNC_LANES(from_axis_angle, "from_axis_angle(axis, angle): (cos a/2, sin a/2 u). See quaternio.from_axis_angle."),
-    QIO_GUFUNC(to_axis_angle, "to_axis_angle(q): (axis, angle in [0, pi]). See quaternio.to_axis_angle."),
+    QIO_GUFUNC_LANES(to_axis_angle, "to_axis_angle(q): (axis, angle in [0, pi]). See quaternio.to_axis_angle."),
     QIO_GUFUNC_LANES(from_rotvec, "from_rotvec(r): rotation vector to unit quaternion. See quaternio.from_rotvec."),
-    QIO_GUFUNC(to_rotvec, "to_rotvec(q): rotation vector, angle in [0, pi]. See quaternio.to_rotvec."),
+    QIO_GUFUNC_LANES(to_rotvec, "to_rotvec(q): rotation vector, angle in [0, pi]. See quaternio.to_rotvec."),
     QIO_GUFUNC_LANES(to_matrix, "to_matrix(q): 3x3 rotation matrix of q/||q||. See quaternio.to_matrix."),
     QIO_GUFUNC_LANES(to_homogeneous, "to_homogeneous(q, t): 4x4 homogeneous transform. See quaternio.to_homogeneous."),
     QIO_GUFUNC_WITH("from_matrix", from_matrix, validated_matrices,

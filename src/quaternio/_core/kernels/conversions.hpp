@@ -28,20 +28,38 @@ template <class T> inline void to_axis_angle(const Quat<T>& q, Vec3<T>& axis, T&
     const Quat<T> s = rescaled(q, scaling);
     Vec3<T> u = vector_part(q);  // from q, not s: see polar (algebra.hpp)
     const T n = direction_length(u, scaling_u);
-    if (!(is_finite(n) && is_finite(s.w)) || (is_zero(n) && is_zero(s.w))) {
-        const T nan = (is_nan(n) || is_nan(s.w)) ? std::numeric_limits<T>::quiet_NaN() : undefined<T>();
-        axis = {nan, nan, nan};
-        angle = nan;
-        return;
+    if constexpr (std::is_floating_point_v<T>) {
+        if (!(is_finite(n) && is_finite(s.w)) || (is_zero(n) && is_zero(s.w))) {
+            const T nan = (is_nan(n) || is_nan(s.w)) ? std::numeric_limits<T>::quiet_NaN() : undefined<T>();
+            axis = {nan, nan, nan};
+            angle = nan;
+            return;
+        }
     }
-    if (is_zero(n)) {
-        axis = {T(1), T(0), T(0)};
-        angle = T(0);
-        return;
+#if QIO_HAS_LANES
+    else {
+        // Lanes do not rescale u, which q's range check does not cover: a block
+        // with a vector part that would be rescaled, or with the zero quaternion,
+        // runs one lane at a time.
+        using S = typename LaneInfo<T>::Scalar;
+        constexpr int W = LaneInfo<T>::width;
+        if (!in_safe_range<S, W>(vector_part(q)) || !none_zero<S, W>(max_magnitude_bits(q))) {
+            for (int i = 0; i < W; ++i) {
+                Vec3<S> a;
+                S t;
+                to_axis_angle<S>(lane(q, i), a, t);
+                set_lane(axis, i, a);
+                set_lane(angle, i, t);
+            }
+            return;
+        }
     }
-    angle = T(2) * std::atan2(n * relative_scale(scaling_u, scaling), std::fabs(s.w));
-    const T k = select(std::signbit(s.w), -n, n);
-    axis = scale(u, T(1) / k);
+#endif
+    // The identity has no axis: (1, 0, 0), and atan2(0, |w|) = 0.
+    const auto identity = is_zero(n);
+    angle = T(2) * atan2(n * relative_scale(scaling_u, scaling), trig::absolute(s.w));
+    const T k = select(identity, T(1), select(trig::negative(s.w), -n, n));
+    axis = select(identity, Vec3<T>{T(1), T(0), T(0)}, scale(u, T(1) / k));
 }
 
 // The rotation vector r = angle * unit axis (SciPy's rotvec, the exponential
