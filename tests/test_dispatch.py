@@ -189,9 +189,10 @@ def test_every_target_gives_the_baselines_bits(tmp_path):
         assert results[target].keys() == baseline.keys()
         # Every kernel is bit-identical across targets: the arithmetic is the
         # same IEEE operations in the same order (no contraction into fused
-        # multiply-adds), sin, cos and atan2 are the kernels' own
-        # (kernels/trig.hpp, the same operations again), and exp, log, ... come
-        # from the same C library on every target.
+        # multiply-adds), sin, cos and (in to_axis_angle and to_rotvec) atan2
+        # are the kernels' own (kernels/trig.hpp, the same operations again),
+        # and exp, log, the other atan2 calls, ... come from the same C library
+        # on every target.
         differing = [
             key
             for key, value in baseline.items()

@@ -11,8 +11,8 @@ whose measured worst is 0.75, and 0.51 for float32 (computed in double and
 rounded once: within an ULP's thousandth of correct rounding) over the whole
 float range; beyond 2^20 the C library's sin and cos take the argument.
 
-``atan2`` (``arc_tangent``, what ``to_axis_angle``, ``to_rotvec``, ``log``,
-``slerp`` and the Euler kernels use) is held to the same bounds (float64's
+``atan2`` (``arc_tangent``, what ``to_axis_angle`` and ``to_rotvec`` use) is
+held to the same bounds (float64's
 measured worst is 0.85), over pairs of every sign and ratio, the ends of the
 reduction's intervals (ratios 7/16, 11/16, 1), tiny ratios and the magnitudes
 up to 2^±500 where it is the kernels' own; beyond, and for zeros, infinities

@@ -104,7 +104,7 @@ template <class T> inline Polar<T> polar(const Quat<T>& q)
     Vec3<T> u = vector_part(q);
     Rescaling<T> scaling_u;
     const T n = direction_length(u, scaling_u);
-    p.angle = atan2(n * relative_scale(scaling_u, p.scaling), p.s.w);
+    p.angle = std::atan2(n * relative_scale(scaling_u, p.scaling), p.s.w);
     const bool no_vector = is_zero(n);
     const bool infinite = !is_finite(n) && !is_nan(n);
     // 1 / n where u has a direction; 0/0 = NaN (invalid) where it is infinite.

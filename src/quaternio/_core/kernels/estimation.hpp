@@ -325,7 +325,7 @@ inline Alignment<Wide> align(const Rows<Vec3<T>>& a, const Rows<Vec3<T>>& b, con
         }
         // No other pair (or none that counts): no turn (atan2(0, -0) would be pi).
         const bool none = is_zero(sin_sum) && is_zero(cos_sum);
-        const Quat<Wide> turn = versor(axis, select(none, Wide(0), atan2(sin_sum, cos_sum)));
+        const Quat<Wide> turn = versor(axis, select(none, Wide(0), std::atan2(sin_sum, cos_sum)));
         Quat<Wide> q;
         mul(turn, first, q);
         canonical(q, r.q);

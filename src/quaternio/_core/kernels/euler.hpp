@@ -170,7 +170,7 @@ template <class T> inline void to_davenport(const Order& order, const Quat<T>& q
     const Vec3<T> tv = vector_part(t);
     const T a = t.w, b = dot(tv, f.n1), c = dot(tv, f.n2), d = dot(tv, f.nc);
 
-    const T half_sum = atan2(b, a), half_diff = atan2(d, c);
+    const T half_sum = std::atan2(b, a), half_diff = std::atan2(d, c);
     const T h1 = sqrt(a * a + b * b), h2 = sqrt(c * c + d * d);
     // tan(lock / 2): middle = 2 atan2(h2, h1) is within the lock of 0 or pi.
     const T k = lock_tolerance<T> / T(2);
@@ -182,7 +182,7 @@ template <class T> inline void to_davenport(const Order& order, const Quat<T>& q
     const T outer_first = order.extrinsic ? half_sum - half_diff : half_sum + half_diff;
     const T outer_third = order.extrinsic ? half_sum + half_diff : half_sum - half_diff;
     // middle - lambda = 2 (atan2(h2, h1) - lambda/2), both halves in [0, pi/2].
-    const T second = T(2) * atan2(h2 * f.cl - h1 * f.sl, h1 * f.cl + h2 * f.sl);
+    const T second = T(2) * std::atan2(h2 * f.cl - h1 * f.sl, h1 * f.cl + h2 * f.sl);
     r = {wrapped(select(locked, locked_first, outer_first)), select(f.flip, -second, second),
          wrapped(select(locked, T(0), outer_third))};
 

@@ -94,7 +94,7 @@ template <class T> inline void slerp(const Quat<T>& p, const Quat<T>& q, const T
     if (std::signbit(a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z)) b = {-b.w, -b.x, -b.y, -b.z};
     const Quat<T> d = {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
     const Quat<T> s = {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
-    const T omega = T(2) * atan2(sqrt(sum_of_squares(d)), sqrt(sum_of_squares(s)));
+    const T omega = T(2) * std::atan2(sqrt(sum_of_squares(d)), sqrt(sum_of_squares(s)));
     const T sin_omega = std::sin(omega);
     T ka = T(1) - t, kb = t;
     if (!is_zero(sin_omega)) {
@@ -243,7 +243,7 @@ template <class T> inline void angle_between(const Quat<T>& p, const Quat<T>& q,
     const T n = direction_length(v, scaling_v) * scaling_v.undo;
     const T aa = sum_of_squares(a), bb = sum_of_squares(b);
     const bool not_rotations = is_zero(aa) || is_zero(bb) || is_infinite(aa) || is_infinite(bb);
-    r = T(2) * atan2(n, std::fabs(d.w)) * one_or_invalid<T>(not_rotations);
+    r = T(2) * std::atan2(n, std::fabs(d.w)) * one_or_invalid<T>(not_rotations);
 }
 
 // angle_between(p, q) < atol, as SciPy's Rotation.approx_equal (a strict

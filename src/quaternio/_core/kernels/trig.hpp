@@ -1,7 +1,8 @@
 // sin x and cos x together, and atan2(y, x), in the project's own code, for one
 // number and for lanes of them (lanes.hpp), so that kernels using them (versor:
-// from_axis_angle, from_euler, ...; to_axis_angle, slerp, log, ...) compile to
-// either, and a lane gives the one-item result bit for bit. atan2 is described
+// from_axis_angle, from_euler, ...; to_axis_angle, to_rotvec) compile to
+// either, and a lane gives the one-item result bit for bit. (Kernels that run
+// one item at a time call the C library's atan2, faster for one number.) atan2 is described
 // at reduced_atan2 below: fdlibm's atan, its quotient's rounding recovered,
 // within 1 ULP (0.85 measured); the C library's for zeros, infinities, NaN
 // and magnitudes beyond 2^+-500.
