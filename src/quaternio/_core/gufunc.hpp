@@ -576,30 +576,12 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
             const LaneVector<W> v = load_vector<W>(items);
             std::memcpy(&lanes, &v, sizeof lanes);
         }
-#if QIO_HAS_SHUFFLE
-        else if constexpr (N == 3 && W > 1) {
-            const LaneVector<W> v[3] = {load_vector<W>(items), load_vector<W>(items + W), load_vector<W>(items + 2 * W)};
-            LaneVector<W> parts[3];
-            deinterleave3<W>(v, parts, std::make_index_sequence<std::size_t(W)>{});
+        else if constexpr (shuffled<N, W>) {
+            LaneVector<W> v[N], parts[N];
+            for (int k = 0; k < N; ++k) v[k] = load_vector<W>(items + k * W);
+            deinterleave<W, N>(v, parts);
             std::memcpy(&lanes, parts, sizeof lanes);
         }
-#endif
-        else if constexpr (N == 4 && W == 4) {
-            const LaneVector<W> a[4] = {load_vector<W>(items), load_vector<W>(items + W), load_vector<W>(items + 2 * W),
-                                        load_vector<W>(items + 3 * W)};
-            LaneVector<W> parts[4];
-            transpose4(a, parts);
-            std::memcpy(&lanes, parts, sizeof lanes);
-        }
-#if QIO_HAS_SHUFFLE
-        else if constexpr (N == 4 && W > 1) {
-            const LaneVector<W> v[4] = {load_vector<W>(items), load_vector<W>(items + W), load_vector<W>(items + 2 * W),
-                                        load_vector<W>(items + 3 * W)};
-            LaneVector<W> parts[4];
-            deinterleave4<W>(v, parts, std::make_index_sequence<std::size_t(W)>{});
-            std::memcpy(&lanes, parts, sizeof lanes);
-        }
-#endif
         else {
             Scalar soa[N * W];
             for (int c = 0; c < N; ++c)
@@ -617,29 +599,37 @@ template <class... Params, void (*Kernel)(Params...), auto LaneKernel> struct Gu
         if constexpr (N == 1) {
             store_vector<W>(items, parts[0]);
         }
-#if QIO_HAS_SHUFFLE
-        else if constexpr (N == 3 && W > 1) {
-            LaneVector<W> v[3];
-            interleave3<W>(parts, v, std::make_index_sequence<std::size_t(W)>{});
-            for (int k = 0; k < 3; ++k) store_vector<W>(items + k * W, v[k]);
+        else if constexpr (shuffled<N, W>) {
+            LaneVector<W> v[N];
+            interleave<W, N>(parts, v);
+            for (int k = 0; k < N; ++k) store_vector<W>(items + k * W, v[k]);
         }
-#endif
-        else if constexpr (N == 4 && W == 4) {
-            LaneVector<W> a[4];
-            transpose4(parts, a);
-            for (int c = 0; c < 4; ++c) store_vector<W>(items + c * W, a[c]);
-        }
-#if QIO_HAS_SHUFFLE
-        else if constexpr (N == 4 && W > 1) {
-            LaneVector<W> v[4];
-            interleave4<W>(parts, v, std::make_index_sequence<std::size_t(W)>{});
-            for (int k = 0; k < 4; ++k) store_vector<W>(items + k * W, v[k]);
-        }
-#endif
         else {
             for (int i = 0; i < W; ++i)
                 for (int c = 0; c < N; ++c) items[i * N + c] = parts[c][i];
         }
+    }
+    // Whether W packed values of N numbers are (de)interleaved in registers:
+    // quaternions in four lanes by transpose4, 3-vectors and quaternions in
+    // other widths by shuffles where the compiler has them (the rest is copied
+    // through memory).
+    template <int N, int W>
+    static constexpr bool shuffled = (N == 4 && W == 4) || (QIO_HAS_SHUFFLE && (N == 3 || N == 4) && W > 1);
+    template <int W, int N> static void deinterleave(const LaneVector<W>* v, LaneVector<W>* parts)
+    {
+        if constexpr (N == 4 && W == 4) transpose4(v, parts);
+#if QIO_HAS_SHUFFLE
+        else if constexpr (N == 3) deinterleave3<W>(v, parts, std::make_index_sequence<std::size_t(W)>{});
+        else deinterleave4<W>(v, parts, std::make_index_sequence<std::size_t(W)>{});
+#endif
+    }
+    template <int W, int N> static void interleave(const LaneVector<W>* parts, LaneVector<W>* v)
+    {
+        if constexpr (N == 4 && W == 4) transpose4(parts, v);  // its own inverse
+#if QIO_HAS_SHUFFLE
+        else if constexpr (N == 3) interleave3<W>(parts, v, std::make_index_sequence<std::size_t(W)>{});
+        else interleave4<W>(parts, v, std::make_index_sequence<std::size_t(W)>{});
+#endif
     }
     // A vector from (to) W numbers with only the numbers' own alignment.
     template <int W> static LaneVector<W> load_vector(const Scalar* p)
